@@ -1,0 +1,25 @@
+#!/usr/bin/env bash
+# Every test suite; exits non-zero on the first failure.
+set -euo pipefail
+cd "$(dirname "$0")/.."
+./scripts/setup.sh --browser
+
+step() { printf '\n\033[1m== %s\033[0m\n' "$*" >&2; }
+
+step "rustfmt"
+cargo fmt --check
+step "clippy (native)"
+cargo clippy --all-targets -- -D warnings
+step "clippy (wasm32)"
+cargo clippy --all-targets --target wasm32-unknown-unknown -- -D warnings
+step "native unit and integration tests"
+cargo test
+step "wasm tests in headless Chromium"
+CHROMEDRIVER=$(command -v chromedriver) WASM_BINDGEN_USE_BROWSER=1 \
+  cargo test --target wasm32-unknown-unknown
+step "wasm tests in Node"
+cargo test --target wasm32-unknown-unknown
+step "build www/pkg"
+./scripts/build.sh
+step "Node tests of the JS API, and browser end-to-end tests"
+node --test --test-concurrency=1 tests/js/*.test.mjs

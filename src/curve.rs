@@ -1,0 +1,449 @@
+//! `Curve`: a whole spline of any kind, as a sequence of segments over `u ∈ [0, 1]`.
+//!
+//! Conventions, fixed for every kind:
+//!
+//! * `u ∈ [0, 1]` spans the whole curve. With `m` segments, segment `i` covers
+//!   `[i/m, (i+1)/m]` with local parameter `t = u·m − i`. Outside `[0, 1]`, `u` is clamped for
+//!   open curves and wrapped (`u mod 1`) for closed ones.
+//! * Derivatives are with respect to the local `t`. At a joint, the segment that starts
+//!   there is used (the last segment at `u = 1` of an open curve).
+//! * 2D curves are stored with `z = 0`; `dim` says how many coordinates go out.
+
+use crate::cubic::CubicBez;
+use crate::error::{finite, SpecError};
+use crate::kinds::{self, check_count};
+use crate::segment::Segment;
+use crate::spec::{CurveSpec, Kind};
+use glam::DVec3;
+
+/// The largest coordinate magnitude accepted, so that squared distances cannot overflow.
+pub const MAX_COORDINATE: f64 = 1e100;
+
+/// Joints whose jumps are below this fraction of the curve's size (or of the derivatives
+/// compared) count as continuous. Values computed from one set of inputs agree to a few
+/// ulps (~1e-15); any real break is far larger.
+pub const CONTINUITY_TOLERANCE: f64 = 1e-9;
+
+/// A spline curve, built and validated from a [`CurveSpec`].
+#[derive(Clone, Debug)]
+pub struct Curve {
+    kind: Kind,
+    dim: usize,
+    closed: bool,
+    segments: Vec<Segment>,
+    size: f64,
+}
+
+/// The continuity class of a joint, from strongest to weakest.
+#[derive(Clone, Copy, Debug, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Continuity {
+    /// The curve breaks: the segments do not meet.
+    None,
+    /// The segments meet; the tangents differ in direction.
+    C0,
+    /// Tangent directions agree, lengths do not.
+    G1,
+    /// First derivatives agree.
+    C1,
+    /// First and second derivatives agree.
+    C2,
+}
+
+impl Continuity {
+    pub fn name(self) -> &'static str {
+        match self {
+            Continuity::None => "none",
+            Continuity::C0 => "C0",
+            Continuity::G1 => "G1",
+            Continuity::C1 => "C1",
+            Continuity::C2 => "C2",
+        }
+    }
+}
+
+/// What happens at one joint: the lengths of the jumps in `Q`, `dQ/dt` and `d²Q/dt²`.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Joint {
+    /// Joint `k` lies between segments `k − 1` and `k`; joint 0 is a closed curve's seam.
+    pub joint: usize,
+    pub position: f64,
+    pub first: f64,
+    pub second: f64,
+    pub class: Continuity,
+}
+
+/// The points of a spec as vectors, checked: 2 or 3 coordinates, all alike, finite.
+fn vectors(field: &str, points: &[Vec<f64>], dim: usize) -> Result<Vec<DVec3>, SpecError> {
+    points
+        .iter()
+        .enumerate()
+        .map(|(i, p)| {
+            if p.len() != dim {
+                let rule = format!(
+                    "must have {dim} coordinates like points[0], got {}",
+                    p.len()
+                );
+                return Err(SpecError::new(format!("{field}[{i}]"), rule));
+            }
+            let mut v = [0.0; 3];
+            for (j, x) in p.iter().enumerate() {
+                let name = format!("{field}[{i}][{j}]");
+                v[j] = finite(&name, *x)?;
+                if x.abs() > MAX_COORDINATE {
+                    return Err(SpecError::new(
+                        name,
+                        format!("must be within ±{MAX_COORDINATE:e}"),
+                    ));
+                }
+            }
+            Ok(DVec3::from_array(v))
+        })
+        .collect()
+}
+
+impl Curve {
+    /// Build the curve a spec describes, or say which field breaks which rule.
+    pub fn new(spec: &CurveSpec) -> Result<Curve, SpecError> {
+        let n = spec.points.len();
+        let dim = spec.points.first().map_or(2, Vec::len);
+        if !(2..=3).contains(&dim) {
+            let rule = format!("must have 2 or 3 coordinates, got {dim}");
+            return Err(SpecError::new("points[0]", rule));
+        }
+        let points = vectors("points", &spec.points, dim)?;
+        let closed = spec.closed;
+        if closed {
+            check_count(n, n >= 3, "a closed curve needs at least 3 points")?;
+        }
+        let segments = match spec.kind {
+            Kind::Linear => {
+                check_count(n, n >= 2, "linear needs at least 2 points")?;
+                kinds::linear::segments(&points, closed)
+            }
+            Kind::Hermite => {
+                check_count(n, n >= 2, "hermite needs at least 2 points")?;
+                let tangents = spec.tangents.as_ref().ok_or_else(|| {
+                    SpecError::new("tangents", "hermite needs one tangent per point")
+                })?;
+                if tangents.len() != n {
+                    let rule = format!(
+                        "must have one tangent per point ({n}), got {}",
+                        tangents.len()
+                    );
+                    return Err(SpecError::new("tangents", rule));
+                }
+                let d = vectors("tangents", tangents, dim)?;
+                kinds::hermite::segments(&points, &d, closed)
+            }
+            Kind::Bezier => {
+                if closed {
+                    check_count(n, n % 3 == 0, "a closed bezier chain needs 3m points")?;
+                } else {
+                    check_count(
+                        n,
+                        n >= 4 && (n - 1) % 3 == 0,
+                        "bezier needs 3m + 1 points (4, 7, 10, …)",
+                    )?;
+                }
+                kinds::bezier::segments(&points, closed)
+            }
+            Kind::BSpline => {
+                let clamped = spec.clamped.unwrap_or(true);
+                if clamped {
+                    check_count(n, n >= 2, "a clamped bspline needs at least 2 points")?;
+                } else {
+                    check_count(n, n >= 4, "an unclamped bspline needs at least 4 points")?;
+                }
+                kinds::bspline::segments(&points, closed, clamped)
+            }
+            Kind::CatmullRom => {
+                check_count(n, n >= 2, "catmull-rom needs at least 2 points")?;
+                let alpha = finite("alpha", spec.alpha.unwrap_or(0.0))?;
+                if !(0.0..=1.0).contains(&alpha) {
+                    return Err(SpecError::new(
+                        "alpha",
+                        format!("must be in [0, 1], got {alpha}"),
+                    ));
+                }
+                let tension = finite("tension", spec.tension.unwrap_or(0.0))?;
+                if !(-1.0..=1.0).contains(&tension) {
+                    return Err(SpecError::new(
+                        "tension",
+                        format!("must be in [-1, 1], got {tension}"),
+                    ));
+                }
+                kinds::catmull_rom::segments(&points, closed, alpha, tension)
+            }
+            Kind::Natural => {
+                check_count(n, n >= 2, "natural needs at least 2 points")?;
+                kinds::natural::segments(&points, closed)
+            }
+        };
+        Ok(Curve::from_segments(spec.kind, dim, closed, segments))
+    }
+
+    /// A curve from segments already built (e.g. by [`Curve::new`]).
+    pub fn from_segments(kind: Kind, dim: usize, closed: bool, segments: Vec<Segment>) -> Curve {
+        let (lo, hi) = segments
+            .iter()
+            .flat_map(|s| s.bez.to_array())
+            .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| {
+                (lo.min(p), hi.max(p))
+            });
+        let size = if segments.is_empty() {
+            0.0
+        } else {
+            lo.distance(hi)
+        };
+        Curve {
+            kind,
+            dim,
+            closed,
+            segments,
+            size,
+        }
+    }
+
+    pub fn kind(&self) -> Kind {
+        self.kind
+    }
+
+    /// 2 or 3.
+    pub fn dim(&self) -> usize {
+        self.dim
+    }
+
+    pub fn is_closed(&self) -> bool {
+        self.closed
+    }
+
+    pub fn segment_count(&self) -> usize {
+        self.segments.len()
+    }
+
+    pub fn segments(&self) -> &[Segment] {
+        &self.segments
+    }
+
+    /// The diagonal of the bounding box of the Bézier control points: the scale against
+    /// which relative tolerances are judged.
+    pub fn size(&self) -> f64 {
+        self.size
+    }
+
+    /// `u` clamped (open) or wrapped (closed) into `[0, 1]`.
+    pub fn normalize_u(&self, u: f64) -> f64 {
+        if self.closed {
+            u - u.floor()
+        } else {
+            u.clamp(0.0, 1.0)
+        }
+    }
+
+    /// The segment that holds `u` and the local `t` there.
+    pub fn locate(&self, u: f64) -> (usize, f64) {
+        let m = self.segments.len();
+        let s = self.normalize_u(u) * m as f64;
+        let i = (s as usize).min(m - 1);
+        (i, s - i as f64)
+    }
+
+    /// `u` at segment `i`, local `t`.
+    pub fn u_of(&self, i: usize, t: f64) -> f64 {
+        (i as f64 + t) / self.segments.len() as f64
+    }
+
+    /// `Q(u)`.
+    pub fn point_at(&self, u: f64) -> DVec3 {
+        let (i, t) = self.locate(u);
+        self.segments[i].eval(t)
+    }
+
+    /// `dQ/dt` (order 1) or `d²Q/dt²` (order 2) of the segment that holds `u`.
+    pub fn derivative_at(&self, u: f64, order: u8) -> DVec3 {
+        let (i, t) = self.locate(u);
+        match order {
+            1 => self.segments[i].deriv(t),
+            _ => self.segments[i].deriv2(t),
+        }
+    }
+
+    /// `count` points at `u = k / (count − 1)`, interleaved with `dim` coordinates each,
+    /// appended to `out`. `count ≥ 2`.
+    pub fn sample_into(&self, count: usize, out: &mut Vec<f64>) {
+        let m = self.segments.len();
+        let dim = self.dim;
+        out.reserve(count * dim);
+        let step = m as f64 / (count - 1) as f64;
+        let mut k = 0;
+        // Walk the segments in order, so no point needs a search or a floor.
+        for (i, seg) in self.segments.iter().enumerate() {
+            let end = if i + 1 == m {
+                count - 1
+            } else {
+                // The first k with k·step ≥ i + 1 belongs to the next segment.
+                (((i + 1) as f64 / step).ceil() as usize).min(count - 1)
+            };
+            while k < end {
+                let t = (k as f64 * step - i as f64).max(0.0);
+                let p = seg.eval(t);
+                out.extend_from_slice(&p.to_array()[..dim]);
+                k += 1;
+            }
+        }
+        let last = if self.closed {
+            self.segments[0].bez.p0
+        } else {
+            self.segments[m - 1].bez.p3
+        };
+        out.extend_from_slice(&last.to_array()[..dim]);
+    }
+
+    /// The Bézier control points of every segment, `V0 V1 V2 V3=W0 W1 W2 W3 …` (3m + 1 points).
+    pub fn to_bezier(&self) -> Vec<DVec3> {
+        let mut out = Vec::with_capacity(3 * self.segments.len() + 1);
+        out.push(self.segments[0].bez.p0);
+        for s in &self.segments {
+            out.extend_from_slice(&[s.bez.p1, s.bez.p2, s.bez.p3]);
+        }
+        out
+    }
+
+    /// The segment holding `u` as a Bézier cubic, and the local `t`.
+    pub fn bezier_at(&self, u: f64) -> (CubicBez, f64) {
+        let (i, t) = self.locate(u);
+        (self.segments[i].bez, t)
+    }
+
+    /// The jumps at every joint: joints `1 … m−1`, and for closed curves joint 0, the seam.
+    pub fn continuity(&self) -> Vec<Joint> {
+        let m = self.segments.len();
+        let first = if self.closed { 0 } else { 1 };
+        (first..m)
+            .map(|k| {
+                let a = &self.segments[(k + m - 1) % m];
+                let b = &self.segments[k];
+                let tol = |x: DVec3, y: DVec3| {
+                    CONTINUITY_TOLERANCE * self.size.max(x.length()).max(y.length())
+                };
+                let (pa, pb) = (a.eval(1.0), b.eval(0.0));
+                let (da, db) = (a.deriv(1.0), b.deriv(0.0));
+                let (sa, sb) = (a.deriv2(1.0), b.deriv2(0.0));
+                let (position, first, second) = (pa.distance(pb), da.distance(db), sa.distance(sb));
+                let class = if position > tol(pa, pb) {
+                    Continuity::None
+                } else if first <= tol(da, db) {
+                    if second <= tol(sa, sb) {
+                        Continuity::C2
+                    } else {
+                        Continuity::C1
+                    }
+                } else {
+                    let (ua, ub) = (da.normalize_or_zero(), db.normalize_or_zero());
+                    if ua.dot(ub) > 0.0 && ua.cross(ub).length() <= CONTINUITY_TOLERANCE {
+                        Continuity::G1
+                    } else {
+                        Continuity::C0
+                    }
+                };
+                Joint {
+                    joint: k,
+                    position,
+                    first,
+                    second,
+                    class,
+                }
+            })
+            .collect()
+    }
+
+    /// The `u` of the curve point nearest to `p`, and the distance. `u` is exact to 1e-12
+    /// in each segment's `t` (so to 1e-12/m in `u`) wherever the nearest point is unique.
+    pub fn nearest(&self, p: DVec3) -> (f64, f64) {
+        let mut best = (0.0, f64::INFINITY);
+        for (i, seg) in self.segments.iter().enumerate() {
+            // The control polygon's bounding box holds the segment: skip it when even the
+            // box is farther than the best point found so far.
+            let b = seg.bez.to_array();
+            let lo = b[1..].iter().fold(b[0], |a, q| a.min(*q));
+            let hi = b[1..].iter().fold(b[0], |a, q| a.max(*q));
+            if p.clamp(lo, hi).distance(p) >= best.1 {
+                continue;
+            }
+            let (t, d) = nearest_on_segment(seg, p);
+            if d < best.1 {
+                best = (self.u_of(i, t), d);
+            }
+        }
+        best
+    }
+}
+
+/// Samples per segment for the coarse search of [`nearest_on_segment`]: enough that each
+/// interval holds at most one local minimum of the distance for the cubics drawn by hand.
+const NEAREST_SAMPLES: usize = 24;
+
+/// The nearest point of one segment: coarse samples, then a safeguarded Newton iteration on
+/// `f(t) = (Q(t) − p) · Q′(t) = 0` in each bracket around a sampled local minimum.
+fn nearest_on_segment(seg: &Segment, p: DVec3) -> (f64, f64) {
+    let dist2 = |t: f64| seg.eval(t).distance_squared(p);
+    let n = NEAREST_SAMPLES;
+    let d: Vec<f64> = (0..=n).map(|k| dist2(k as f64 / n as f64)).collect();
+    let mut best = if d[n] < d[0] {
+        (1.0, d[n])
+    } else {
+        (0.0, d[0])
+    };
+    for k in 0..=n {
+        let left = if k == 0 { f64::INFINITY } else { d[k - 1] };
+        let right = if k == n { f64::INFINITY } else { d[k + 1] };
+        if d[k] > left || d[k] > right {
+            continue;
+        }
+        let lo = k.saturating_sub(1) as f64 / n as f64;
+        let hi = (k + 1).min(n) as f64 / n as f64;
+        let t = refine(seg, p, lo, hi, k as f64 / n as f64);
+        let dt = dist2(t);
+        if dt < best.1 {
+            best = (t, dt);
+        }
+    }
+    (best.0, best.1.sqrt())
+}
+
+/// A zero of `f(t) = (Q(t) − p)·Q′(t)` in `[lo, hi]` (or the better end when `f` keeps its
+/// sign there): Newton steps, falling back to bisection when a step leaves the bracket.
+fn refine(seg: &Segment, p: DVec3, mut lo: f64, mut hi: f64, mut t: f64) -> f64 {
+    let f = |t: f64| (seg.eval(t) - p).dot(seg.deriv(t));
+    let (flo, fhi) = (f(lo), f(hi));
+    if flo > 0.0 && fhi > 0.0 {
+        return lo;
+    }
+    if flo < 0.0 && fhi < 0.0 {
+        return hi;
+    }
+    if flo > 0.0 {
+        return lo; // a local maximum bracket: the minimum is elsewhere
+    }
+    for _ in 0..100 {
+        let (q, d1, d2) = (seg.eval(t) - p, seg.deriv(t), seg.deriv2(t));
+        let ft = q.dot(d1);
+        if ft < 0.0 {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        let fp = d1.length_squared() + q.dot(d2);
+        let newton = t - ft / fp;
+        let next = if fp > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - t).abs() <= 1e-15 || hi - lo <= 1e-15 {
+            return next;
+        }
+        t = next;
+    }
+    t
+}

@@ -1,0 +1,29 @@
+//! inbetween: keyframe interpolation, subdivision and speed control.
+//!
+//! Conventions, stated once:
+//!
+//! * all computation is in `f64`; points are `glam::DVec3` (2D curves have `z = 0`);
+//! * `u ∈ [0, 1]` spans a whole curve, `t ∈ [0, 1]` one segment (see [`curve`]);
+//! * angles are in radians; times in seconds;
+//! * construction validates and returns `Result<_, SpecError>`; after that the math
+//!   cannot fail.
+//!
+//! The pure core knows nothing of JavaScript; `wasm` (only on `wasm32`) is the binding.
+
+pub mod basis;
+pub mod cubic;
+pub mod curve;
+pub mod error;
+pub mod kinds;
+pub mod segment;
+pub mod spec;
+
+#[cfg(target_arch = "wasm32")]
+pub mod wasm;
+
+pub use basis::Basis;
+pub use cubic::CubicBez;
+pub use curve::{Continuity, Curve, Joint};
+pub use error::SpecError;
+pub use segment::Segment;
+pub use spec::{CurveSpec, Kind};

@@ -1,0 +1,69 @@
+// The JS API of Curve, through the built package, in Node.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import core from "./core.mjs";
+
+const { Curve } = core;
+const KEYS = [[0, 0], [100, 50], [200, 0], [300, 80]];
+
+test("a linear curve answers pointAt and sample with the fixed semantics", () => {
+  const c = new Curve({ kind: "linear", points: KEYS });
+  assert.equal(c.dim, 2);
+  assert.equal(c.segmentCount, 3);
+  assert.equal(c.closed, false);
+  assert.equal(c.kind, "linear");
+  assert.ok(c.pointAt(0.5) instanceof Float64Array);
+  assert.deepEqual([...c.pointAt(0.5)], [150, 25]);
+  assert.deepEqual([...c.pointAt(-1)], [0, 0]);
+  assert.deepEqual([...c.pointAt(2)], [300, 80]);
+  const s = c.sample(4);
+  assert.ok(s instanceof Float64Array);
+  assert.deepEqual([...s], KEYS.flat());
+  c.free();
+});
+
+test("closed catmull-rom wraps u and returns to its first key", () => {
+  const c = new Curve({ kind: "catmull-rom", points: KEYS, closed: true });
+  assert.equal(c.segmentCount, 4);
+  const a = c.pointAt(0.3), b = c.pointAt(1.3), d = c.pointAt(-0.7);
+  for (let i = 0; i < 2; i++) {
+    assert.ok(Math.abs(a[i] - b[i]) < 1e-9 && Math.abs(a[i] - d[i]) < 1e-9);
+  }
+  const s = c.sample(9);
+  assert.deepEqual([...s.slice(0, 2)], [0, 0]);
+  assert.deepEqual([...s.slice(16, 18)], [0, 0]);
+  // Each key is passed at u = i/4, with tangent (C[i+1] − C[i−1]) / 2.
+  for (let i = 0; i < 4; i++) assert.deepEqual([...c.pointAt(i / 4)], KEYS[i]);
+  const tan = c.derivativeAt(0.25, 1);
+  assert.deepEqual([...tan], [(200 - 0) / 2, (0 - 0) / 2]);
+});
+
+test("open catmull-rom uses the phantom-point end tangents", () => {
+  const c = new Curve({ kind: "catmull-rom", points: KEYS });
+  assert.deepEqual([...c.derivativeAt(0, 1)], [100, 50]);
+  assert.deepEqual([...c.derivativeAt(1, 1)], [100, 80]);
+});
+
+test("bad input throws an Error naming the field, and the module keeps working", () => {
+  const cases = [
+    [() => new Curve(5), /spec: invalid type/],
+    [() => new Curve({ kind: "spiral", points: KEYS }), /kind: unknown variant `spiral`/],
+    [() => new Curve({ points: KEYS }), /spec: missing field `kind`/],
+    [() => new Curve({ kind: "linear", points: [[0, 0]] }), /points: linear needs at least 2 points, got 1/],
+    [() => new Curve({ kind: "linear", points: [[0, 0], [1, 2, 3]] }), /points\[1\]: must have 2 coordinates/],
+    [() => new Curve({ kind: "linear", points: [[0, 0], [1, NaN]] }), /points\[1\]\[1\]: must be a finite number/],
+    [() => new Curve({ kind: "linear", points: [[0, 0], [1, Infinity]] }), /points\[1\]\[1\]: must be a finite number/],
+    [() => new Curve({ kind: "linear", points: [[0, 0], [1, "a"]] }), /points\[1\]\[1\]: invalid type/],
+    [() => new Curve({ kind: "linear", points: KEYS, colour: "red" }), /unknown field `colour`/],
+    [() => new Curve({ kind: "catmull-rom", points: KEYS, closed: true }).sample(1), /count: must be an integer in \[2, /],
+    [() => new Curve({ kind: "linear", points: KEYS }).sample(2.5), /count: must be an integer/],
+    [() => new Curve({ kind: "linear", points: KEYS }).sample(-1), /count: must be an integer/],
+    [() => new Curve({ kind: "linear", points: KEYS }).pointAt(NaN), /u: must be a finite number/],
+    [() => new Curve({ kind: "linear", points: KEYS }).derivativeAt(0.5, 3), /order: must be an integer in \[1, 2\]/],
+  ];
+  for (const [f, message] of cases) {
+    assert.throws(f, (e) => e instanceof Error && message.test(e.message), String(message));
+    const ok = new Curve({ kind: "linear", points: KEYS });
+    assert.deepEqual([...ok.pointAt(0.5)], [150, 25]);
+  }
+});
