@@ -86,15 +86,15 @@ fn vectors(field: &str, points: &[Vec<f64>], dim: usize) -> Result<Vec<DVec3>, S
                 return Err(SpecError::new(format!("{field}[{i}]"), rule));
             }
             let mut v = [0.0; 3];
-            for (j, x) in p.iter().enumerate() {
-                let name = format!("{field}[{i}][{j}]");
-                v[j] = finite(&name, *x)?;
-                if x.abs() > MAX_COORDINATE {
-                    return Err(SpecError::new(
-                        name,
-                        format!("must be within ±{MAX_COORDINATE:e}"),
-                    ));
+            for (j, &x) in p.iter().enumerate() {
+                // Named only on failure: building the name for every coordinate is slow.
+                if !x.is_finite() || x.abs() > MAX_COORDINATE {
+                    let name = format!("{field}[{i}][{j}]");
+                    finite(&name, x)?;
+                    let rule = format!("must be within ±{MAX_COORDINATE:e}");
+                    return Err(SpecError::new(name, rule));
                 }
+                v[j] = x;
             }
             Ok(DVec3::from_array(v))
         })

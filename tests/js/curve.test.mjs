@@ -67,3 +67,54 @@ test("bad input throws an Error naming the field, and the module keeps working",
     assert.deepEqual([...ok.pointAt(0.5)], [150, 25]);
   }
 });
+
+test("basisMatrix and blend expose T·M", () => {
+  const { basisMatrix, blend } = core;
+  assert.deepEqual(basisMatrix("bezier"), [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]);
+  assert.deepEqual(basisMatrix("hermite")[0], [2, -2, 1, 1]);
+  assert.deepEqual(basisMatrix("catmull-rom")[3], [0, 1, 0, 0]);
+  const w = blend("bspline", 0);
+  assert.deepEqual([...w].map((x) => +x.toFixed(12)), [1 / 6, 2 / 3, 1 / 6, 0].map((x) => +x.toFixed(12)));
+  const b = blend("bezier", 0.5);
+  assert.deepEqual([...b], [0.125, 0.375, 0.375, 0.125]);
+  assert.throws(() => blend("spiral", 0.5), /kind: must be one of/);
+  assert.throws(() => blend("bezier", NaN), /t: must be a finite number/);
+});
+
+test("toBezier, deCasteljau and split agree with pointAt", () => {
+  const c = new Curve({ kind: "bspline", points: KEYS, closed: true });
+  const v = c.toBezier();
+  assert.equal(v.length, (3 * c.segmentCount + 1) * 2);
+  const levels = c.deCasteljau(0.3);
+  assert.deepEqual(levels.map((l) => l.length), [8, 6, 4, 2]);
+  const q = c.pointAt(0.3);
+  assert.ok(Math.hypot(levels[3][0] - q[0], levels[3][1] - q[1]) < 1e-9);
+  const [a, b] = c.split(0.3);
+  assert.deepEqual([...a.slice(6, 8)], [...levels[3]]);
+  assert.deepEqual([...b.slice(0, 2)], [...levels[3]]);
+  // Segment 1 covers u ∈ [0.25, 0.5]; its Bézier points are v[6..14].
+  assert.deepEqual([...levels[0]], [...v.slice(6, 14)]);
+});
+
+test("continuity reports every joint and the seam", () => {
+  const open = new Curve({ kind: "catmull-rom", points: KEYS }).continuity();
+  assert.deepEqual(open.map((j) => j.joint), [1, 2]);
+  assert.ok(open.every((j) => j.class === "C1"));
+  const closed = new Curve({ kind: "natural", points: KEYS, closed: true }).continuity();
+  assert.deepEqual(closed.map((j) => j.joint), [0, 1, 2, 3]);
+  assert.ok(closed.every((j) => j.class === "C2" && j.position === 0));
+  const centripetal = new Curve({ kind: "catmull-rom", points: KEYS, alpha: 0.5 }).continuity();
+  // Joint 1 has equal knot intervals on both sides (|C1 − C0| = |C2 − C1|), so it is C1;
+  // joint 2 does not, so the tangent lengths jump: G1.
+  assert.deepEqual(centripetal.map((j) => j.class), ["C1", "G1"]);
+  assert.ok(centripetal[1].first > 1);
+});
+
+test("nearest picks the closest curve point", () => {
+  const c = new Curve({ kind: "linear", points: [[0, 0], [100, 0]] });
+  const { u, distance } = c.nearest([25, 7]);
+  assert.ok(Math.abs(u - 0.25) < 1e-12);
+  assert.ok(Math.abs(distance - 7) < 1e-12);
+  assert.throws(() => c.nearest([1, 2, 3]), /point: must have 2 coordinates/);
+  assert.throws(() => c.nearest([1, NaN]), /point\[1\]: must be a finite number/);
+});

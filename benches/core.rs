@@ -1,0 +1,65 @@
+//! Native benchmark of the interpolation core: `cargo bench --bench core`.
+//!
+//! Prints the median of several timed runs after a warm-up, for sampling a 100-key
+//! Catmull-Rom curve and for building natural splines of growing size.
+
+use inbetween::{Curve, CurveSpec, Kind};
+use std::hint::black_box;
+use std::time::Instant;
+
+/// Median seconds of `runs` calls of `f`, after one warm-up call.
+fn median<F: FnMut()>(runs: usize, mut f: F) -> f64 {
+    f();
+    let mut t: Vec<f64> = (0..runs)
+        .map(|_| {
+            let start = Instant::now();
+            f();
+            start.elapsed().as_secs_f64()
+        })
+        .collect();
+    t.sort_by(f64::total_cmp);
+    t[runs / 2]
+}
+
+/// `n` keys on a wobbly loop, deterministic.
+fn keys(n: usize) -> Vec<Vec<f64>> {
+    (0..n)
+        .map(|i| {
+            let a = i as f64 * 0.7;
+            vec![
+                i as f64 * 10.0 + 30.0 * a.sin(),
+                200.0 * (a * 0.31).cos() + 20.0 * (a * 3.0).sin(),
+            ]
+        })
+        .collect()
+}
+
+fn main() {
+    let c = Curve::new(&CurveSpec::new(Kind::CatmullRom, keys(100))).unwrap();
+    let mut out = Vec::with_capacity(2_000_000);
+    let s = median(15, || {
+        out.clear();
+        c.sample_into(1_000_000, &mut out);
+        black_box(&out);
+    });
+    println!(
+        "sample: 1,000,000 points of a 100-key catmull-rom: {:.2} ms, {:.0} M points/s",
+        s * 1e3,
+        1e-6 / s * 1e6
+    );
+
+    let mut last = 0.0;
+    for n in [1_000, 10_000, 100_000] {
+        let spec = CurveSpec::new(Kind::Natural, keys(n));
+        let s = median(9, || {
+            black_box(Curve::new(black_box(&spec)).unwrap());
+        });
+        let ratio = if last > 0.0 {
+            format!(", {:.1}× the previous", s / last)
+        } else {
+            String::new()
+        };
+        println!("natural build, {n:>7} keys: {:.3} ms{ratio}", s * 1e3);
+        last = s;
+    }
+}
