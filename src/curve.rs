@@ -9,12 +9,14 @@
 //!   there is used (the last segment at `u = 1` of an open curve).
 //! * 2D curves are stored with `z = 0`; `dim` says how many coordinates go out.
 
+use crate::arclen::ArcTable;
 use crate::cubic::CubicBez;
 use crate::error::{finite, SpecError};
 use crate::kinds::{self, check_count};
 use crate::segment::Segment;
 use crate::spec::{CurveSpec, Kind};
 use glam::DVec3;
+use std::cell::OnceCell;
 
 /// The largest coordinate magnitude accepted, so that squared distances cannot overflow.
 pub const MAX_COORDINATE: f64 = 1e100;
@@ -32,6 +34,8 @@ pub struct Curve {
     closed: bool,
     segments: Vec<Segment>,
     size: f64,
+    /// The arc-length table, built on first use (see [`crate::arclen`]).
+    pub(crate) arc: OnceCell<ArcTable>,
 }
 
 /// The continuity class of a joint, from strongest to weakest.
@@ -111,6 +115,33 @@ impl Curve {
             return Err(SpecError::new("points[0]", rule));
         }
         let points = vectors("points", &spec.points, dim)?;
+        let tangents = match (spec.kind, &spec.tangents) {
+            (Kind::Hermite, None) => {
+                return Err(SpecError::new(
+                    "tangents",
+                    "hermite needs one tangent per point",
+                ))
+            }
+            (Kind::Hermite, Some(t)) if t.len() != n => {
+                let rule = format!("must have one tangent per point ({n}), got {}", t.len());
+                return Err(SpecError::new("tangents", rule));
+            }
+            (Kind::Hermite, Some(t)) => Some(vectors("tangents", t, dim)?),
+            _ => None,
+        };
+        Curve::from_vectors(spec, &points, tangents.as_deref(), dim)
+    }
+
+    /// The curve of `spec`'s kind and options through `points`, vectors already checked,
+    /// of which `dim` coordinates count (1 to 3: animation channels use 1). `tangents` is
+    /// required for hermite; `spec.points` and `spec.tangents` are not read.
+    pub fn from_vectors(
+        spec: &CurveSpec,
+        points: &[DVec3],
+        tangents: Option<&[DVec3]>,
+        dim: usize,
+    ) -> Result<Curve, SpecError> {
+        let n = points.len();
         let closed = spec.closed;
         if closed {
             check_count(n, n >= 3, "a closed curve needs at least 3 points")?;
@@ -118,22 +149,13 @@ impl Curve {
         let segments = match spec.kind {
             Kind::Linear => {
                 check_count(n, n >= 2, "linear needs at least 2 points")?;
-                kinds::linear::segments(&points, closed)
+                kinds::linear::segments(points, closed)
             }
             Kind::Hermite => {
                 check_count(n, n >= 2, "hermite needs at least 2 points")?;
-                let tangents = spec.tangents.as_ref().ok_or_else(|| {
-                    SpecError::new("tangents", "hermite needs one tangent per point")
-                })?;
-                if tangents.len() != n {
-                    let rule = format!(
-                        "must have one tangent per point ({n}), got {}",
-                        tangents.len()
-                    );
-                    return Err(SpecError::new("tangents", rule));
-                }
-                let d = vectors("tangents", tangents, dim)?;
-                kinds::hermite::segments(&points, &d, closed)
+                let d =
+                    tangents.ok_or_else(|| SpecError::new("tangents", "hermite needs tangents"))?;
+                kinds::hermite::segments(points, d, closed)
             }
             Kind::Bezier => {
                 if closed {
@@ -145,7 +167,7 @@ impl Curve {
                         "bezier needs 3m + 1 points (4, 7, 10, …)",
                     )?;
                 }
-                kinds::bezier::segments(&points, closed)
+                kinds::bezier::segments(points, closed)
             }
             Kind::BSpline => {
                 let clamped = spec.clamped.unwrap_or(true);
@@ -154,7 +176,7 @@ impl Curve {
                 } else {
                     check_count(n, n >= 4, "an unclamped bspline needs at least 4 points")?;
                 }
-                kinds::bspline::segments(&points, closed, clamped)
+                kinds::bspline::segments(points, closed, clamped)
             }
             Kind::CatmullRom => {
                 check_count(n, n >= 2, "catmull-rom needs at least 2 points")?;
@@ -172,11 +194,11 @@ impl Curve {
                         format!("must be in [-1, 1], got {tension}"),
                     ));
                 }
-                kinds::catmull_rom::segments(&points, closed, alpha, tension)
+                kinds::catmull_rom::segments(points, closed, alpha, tension)
             }
             Kind::Natural => {
                 check_count(n, n >= 2, "natural needs at least 2 points")?;
-                kinds::natural::segments(&points, closed)
+                kinds::natural::segments(points, closed)
             }
         };
         Ok(Curve::from_segments(spec.kind, dim, closed, segments))
@@ -201,6 +223,7 @@ impl Curve {
             closed,
             segments,
             size,
+            arc: OnceCell::new(),
         }
     }
 

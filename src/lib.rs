@@ -10,13 +10,18 @@
 //!
 //! The pure core knows nothing of JavaScript; `wasm` (only on `wasm32`) is the binding.
 
+pub mod animation;
+pub mod arclen;
 pub mod basis;
 pub mod cubic;
 pub mod curve;
+pub mod ease;
 pub mod error;
 pub mod kinds;
+pub mod rotation;
 pub mod segment;
 pub mod spec;
+pub mod subdivision;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
@@ -27,3 +32,4 @@ pub use curve::{Continuity, Curve, Joint};
 pub use error::SpecError;
 pub use segment::Segment;
 pub use spec::{CurveSpec, Kind};
+pub use subdivision::Leaf;

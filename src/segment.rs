@@ -51,6 +51,46 @@ impl Segment {
         (3.0 * a * t + 2.0 * b) * t + c
     }
 
+    /// Where the speed `|Q′|` is least inside `(0, 1)`: the roots of
+    /// `½ d|Q′|²/dt = Q′ · Q″`, a cubic, where it turns from negative to positive. Near a
+    /// cusp, arc length and flattening densities change fastest there.
+    pub fn speed_minima(&self) -> [Option<f64>; 2] {
+        let [a, b, c, _] = self.coeffs;
+        // (3a t² + 2b t + c) · (6a t + 2b)
+        let k = [
+            18.0 * a.dot(a),
+            18.0 * a.dot(b),
+            4.0 * b.dot(b) + 6.0 * a.dot(c),
+            2.0 * b.dot(c),
+        ];
+        let f = |t: f64| ((k[0] * t + k[1]) * t + k[2]) * t + k[3];
+        let mut roots = [None; 2];
+        let mut found = 0;
+        // |Q′|², a quartic, has at most two minima; each is a sign change on this grid
+        // unless two roots share a cell, where the speed barely varies anyway.
+        const GRID: usize = 24;
+        let mut prev = (0.0, f(0.0));
+        for i in 1..=GRID {
+            let t = i as f64 / GRID as f64;
+            let next = (t, f(t));
+            if found < 2 && prev.1 < 0.0 && next.1 >= 0.0 {
+                let (mut lo, mut hi) = (prev.0, next.0);
+                for _ in 0..52 {
+                    let mid = 0.5 * (lo + hi);
+                    if f(mid) < 0.0 {
+                        lo = mid;
+                    } else {
+                        hi = mid;
+                    }
+                }
+                roots[found] = Some(0.5 * (lo + hi));
+                found += 1;
+            }
+            prev = next;
+        }
+        roots
+    }
+
     /// `d²Q/dt² = 6 C0 t + 2 C1`.
     #[inline]
     pub fn deriv2(&self, t: f64) -> DVec3 {

@@ -1,0 +1,301 @@
+//! Flattening cubics into polylines: inbetween's two methods against kurbo and lyon_geom.
+//! `cargo bench --bench flatten`.
+//!
+//! A fixed, seeded set of 10,000 cubics (random, loops, cusps, near-straight, tiny, huge).
+//! For each tolerance and method: total segments, the worst distance / tolerance found by
+//! dense sampling of every cubic against its polyline, and ns per curve (median of runs).
+
+use glam::DVec3;
+use inbetween::{Curve, CurveSpec, Kind};
+use std::hint::black_box;
+use std::time::Instant;
+
+type Cubic = [[f64; 2]; 4];
+
+struct Rng(u64);
+impl Rng {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 << 13;
+        self.0 ^= self.0 >> 7;
+        self.0 ^= self.0 << 17;
+        (self.0 >> 11) as f64 / (1u64 << 53) as f64
+    }
+    fn point(&mut self, scale: f64) -> [f64; 2] {
+        [self.next() * scale, self.next() * scale]
+    }
+}
+
+fn cubics() -> Vec<Cubic> {
+    let mut r = Rng(0x2545_F491_4F6C_DD1D);
+    let mut out = Vec::new();
+    for i in 0..10_000 {
+        let c = match i % 6 {
+            0 => [
+                r.point(500.0),
+                r.point(500.0),
+                r.point(500.0),
+                r.point(500.0),
+            ],
+            1 => {
+                // A loop: the inner points cross over.
+                let (a, w, h) = (
+                    r.point(300.0),
+                    100.0 + r.next() * 200.0,
+                    50.0 + r.next() * 200.0,
+                );
+                [
+                    a,
+                    [a[0] + 1.5 * w, a[1] + h],
+                    [a[0] - 0.5 * w, a[1] + h],
+                    [a[0] + w, a[1]],
+                ]
+            }
+            2 => {
+                // A cusp (or nearly): the inner points swapped symmetrically.
+                let (a, w, h, j) = (
+                    r.point(300.0),
+                    100.0 + r.next() * 200.0,
+                    100.0 + r.next() * 200.0,
+                    (r.next() - 0.5) * 2.0,
+                );
+                [
+                    a,
+                    [a[0] + w + j, a[1] + h],
+                    [a[0], a[1] + h],
+                    [a[0] + w, a[1]],
+                ]
+            }
+            3 => {
+                let (a, w) = (r.point(300.0), 100.0 + r.next() * 300.0);
+                let e = || 0.0;
+                let _ = e;
+                [
+                    a,
+                    [a[0] + w / 3.0, a[1] + (r.next() - 0.5) * 0.5],
+                    [a[0] + 2.0 * w / 3.0, a[1] + (r.next() - 0.5) * 0.5],
+                    [a[0] + w, a[1]],
+                ]
+            }
+            4 => [r.point(2.0), r.point(2.0), r.point(2.0), r.point(2.0)],
+            _ => [r.point(2e4), r.point(2e4), r.point(2e4), r.point(2e4)],
+        };
+        out.push(c);
+    }
+    out
+}
+
+fn v(p: [f64; 2]) -> DVec3 {
+    DVec3::new(p[0], p[1], 0.0)
+}
+
+fn bez(c: &Cubic) -> inbetween::CubicBez {
+    inbetween::CubicBez::new(v(c[0]), v(c[1]), v(c[2]), v(c[3]))
+}
+
+/// The worst distance from the cubic to the polyline. Each vertex is matched to its curve
+/// parameter by walking forward from the previous vertex's (fine steps, then golden-section
+/// refinement), so loops and cusps are followed in order; each stretch of curve between two
+/// matched vertices is then sampled against the chords around it.
+fn worst_distance(c: &Cubic, poly: &[DVec3], tol: f64) -> f64 {
+    let b = bez(c);
+    let to_seg = |p: DVec3, a: DVec3, q: DVec3| {
+        let ab = q - a;
+        let l2 = ab.length_squared();
+        let s = if l2 > 0.0 {
+            ((p - a).dot(ab) / l2).clamp(0.0, 1.0)
+        } else {
+            0.0
+        };
+        p.distance(a + s * ab)
+    };
+    let segs = poly.len() - 1;
+    let step = 1.0 / (64.0 * segs as f64);
+    let near = 2.0 * tol;
+    let mut ts = vec![0.0];
+    let mut t = 0.0f64;
+    for v in &poly[1..segs] {
+        let d = |t: f64| b.eval(t.min(1.0)).distance(*v);
+        // Forward to the first point within reach of the vertex, then down to its minimum.
+        while t < 1.0 && d(t) > near {
+            t += step;
+        }
+        while t < 1.0 && d(t + step) < d(t) {
+            t += step;
+        }
+        let (mut lo, mut hi) = ((t - step).max(*ts.last().unwrap()), (t + step).min(1.0));
+        for _ in 0..60 {
+            let (m1, m2) = (lo + (hi - lo) * 0.382, lo + (hi - lo) * 0.618);
+            if d(m1) < d(m2) {
+                hi = m2
+            } else {
+                lo = m1
+            }
+        }
+        t = 0.5 * (lo + hi);
+        ts.push(t);
+    }
+    ts.push(1.0);
+    let mut worst: f64 = 0.0;
+    for k in 0..segs {
+        for j in 0..=32 {
+            let p = b.eval(ts[k] + (ts[k + 1] - ts[k]) * j as f64 / 32.0);
+            let lo = k.saturating_sub(1);
+            let hi = (k + 1).min(segs - 1);
+            let d = (lo..=hi)
+                .map(|i| to_seg(p, poly[i], poly[i + 1]))
+                .fold(f64::INFINITY, f64::min);
+            worst = worst.max(d);
+        }
+    }
+    worst
+}
+
+/// The vertex-matching checker against brute force (every sample against every chord)
+/// on the first 300 cubics: it must never report less than brute force does.
+fn validate_checker(set: &[Cubic], curves: &[Curve]) {
+    let mut worst_gap: f64 = 0.0;
+    for (c, k) in set.iter().zip(curves).take(300) {
+        for tol in [0.25, 1.0] {
+            let mut kp = Vec::new();
+            kurbo_flatten(c, tol, &mut kp);
+            for poly in [k.flatten_tolerance(tol).unwrap(), kp] {
+                let b = bez(c);
+                let brute = (0..=4000)
+                    .map(|j| {
+                        let p = b.eval(j as f64 / 4000.0);
+                        poly.windows(2)
+                            .map(|w| {
+                                let ab = w[1] - w[0];
+                                let l2 = ab.length_squared();
+                                let s = if l2 > 0.0 {
+                                    ((p - w[0]).dot(ab) / l2).clamp(0.0, 1.0)
+                                } else {
+                                    0.0
+                                };
+                                p.distance(w[0] + s * ab)
+                            })
+                            .fold(f64::INFINITY, f64::min)
+                    })
+                    .fold(0.0, f64::max);
+                worst_gap = worst_gap.max((brute - worst_distance(c, &poly, tol)) / tol);
+            }
+        }
+    }
+    println!("checker: on 300 cubics it finds at least brute force's worst distance, less at most {worst_gap:.4} tolerances");
+}
+
+fn curve_of(c: &Cubic) -> Curve {
+    Curve::new(&CurveSpec::new(
+        Kind::Bezier,
+        c.iter().map(|p| p.to_vec()).collect(),
+    ))
+    .unwrap()
+}
+
+/// The largest ε (a power of two) whose recursion keeps within `tol` on this cubic, by
+/// bisection on the exponent: the recursion tuned as well as it can be, per curve.
+fn tuned_epsilon(c: &Cubic, curve: &Curve, tol: f64) -> f64 {
+    let (mut ok, mut bad) = (-44i32, 0i32);
+    while ok + 1 < bad {
+        let mid = (ok + bad) / 2;
+        let pass = curve
+            .flatten(2f64.powi(mid))
+            .is_ok_and(|p| worst_distance(c, &p, tol) <= tol);
+        if pass {
+            ok = mid
+        } else {
+            bad = mid
+        }
+    }
+    2f64.powi(ok)
+}
+
+fn kurbo_flatten(c: &Cubic, tol: f64, out: &mut Vec<DVec3>) {
+    use kurbo::{PathEl, Point};
+    let p = |q: [f64; 2]| Point::new(q[0], q[1]);
+    out.clear();
+    let path = [
+        PathEl::MoveTo(p(c[0])),
+        PathEl::CurveTo(p(c[1]), p(c[2]), p(c[3])),
+    ];
+    kurbo::flatten(path, tol, |el| match el {
+        PathEl::MoveTo(q) | PathEl::LineTo(q) => out.push(DVec3::new(q.x, q.y, 0.0)),
+        _ => {}
+    });
+}
+
+fn lyon_flatten(c: &Cubic, tol: f64, out: &mut Vec<DVec3>) {
+    use lyon_geom::{point, CubicBezierSegment};
+    let p = |q: [f64; 2]| point(q[0], q[1]);
+    let seg = CubicBezierSegment {
+        from: p(c[0]),
+        ctrl1: p(c[1]),
+        ctrl2: p(c[2]),
+        to: p(c[3]),
+    };
+    out.clear();
+    out.push(v(c[0]));
+    seg.for_each_flattened(tol, &mut |l| out.push(DVec3::new(l.to.x, l.to.y, 0.0)));
+}
+
+fn main() {
+    let set = cubics();
+    let curves: Vec<Curve> = set.iter().map(curve_of).collect();
+    println!(
+        "{} cubics; segments relative to kurbo; worst = max distance / tolerance found",
+        set.len()
+    );
+    validate_checker(&set, &curves);
+    println!();
+    println!("| tolerance | method | segments | × kurbo | worst | ns/curve |");
+    println!("| --- | --- | ---: | ---: | ---: | ---: |");
+    for tol in [0.01, 0.25, 1.0] {
+        let eps: Vec<f64> = set
+            .iter()
+            .zip(&curves)
+            .map(|(c, k)| tuned_epsilon(c, k, tol))
+            .collect();
+        let mut rows: Vec<(&str, usize, f64, f64)> = Vec::new();
+        let mut out = Vec::new();
+        let mut run = |name: &'static str, f: &mut dyn FnMut(usize, &mut Vec<DVec3>)| {
+            let (mut segs, mut worst) = (0usize, 0.0f64);
+            for (i, c) in set.iter().enumerate() {
+                f(i, &mut out);
+                segs += out.len() - 1;
+                worst = worst.max(worst_distance(c, &out, tol) / tol);
+            }
+            let mut times: Vec<f64> = (0..7)
+                .map(|_| {
+                    let start = Instant::now();
+                    for i in 0..set.len() {
+                        f(black_box(i), &mut out);
+                        black_box(&out);
+                    }
+                    start.elapsed().as_secs_f64() * 1e9 / set.len() as f64
+                })
+                .collect();
+            times.sort_by(f64::total_cmp);
+            rows.push((name, segs, worst, times[3]));
+        };
+        run("inbetween flattenTolerance", &mut |i, out| {
+            *out = curves[i].flatten_tolerance(tol).unwrap()
+        });
+        run(
+            "inbetween flatten(ε), ε tuned per cubic",
+            &mut |i, out| *out = curves[i].flatten(eps[i]).unwrap(),
+        );
+        run("kurbo flatten", &mut |i, out| {
+            kurbo_flatten(&set[i], tol, out)
+        });
+        run("lyon_geom for_each_flattened (Wang)", &mut |i, out| {
+            lyon_flatten(&set[i], tol, out)
+        });
+        let kurbo = rows[2].1 as f64;
+        for (name, segs, worst, ns) in rows {
+            println!(
+                "| {tol} | {name} | {segs} | {:.3} | {worst:.3} | {ns:.0} |",
+                segs as f64 / kurbo
+            );
+        }
+    }
+}

@@ -1,0 +1,651 @@
+//! The keyframed animation: a path, its timing, its rotations and other keyed channels.
+//!
+//! Time `t` is in seconds, f64 throughout. One cycle lasts `duration`; `loop` decides what
+//! happens outside `[0, duration]`. Within a cycle, the normalized time `τ = t / duration`
+//! goes through the ease, `e = ease(τ)`, and then `speed` maps `e` onto the path:
+//!
+//! * `"keyed"`: the object passes joint `i` at `keyTimes[i]`; segment `i` is traversed by its
+//!   own `t` during `[keyTimes[i], keyTimes[i+1]]`, at time `e · duration`;
+//! * `"constant"`: the object is at arc length `e · length` (constant speed for the linear ease).
+//!
+//! An ease that overshoots (`e` outside `[0, 1]`) holds the object at the ends of an open
+//! path and carries it on around a closed one. Rotations and channels are evaluated at the
+//! same segment and local `t` as the position, so they share the path's kind and timing.
+
+use crate::curve::Curve;
+use crate::ease::Ease;
+use crate::error::{finite, SpecError};
+use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
+use crate::spec::{CurveSpec, Kind};
+use glam::{DQuat, DVec3};
+use serde::de::{self, Deserializer, SeqAccess, Visitor};
+use serde::Deserialize;
+use std::collections::BTreeMap;
+use std::fmt;
+
+/// How the object's progress maps onto the path.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Speed {
+    #[default]
+    Keyed,
+    Constant,
+}
+
+/// What happens after one cycle.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum LoopMode {
+    /// Hold the last state.
+    #[default]
+    Once,
+    /// Start again: `t` and `t + k · duration` are the same state.
+    Repeat,
+    /// Forward, then backward.
+    Pingpong,
+}
+
+/// How the object is turned.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Orient {
+    /// Only the key rotations.
+    #[default]
+    Fixed,
+    /// Along the path's tangent (2D: its angle; 3D: a rotation-minimizing frame with +x on
+    /// the tangent), with the key rotations on top.
+    Path,
+}
+
+/// A keyed value: a number or a vector of numbers.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Value {
+    Scalar(f64),
+    Vector(Vec<f64>),
+}
+
+impl Value {
+    fn as_slice(&self) -> &[f64] {
+        match self {
+            Value::Scalar(x) => std::slice::from_ref(x),
+            Value::Vector(v) => v,
+        }
+    }
+}
+
+impl<'de> Deserialize<'de> for Value {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Value;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("a number or an array of numbers")
+            }
+            fn visit_f64<E: de::Error>(self, x: f64) -> Result<Value, E> {
+                Ok(Value::Scalar(x))
+            }
+            fn visit_i64<E: de::Error>(self, x: i64) -> Result<Value, E> {
+                Ok(Value::Scalar(x as f64))
+            }
+            fn visit_u64<E: de::Error>(self, x: u64) -> Result<Value, E> {
+                Ok(Value::Scalar(x as f64))
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
+                let mut v = Vec::new();
+                while let Some(x) = seq.next_element::<f64>()? {
+                    v.push(x);
+                }
+                Ok(Value::Vector(v))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// An animation: `{ path, duration, keyTimes?, speed?, ease?, loop?, orient?, rotations?, channels? }`.
+#[derive(Clone, Debug, PartialEq, Deserialize)]
+#[serde(
+    deny_unknown_fields,
+    rename_all = "camelCase",
+    expecting = "an animation spec object { path, duration, … }"
+)]
+pub struct AnimationSpec {
+    pub path: CurveSpec,
+    pub duration: f64,
+    #[serde(default)]
+    pub key_times: Option<Vec<f64>>,
+    #[serde(default)]
+    pub speed: Speed,
+    #[serde(default)]
+    pub ease: Option<Ease>,
+    #[serde(default, rename = "loop")]
+    pub looping: LoopMode,
+    #[serde(default)]
+    pub orient: Orient,
+    #[serde(default)]
+    pub rotations: Option<Vec<Value>>,
+    #[serde(default)]
+    pub channels: Option<BTreeMap<String, Vec<Value>>>,
+}
+
+impl AnimationSpec {
+    /// The fields an animation spec may have (see [`CurveSpec::FIELDS`]).
+    pub const FIELDS: &'static [&'static str] = &[
+        "path",
+        "duration",
+        "keyTimes",
+        "speed",
+        "ease",
+        "loop",
+        "orient",
+        "rotations",
+        "channels",
+    ];
+}
+
+/// The most frames `inbetweens` returns.
+pub const MAX_FRAMES: usize = 1 << 20;
+
+/// The largest quaternion norm error accepted for a "unit" quaternion key.
+pub const UNIT_TOLERANCE: f64 = 1e-6;
+
+/// Frames of the rotation-minimizing table per segment (3D, `orient: "path"`).
+const FRAMES_PER_SEGMENT: usize = 32;
+
+/// Key rotations, interpolated per segment.
+#[derive(Clone, Debug)]
+enum Rotations {
+    None,
+    /// 2D: unwrapped angles as a 1D curve, plus the winding carried per unit of `u` on a
+    /// closed path (so that the curve itself stays periodic).
+    Angles {
+        curve: Curve,
+        winding: f64,
+    },
+    Quats(QuatSpline),
+}
+
+/// One keyed channel: a curve of the path's kind through its values.
+#[derive(Clone, Debug)]
+struct Channel {
+    name: String,
+    scalar: bool,
+    curve: Curve,
+}
+
+/// Where the object is at a moment: the segment, its local `t`, and how fast `t` runs.
+#[derive(Clone, Copy, Debug)]
+pub struct Place {
+    pub segment: usize,
+    pub t: f64,
+    /// `u` on the path.
+    pub u: f64,
+    /// `d t / d time`, signed (negative while going backwards).
+    pub rate: f64,
+    /// Arc length travelled in this cycle.
+    pub travelled: f64,
+    /// +1 forwards, −1 backwards (the second half of pingpong).
+    pub direction: f64,
+}
+
+/// A validated, ready-to-query animation.
+#[derive(Clone, Debug)]
+pub struct Animation {
+    path: Curve,
+    duration: f64,
+    key_times: Vec<f64>,
+    speed: Speed,
+    ease: Ease,
+    looping: LoopMode,
+    orient: Orient,
+    rotations: Rotations,
+    channels: Vec<Channel>,
+    frames: Vec<DQuat>,
+}
+
+fn increasing(field: &str, v: &[f64], first: f64, last: f64) -> Result<(), SpecError> {
+    for (i, x) in v.iter().enumerate() {
+        finite(&format!("{field}[{i}]"), *x)?;
+    }
+    if v[0] != first {
+        return Err(SpecError::new(
+            format!("{field}[0]"),
+            format!("must be 0, got {}", v[0]),
+        ));
+    }
+    let n = v.len();
+    if v[n - 1] != last {
+        let rule = format!("must equal duration ({last}), got {}", v[n - 1]);
+        return Err(SpecError::new(format!("{field}[{}]", n - 1), rule));
+    }
+    for i in 1..n {
+        if v[i] <= v[i - 1] {
+            let rule = format!(
+                "must be strictly increasing, got {} after {}",
+                v[i],
+                v[i - 1]
+            );
+            return Err(SpecError::new(format!("{field}[{i}]"), rule));
+        }
+    }
+    Ok(())
+}
+
+impl Animation {
+    pub fn new(spec: &AnimationSpec) -> Result<Animation, SpecError> {
+        let path = Curve::new(&spec.path).map_err(|e| e.within("path"))?;
+        let duration = finite("duration", spec.duration)?;
+        if duration <= 0.0 {
+            return Err(SpecError::new(
+                "duration",
+                format!("must be > 0, got {duration}"),
+            ));
+        }
+        let m = path.segment_count();
+        let key_times = match &spec.key_times {
+            None => (0..=m).map(|i| duration * i as f64 / m as f64).collect(),
+            Some(kt) => {
+                if kt.len() != m + 1 {
+                    let rule = format!(
+                        "must have one time per key{} ({}), got {}",
+                        if path.is_closed() {
+                            " and one for the return to the first"
+                        } else {
+                            ""
+                        },
+                        m + 1,
+                        kt.len()
+                    );
+                    return Err(SpecError::new("keyTimes", rule));
+                }
+                increasing("keyTimes", kt, 0.0, duration)?;
+                kt.clone()
+            }
+        };
+        let rotations = Self::rotations(spec, &path)?;
+        let mut channels = Vec::new();
+        for (name, values) in spec.channels.iter().flatten() {
+            channels.push(Self::channel(spec, name, values)?);
+        }
+        let mut anim = Animation {
+            path,
+            duration,
+            key_times,
+            speed: spec.speed,
+            ease: spec.ease.unwrap_or(Ease::Linear),
+            looping: spec.looping,
+            orient: spec.orient,
+            rotations,
+            channels,
+            frames: Vec::new(),
+        };
+        if anim.orient == Orient::Path && anim.path.dim() == 3 {
+            anim.frames = anim.frame_table();
+        }
+        Ok(anim)
+    }
+
+    /// Joints of the path: `m + 1` open, `m` closed (for interpolating kinds, one per key).
+    fn joint_count(path: &Curve) -> usize {
+        path.segment_count() + usize::from(!path.is_closed())
+    }
+
+    fn rotations(spec: &AnimationSpec, path: &Curve) -> Result<Rotations, SpecError> {
+        let Some(keys) = &spec.rotations else {
+            return Ok(Rotations::None);
+        };
+        let joints = Self::joint_count(path);
+        if keys.len() != joints {
+            let rule = format!(
+                "must have one rotation per key ({joints}), got {}",
+                keys.len()
+            );
+            return Err(SpecError::new("rotations", rule));
+        }
+        let smooth = spec.path.kind != Kind::Linear;
+        if path.dim() == 2 {
+            let mut angles = Vec::with_capacity(joints);
+            for (i, k) in keys.iter().enumerate() {
+                match k {
+                    Value::Scalar(a) => angles.push(finite(&format!("rotations[{i}]"), *a)?),
+                    Value::Vector(_) => {
+                        return Err(SpecError::new(
+                            format!("rotations[{i}]"),
+                            "a 2D rotation is an angle in radians",
+                        ))
+                    }
+                }
+            }
+            let mut un = unwrap_angles(&angles);
+            let closed = path.is_closed();
+            // A closed path carries its winding separately, so the angle curve is periodic.
+            let winding = if closed {
+                let last = un[joints - 1];
+                last + wrap_angle(un[0] - last) - un[0]
+            } else {
+                0.0
+            };
+            for (i, a) in un.iter_mut().enumerate() {
+                *a -= winding * i as f64 / joints as f64;
+            }
+            let kind = if smooth {
+                Kind::CatmullRom
+            } else {
+                Kind::Linear
+            };
+            let mut s = CurveSpec::new(kind, Vec::new());
+            s.closed = closed;
+            let pts: Vec<DVec3> = un.iter().map(|a| DVec3::new(*a, 0.0, 0.0)).collect();
+            let curve =
+                Curve::from_vectors(&s, &pts, None, 1).map_err(|e| e.within("rotations"))?;
+            return Ok(Rotations::Angles { curve, winding });
+        }
+        let mut quats = Vec::with_capacity(joints);
+        for (i, k) in keys.iter().enumerate() {
+            let field = format!("rotations[{i}]");
+            let v = match k {
+                Value::Vector(v) if v.len() == 4 => v,
+                _ => {
+                    return Err(SpecError::new(
+                        field,
+                        "a 3D rotation is a unit quaternion [x, y, z, w]",
+                    ))
+                }
+            };
+            for (j, x) in v.iter().enumerate() {
+                finite(&format!("{field}[{j}]"), *x)?;
+            }
+            let q = DQuat::from_xyzw(v[0], v[1], v[2], v[3]);
+            if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
+                let rule = format!(
+                    "must be a unit quaternion (|q| = 1 ± {UNIT_TOLERANCE:e}), got |q| = {}",
+                    q.length()
+                );
+                return Err(SpecError::new(field, rule));
+            }
+            quats.push(q.normalize());
+        }
+        Ok(Rotations::Quats(QuatSpline::new(
+            &quats,
+            path.is_closed(),
+            smooth,
+        )))
+    }
+
+    fn channel(spec: &AnimationSpec, name: &str, values: &[Value]) -> Result<Channel, SpecError> {
+        let field = format!("channels.{name}");
+        let n = spec.path.points.len();
+        if values.len() != n {
+            let rule = format!("must have one value per point ({n}), got {}", values.len());
+            return Err(SpecError::new(field, rule));
+        }
+        let dim = values[0].as_slice().len();
+        if !(1..=3).contains(&dim) {
+            return Err(SpecError::new(
+                format!("{field}[0]"),
+                format!("must have 1 to 3 components, got {dim}"),
+            ));
+        }
+        let scalar = matches!(values[0], Value::Scalar(_));
+        let mut pts = Vec::with_capacity(n);
+        for (i, v) in values.iter().enumerate() {
+            let s = v.as_slice();
+            if s.len() != dim || matches!(v, Value::Scalar(_)) != scalar {
+                return Err(SpecError::new(
+                    format!("{field}[{i}]"),
+                    format!("must be like {field}[0]"),
+                ));
+            }
+            let mut p = [0.0; 3];
+            for (j, x) in s.iter().enumerate() {
+                p[j] = finite(&format!("{field}[{i}]"), *x)?;
+            }
+            pts.push(DVec3::from_array(p));
+        }
+        // Hermite has no tangents for a channel: its values take Catmull-Rom's.
+        let mut s = spec.path.clone();
+        if s.kind == Kind::Hermite {
+            s.kind = Kind::CatmullRom;
+        }
+        let curve = Curve::from_vectors(&s, &pts, None, dim).map_err(|e| e.within(&field))?;
+        Ok(Channel {
+            name: name.to_string(),
+            scalar,
+            curve,
+        })
+    }
+
+    /// Rotation-minimizing frames at `FRAMES_PER_SEGMENT` steps of `u` per segment.
+    fn frame_table(&self) -> Vec<DQuat> {
+        let n = self.path.segment_count() * FRAMES_PER_SEGMENT + 1;
+        let us: Vec<f64> = (0..n).map(|k| k as f64 / (n - 1) as f64).collect();
+        let pts: Vec<DVec3> = us.iter().map(|&u| self.path.point_at(u)).collect();
+        let tans: Vec<DVec3> = us.iter().map(|&u| self.tangent(u)).collect();
+        rotation_minimizing_frames(&pts, &tans, self.path.is_closed())
+    }
+
+    /// The path's tangent direction at `u`, falling back to the neighbourhood where it vanishes.
+    fn tangent(&self, u: f64) -> DVec3 {
+        let d = self.path.derivative_at(u, 1);
+        if d.length_squared() > 0.0 {
+            return d;
+        }
+        let h = 1e-6;
+        let u2 = if u + h <= 1.0 || self.path.is_closed() {
+            u + h
+        } else {
+            u - h
+        };
+        let chord = self.path.point_at(u2) - self.path.point_at(u);
+        if u2 < u {
+            -chord
+        } else {
+            chord
+        }
+    }
+
+    pub fn path(&self) -> &Curve {
+        &self.path
+    }
+
+    pub fn duration(&self) -> f64 {
+        self.duration
+    }
+
+    pub fn key_times(&self) -> &[f64] {
+        &self.key_times
+    }
+
+    pub fn ease(&self) -> Ease {
+        self.ease
+    }
+
+    /// The normalized time within the cycle, the direction, and whether the object moves
+    /// (false when `loop: "once"` holds it before the start or after the end).
+    fn cycle(&self, t: f64) -> (f64, f64, bool) {
+        let d = self.duration;
+        match self.looping {
+            LoopMode::Once => {
+                if t < 0.0 {
+                    (0.0, 1.0, false)
+                } else if t > d {
+                    (1.0, 1.0, false)
+                } else {
+                    (t / d, 1.0, true)
+                }
+            }
+            LoopMode::Repeat => (t.rem_euclid(d) / d, 1.0, true),
+            LoopMode::Pingpong => {
+                let r = t.rem_euclid(2.0 * d);
+                if r < d {
+                    (r / d, 1.0, true)
+                } else {
+                    (1.0 - (r - d) / d, -1.0, true)
+                }
+            }
+        }
+    }
+
+    /// Where the object is at time `t`.
+    pub fn place(&self, t: f64) -> Place {
+        let (tau, direction, moving) = self.cycle(t);
+        let e = self.ease.eval_dual(tau);
+        // d e / d time: dτ/dt = ±1/duration.
+        let e_rate = if moving {
+            e.d * direction / self.duration
+        } else {
+            0.0
+        };
+        let closed = self.path.is_closed();
+        let m = self.path.segment_count();
+        let len = self.path.length();
+        // Overshoot: held at the ends of an open path, carried around a closed one.
+        let (laps, frac) = if closed {
+            (e.v.floor(), e.v - e.v.floor())
+        } else {
+            (0.0, e.v.clamp(0.0, 1.0))
+        };
+        let held = !closed && (e.v < 0.0 || e.v > 1.0);
+        let rate_factor = if held { 0.0 } else { 1.0 };
+        let (segment, lt, rate) = match self.speed {
+            Speed::Keyed => {
+                let x = frac * self.duration;
+                let kt = &self.key_times;
+                let i = kt[1..m].partition_point(|&k| k <= x);
+                let span = kt[i + 1] - kt[i];
+                let lt = ((x - kt[i]) / span).clamp(0.0, 1.0);
+                (i, lt, e_rate * self.duration / span * rate_factor)
+            }
+            Speed::Constant => {
+                let (i, lt) = self
+                    .path
+                    .arc_table()
+                    .locate(self.path.segments(), frac * len);
+                let speed = self.path.segments()[i].deriv(lt).length();
+                let rate = if speed > 0.0 {
+                    e_rate * len / speed
+                } else {
+                    0.0
+                };
+                (i, lt, rate * rate_factor)
+            }
+        };
+        let u = self.path.u_of(segment, lt);
+        let along = if self.speed == Speed::Constant {
+            frac * len
+        } else {
+            self.path
+                .arc_table()
+                .distance_at(self.path.segments(), segment, lt)
+        };
+        let forward = laps * len + along;
+        let travelled = if direction < 0.0 {
+            len - forward
+        } else {
+            forward
+        };
+        Place {
+            segment,
+            t: lt,
+            u,
+            rate,
+            travelled,
+            direction,
+        }
+    }
+
+    pub fn position_at(&self, t: f64) -> DVec3 {
+        let p = self.place(t);
+        self.path.segments()[p.segment].eval(p.t)
+    }
+
+    /// Arc length travelled along the path so far in this cycle.
+    pub fn distance_at(&self, t: f64) -> f64 {
+        self.place(t).travelled
+    }
+
+    /// The speed `|dQ/dtime| ≥ 0`.
+    pub fn speed_at(&self, t: f64) -> f64 {
+        let p = self.place(t);
+        self.path.segments()[p.segment].deriv(p.t).length() * p.rate.abs()
+    }
+
+    /// 2D: `[x, y, angle]`; 3D: `[x, y, z, qx, qy, qz, qw]`.
+    pub fn state_into(&self, t: f64, out: &mut Vec<f64>) {
+        let p = self.place(t);
+        let seg = &self.path.segments()[p.segment];
+        let pos = seg.eval(p.t);
+        if self.path.dim() == 2 {
+            let mut angle = 0.0;
+            if self.orient == Orient::Path {
+                let d = self.tangent(p.u) * p.direction;
+                angle = d.y.atan2(d.x);
+            }
+            if let Rotations::Angles { curve, winding } = &self.rotations {
+                angle += curve.segments()[p.segment].eval(p.t).x + winding * p.u;
+            }
+            out.extend_from_slice(&[pos.x, pos.y, angle]);
+        } else {
+            let mut q = DQuat::IDENTITY;
+            if self.orient == Orient::Path {
+                q = self.frame_at(p.u);
+                if p.direction < 0.0 {
+                    q *= DQuat::from_rotation_z(std::f64::consts::PI);
+                }
+            }
+            if let Rotations::Quats(s) = &self.rotations {
+                q *= s.eval(p.segment, p.t);
+            }
+            let q = q.normalize();
+            out.extend_from_slice(&[pos.x, pos.y, pos.z, q.x, q.y, q.z, q.w]);
+        }
+    }
+
+    /// Numbers per state: 3 in 2D, 7 in 3D.
+    pub fn state_len(&self) -> usize {
+        if self.path.dim() == 2 {
+            3
+        } else {
+            7
+        }
+    }
+
+    fn frame_at(&self, u: f64) -> DQuat {
+        let n = self.frames.len() - 1;
+        let x = self.path.normalize_u(u) * n as f64;
+        let k = (x as usize).min(n - 1);
+        self.frames[k].slerp(self.frames[k + 1], x - k as f64)
+    }
+
+    /// The frame times `k / fps` of one cycle, `k = 0 … ⌈duration · fps⌉ − 1`.
+    pub fn frame_times(&self, fps: f64) -> Result<Vec<f64>, SpecError> {
+        if !(fps.is_finite() && fps > 0.0) {
+            return Err(SpecError::new(
+                "fps",
+                format!("must be a finite number > 0, got {fps}"),
+            ));
+        }
+        let count = (self.duration * fps).ceil();
+        if count > MAX_FRAMES as f64 {
+            let rule = format!("too high for this duration: more than {MAX_FRAMES} frames");
+            return Err(SpecError::new("fps", rule));
+        }
+        Ok((0..count as usize).map(|k| k as f64 / fps).collect())
+    }
+
+    /// The channels at time `t`: name, whether a scalar, and the value's components.
+    pub fn channels_at(&self, t: f64) -> Vec<(&str, bool, Vec<f64>)> {
+        let p = self.place(t);
+        self.channels
+            .iter()
+            .map(|c| {
+                let v = c.curve.segments()[p.segment].eval(p.t);
+                (
+                    c.name.as_str(),
+                    c.scalar,
+                    v.to_array()[..c.curve.dim()].to_vec(),
+                )
+            })
+            .collect()
+    }
+}

@@ -1,0 +1,281 @@
+//! Arc length, and its inverse: where the curve is after a given distance.
+//!
+//! The length of a segment is `∫₀¹ |Q′(t)| dt`. It is integrated once per curve by adaptive
+//! Gauss–Legendre quadrature: a piece is accepted when 8-point Gauss–Legendre on it and on
+//! its two halves agree to [`ARC_ACCURACY`] of the segment's polygon length; otherwise
+//! both halves recurse. Pieces break at the speed's minima ([`Segment::speed_minima`]):
+//! at a cusp `|Q′|` has a kink, which quadrature converges on slowly inside a piece but
+//! exactly at its end. The table keeps each piece's `(t, s)` at its ends.
+//!
+//! * `distance_at(u)`: a binary search for the piece, and Gauss–Legendre from its start.
+//! * `u_at_distance(s)`: binary searches for the segment and the piece, then Newton's
+//!   method on `s(t) − s = 0` with `s′(t) = |Q′(t)|`, kept inside the piece's bracket by
+//!   bisection where the speed nears zero.
+//!
+//! Error bound: every length, distance and inverse agrees with the exact integral to within
+//! `1e-12` of the curve's length (tested against closed forms at `1e-10`, loops and
+//! cusps included). Queries cost `O(log m + log pieces)`.
+
+use crate::curve::Curve;
+use crate::segment::Segment;
+use glam::DVec3;
+
+/// The accuracy of each piece of the quadrature, relative to its segment's polygon length.
+pub const ARC_ACCURACY: f64 = 1e-14;
+
+/// The deepest a segment's quadrature halves: pieces of `2⁻⁴⁰` of a segment.
+const MAX_DEPTH: u32 = 40;
+
+/// 8-point Gauss–Legendre nodes on [−1, 1] (positive half) and weights.
+const GL8_X: [f64; 4] = [
+    0.183_434_642_495_649_8,
+    0.525_532_409_916_329,
+    0.796_666_477_413_626_7,
+    0.960_289_856_497_536_3,
+];
+const GL8_W: [f64; 4] = [
+    0.362_683_783_378_362,
+    0.313_706_645_877_887_3,
+    0.222_381_034_453_374_5,
+    0.101_228_536_290_376_3,
+];
+
+/// `∫ₐᵇ |Q′(t)| dt` by 8-point Gauss–Legendre.
+pub fn gauss_length(seg: &Segment, a: f64, b: f64) -> f64 {
+    let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
+    let mut sum = 0.0;
+    for k in 0..4 {
+        let dx = h * GL8_X[k];
+        sum += GL8_W[k] * (seg.deriv(c - dx).length() + seg.deriv(c + dx).length());
+    }
+    sum * h
+}
+
+/// The arc-length table of a curve: built once, queried in `O(log)`.
+#[derive(Clone, Debug, Default)]
+pub struct ArcTable {
+    /// Length from the curve's start to the start of each segment; `m + 1` entries.
+    seg_start: Vec<f64>,
+    /// `nodes[first[i]..first[i + 1]]` are segment `i`'s piece ends `(t, s)`, `s` from the
+    /// curve's start, beginning with `(0, seg_start[i])` and ending with `t = 1`.
+    first: Vec<usize>,
+    nodes: Vec<(f64, f64)>,
+}
+
+impl ArcTable {
+    pub fn new(segments: &[Segment]) -> Self {
+        let mut table = ArcTable {
+            seg_start: vec![0.0],
+            first: Vec::with_capacity(segments.len() + 1),
+            nodes: Vec::new(),
+        };
+        let mut s = 0.0;
+        for seg in segments {
+            table.first.push(table.nodes.len());
+            table.nodes.push((0.0, s));
+            let accuracy = ARC_ACCURACY * seg.bez.polygon_length();
+            let mut breaks = [1.0; 3];
+            for (b, r) in breaks
+                .iter_mut()
+                .zip(seg.speed_minima().into_iter().flatten())
+            {
+                *b = r;
+            }
+            breaks.sort_by(f64::total_cmp);
+            let mut a = 0.0;
+            for &b in &breaks {
+                if b > a {
+                    let whole = gauss_length(seg, a, b);
+                    piece(seg, a, b, whole, accuracy, 0, &mut s, &mut table.nodes);
+                    a = b;
+                }
+            }
+            table.seg_start.push(s);
+        }
+        table.first.push(table.nodes.len());
+        table
+    }
+
+    /// The whole length.
+    pub fn length(&self) -> f64 {
+        *self.seg_start.last().unwrap_or(&0.0)
+    }
+
+    fn pieces(&self, i: usize) -> &[(f64, f64)] {
+        &self.nodes[self.first[i]..self.first[i + 1]]
+    }
+
+    /// Arc length from the curve's start to segment `i`'s local `t`.
+    pub fn distance_at(&self, segments: &[Segment], i: usize, t: f64) -> f64 {
+        let nodes = self.pieces(i);
+        let k = nodes.partition_point(|n| n.0 <= t).saturating_sub(1);
+        let (t0, s0) = nodes[k];
+        if t == t0 {
+            return s0;
+        }
+        s0 + gauss_length(&segments[i], t0, t)
+    }
+
+    /// The segment and local `t` at arc length `s ∈ [0, length]` from the start.
+    pub fn locate(&self, segments: &[Segment], s: f64) -> (usize, f64) {
+        let m = segments.len();
+        let i = self.seg_start[1..].partition_point(|&e| e < s).min(m - 1);
+        let nodes = self.pieces(i);
+        let k = nodes.partition_point(|n| n.1 < s).clamp(1, nodes.len() - 1);
+        let ((ta, sa), (tb, sb)) = (nodes[k - 1], nodes[k]);
+        (i, solve(&segments[i], ta, sa, tb, sb, s))
+    }
+}
+
+/// Accept `[a, b]` or halve it; append the ends of accepted pieces to `nodes`.
+#[allow(clippy::too_many_arguments)]
+fn piece(
+    seg: &Segment,
+    a: f64,
+    b: f64,
+    whole: f64,
+    accuracy: f64,
+    depth: u32,
+    s: &mut f64,
+    nodes: &mut Vec<(f64, f64)>,
+) {
+    let m = 0.5 * (a + b);
+    let (l, r) = (gauss_length(seg, a, m), gauss_length(seg, m, b));
+    if depth >= MAX_DEPTH || (l + r - whole).abs() <= accuracy {
+        *s += l;
+        nodes.push((m, *s));
+        *s += r;
+        nodes.push((b, *s));
+    } else {
+        piece(seg, a, m, l, accuracy, depth + 1, s, nodes);
+        piece(seg, m, b, r, accuracy, depth + 1, s, nodes);
+    }
+}
+
+/// The `t ∈ [ta, tb]` with `s(t) = s`, where `s(ta) = sa`, `s(tb) = sb`: Newton's method
+/// from the linear guess, bisection whenever a step leaves the bracket.
+fn solve(seg: &Segment, ta: f64, sa: f64, tb: f64, sb: f64, s: f64) -> f64 {
+    if s <= sa {
+        return ta;
+    }
+    if s >= sb {
+        return tb;
+    }
+    let (mut lo, mut hi) = (ta, tb);
+    let mut t = ta + (tb - ta) * (s - sa) / (sb - sa);
+    for _ in 0..60 {
+        let f = sa + gauss_length(seg, ta, t) - s;
+        if f < 0.0 {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        let speed = seg.deriv(t).length();
+        let newton = t - f / speed;
+        let next = if speed > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - t).abs() <= 1e-16 * (1.0 + t.abs()) || hi - lo <= 1e-15 {
+            return next;
+        }
+        t = next;
+    }
+    t
+}
+
+impl Curve {
+    /// The arc-length table, built on first use.
+    pub fn arc_table(&self) -> &ArcTable {
+        self.arc.get_or_init(|| ArcTable::new(self.segments()))
+    }
+
+    /// The curve's length.
+    pub fn length(&self) -> f64 {
+        self.arc_table().length()
+    }
+
+    /// Arc length from the start to `u` (clamped or wrapped as for `point_at`).
+    pub fn distance_at(&self, u: f64) -> f64 {
+        let (i, t) = self.locate(u);
+        self.arc_table().distance_at(self.segments(), i, t)
+    }
+
+    /// `s` clamped to `[0, length]` (open) or wrapped (closed).
+    pub fn normalize_distance(&self, s: f64) -> f64 {
+        let len = self.length();
+        if self.is_closed() && len > 0.0 {
+            s.rem_euclid(len)
+        } else {
+            s.clamp(0.0, len)
+        }
+    }
+
+    /// The `u` at arc length `s` from the start.
+    pub fn u_at_distance(&self, s: f64) -> f64 {
+        let s = self.normalize_distance(s);
+        let (i, t) = self.arc_table().locate(self.segments(), s);
+        self.u_of(i, t)
+    }
+
+    /// The point at arc length `s` from the start.
+    pub fn point_at_distance(&self, s: f64) -> DVec3 {
+        let s = self.normalize_distance(s);
+        let (i, t) = self.arc_table().locate(self.segments(), s);
+        self.segments()[i].eval(t)
+    }
+
+    /// `count ≥ 2` points equally spaced along the curve, both ends included, appended to
+    /// `out` with `dim` coordinates each.
+    pub fn sample_evenly_into(&self, count: usize, out: &mut Vec<f64>) {
+        let table = self.arc_table();
+        let len = table.length();
+        let dim = self.dim();
+        out.reserve(count * dim);
+        for k in 0..count {
+            let p = if k + 1 == count {
+                let m = self.segment_count();
+                if self.is_closed() {
+                    self.segments()[0].bez.p0
+                } else {
+                    self.segments()[m - 1].bez.p3
+                }
+            } else {
+                let (i, t) = table.locate(self.segments(), len * k as f64 / (count - 1) as f64);
+                self.segments()[i].eval(t)
+            };
+            out.extend_from_slice(&p.to_array()[..dim]);
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::basis::Basis;
+
+    #[test]
+    fn gauss_legendre_weights_sum_to_two_and_integrate_degree_15() {
+        let w: f64 = GL8_W.iter().sum::<f64>() * 2.0;
+        assert!((w - 2.0).abs() < 1e-15);
+        // ∫₋₁¹ x¹⁴ dx = 2/15.
+        let s: f64 = (0..4).map(|k| 2.0 * GL8_W[k] * GL8_X[k].powi(14)).sum();
+        assert!((s - 2.0 / 15.0).abs() < 1e-15);
+    }
+
+    #[test]
+    fn a_straight_segment_is_its_chord() {
+        let g = [
+            DVec3::ZERO,
+            DVec3::new(3.0, 4.0, 0.0),
+            DVec3::ZERO,
+            DVec3::ZERO,
+        ];
+        let seg = Segment::new(Basis::Linear, g);
+        let table = ArcTable::new(&[seg]);
+        assert!((table.length() - 5.0).abs() < 1e-15);
+        let (_, t) = table.locate(&[seg], 2.5);
+        assert!((t - 0.5).abs() < 1e-15);
+    }
+}

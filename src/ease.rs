@@ -1,0 +1,503 @@
+//! Easing: the distance–time profile, a map of normalized time `τ ∈ [0, 1]` to the
+//! fraction of the way travelled, with `ease(0) = 0` and `ease(1) = 1` exactly.
+//!
+//! Every ease is written once, over [`Dual`] numbers, so its derivative (the speed
+//! profile) comes with its value and cannot disagree with it.
+
+use crate::error::SpecError;
+use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
+use serde::Deserialize;
+use std::f64::consts::{FRAC_PI_2, PI, TAU};
+use std::fmt;
+
+/// A value and its derivative with respect to `τ`: forward-mode differentiation.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Dual {
+    pub v: f64,
+    pub d: f64,
+}
+
+impl Dual {
+    pub const fn new(v: f64, d: f64) -> Self {
+        Dual { v, d }
+    }
+    pub const fn constant(v: f64) -> Self {
+        Dual { v, d: 0.0 }
+    }
+    fn sin(self) -> Self {
+        Dual::new(self.v.sin(), self.d * self.v.cos())
+    }
+    fn cos(self) -> Self {
+        Dual::new(self.v.cos(), -self.d * self.v.sin())
+    }
+    fn sqrt(self) -> Self {
+        let r = self.v.sqrt();
+        Dual::new(r, if r > 0.0 { self.d / (2.0 * r) } else { 0.0 })
+    }
+    /// `2^self`.
+    fn exp2(self) -> Self {
+        let e = self.v.exp2();
+        Dual::new(e, self.d * e * std::f64::consts::LN_2)
+    }
+    fn powi(self, n: i32) -> Self {
+        Dual::new(self.v.powi(n), self.d * n as f64 * self.v.powi(n - 1))
+    }
+}
+
+macro_rules! dual_ops {
+    ($($tr:ident $f:ident $body:expr;)*) => {$(
+        impl std::ops::$tr for Dual {
+            type Output = Dual;
+            fn $f(self, o: Dual) -> Dual {
+                let f: fn(Dual, Dual) -> Dual = $body;
+                f(self, o)
+            }
+        }
+        impl std::ops::$tr<f64> for Dual {
+            type Output = Dual;
+            fn $f(self, o: f64) -> Dual {
+                std::ops::$tr::$f(self, Dual::constant(o))
+            }
+        }
+        impl std::ops::$tr<Dual> for f64 {
+            type Output = Dual;
+            fn $f(self, o: Dual) -> Dual {
+                std::ops::$tr::$f(Dual::constant(self), o)
+            }
+        }
+    )*};
+}
+
+dual_ops! {
+    Add add |a, b| Dual::new(a.v + b.v, a.d + b.d);
+    Sub sub |a, b| Dual::new(a.v - b.v, a.d - b.d);
+    Mul mul |a, b| Dual::new(a.v * b.v, a.d * b.v + a.v * b.d);
+    Div div |a, b| Dual::new(a.v / b.v, (a.d * b.v - a.v * b.d) / (b.v * b.v));
+}
+
+impl std::ops::Neg for Dual {
+    type Output = Dual;
+    fn neg(self) -> Dual {
+        Dual::new(-self.v, -self.d)
+    }
+}
+
+/// Robert Penner's easing families.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Family {
+    Quad,
+    Cubic,
+    Quart,
+    Quint,
+    Sine,
+    Expo,
+    Circ,
+    Back,
+    Elastic,
+    Bounce,
+}
+
+/// Which end of the motion a Penner ease shapes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Mode {
+    In,
+    Out,
+    InOut,
+}
+
+/// A distance–time profile.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Ease {
+    /// `τ`.
+    Linear,
+    /// `(sin(πτ − π/2) + 1) / 2`.
+    Sine,
+    /// `3τ² − 2τ³`.
+    Smoothstep,
+    /// Constant acceleration over the first fraction `a` of the time, cruise, constant
+    /// deceleration over the last `d`; the velocity is continuous (Parent, *Computer
+    /// Animation*, §3.2.4).
+    Accelerate { a: f64, d: f64 },
+    /// Sinusoidal ease-in to `k1`, constant speed, sinusoidal ease-out from `k2` (Parent,
+    /// *Computer Animation*, §3.2.4), velocity continuous.
+    SineCruise { k1: f64, k2: f64 },
+    /// CSS's `cubic-bezier(x1, y1, x2, y2)`: the Bézier from (0, 0) to (1, 1), `y` at the
+    /// parameter whose `x` is `τ`, solved to 1e-12.
+    CubicBezier { x1: f64, y1: f64, x2: f64, y2: f64 },
+    /// CSS's `steps(n)` (jump-end): `⌊nτ⌋ / n`.
+    Steps(u32),
+    /// A Penner ease with his constants.
+    Penner(Family, Mode),
+}
+
+const BACK_S: f64 = 1.701_58;
+const ELASTIC_PERIOD: f64 = 0.3;
+/// The largest `steps` count accepted.
+pub const MAX_STEPS: u32 = 1 << 20;
+
+impl Ease {
+    /// The ease at `τ` (clamped to [0, 1]) with its derivative `d ease / dτ`.
+    pub fn eval_dual(&self, tau: f64) -> Dual {
+        if tau <= 0.0 {
+            return Dual::new(0.0, self.eval_raw(Dual::new(0.0, 1.0)).d);
+        }
+        if tau >= 1.0 {
+            return Dual::new(1.0, self.eval_raw(Dual::new(1.0, 1.0)).d);
+        }
+        self.eval_raw(Dual::new(tau, 1.0))
+    }
+
+    /// The ease at `τ`, exact at 0 and 1.
+    pub fn eval(&self, tau: f64) -> f64 {
+        self.eval_dual(tau).v
+    }
+
+    /// Whether the ease never decreases (all but back, elastic and bounce).
+    pub fn is_monotone(&self) -> bool {
+        match self {
+            Ease::Penner(f, _) => !matches!(f, Family::Back | Family::Elastic | Family::Bounce),
+            Ease::CubicBezier { y1, y2, .. } => {
+                (0.0..=1.0).contains(y1) && (0.0..=1.0).contains(y2)
+            }
+            _ => true,
+        }
+    }
+
+    fn eval_raw(&self, t: Dual) -> Dual {
+        match *self {
+            Ease::Linear => t,
+            Ease::Sine => ((PI * t - FRAC_PI_2).sin() + 1.0) * 0.5,
+            Ease::Smoothstep => t * t * (3.0 - 2.0 * t),
+            Ease::Accelerate { a, d } => accelerate(t, a, d),
+            Ease::SineCruise { k1, k2 } => sine_cruise(t, k1, k2),
+            Ease::CubicBezier { x1, y1, x2, y2 } => cubic_bezier(t, x1, y1, x2, y2),
+            Ease::Steps(n) => Dual::constant((t.v * n as f64).floor() / n as f64),
+            Ease::Penner(family, mode) => penner(family, mode, t),
+        }
+    }
+}
+
+fn accelerate(t: Dual, a: f64, d: f64) -> Dual {
+    // Peak speed v: the area under the trapezoid of speeds is 1.
+    let v = 1.0 / (1.0 - 0.5 * a - 0.5 * d);
+    if t.v < a {
+        v * t * t / (2.0 * a)
+    } else if t.v <= 1.0 - d {
+        v * (t - 0.5 * a)
+    } else {
+        let r = 1.0 - t;
+        1.0 - v * r * r / (2.0 * d)
+    }
+}
+
+fn sine_cruise(t: Dual, k1: f64, k2: f64) -> Dual {
+    let f = k1 * 2.0 / PI + (k2 - k1) + (1.0 - k2) * 2.0 / PI;
+    let s = if t.v < k1 {
+        k1 * (2.0 / PI) * ((t / k1 * FRAC_PI_2 - FRAC_PI_2).sin() + 1.0)
+    } else if t.v <= k2 {
+        k1 * 2.0 / PI + (t - k1)
+    } else {
+        k1 * 2.0 / PI
+            + (k2 - k1)
+            + (1.0 - k2) * (2.0 / PI) * ((t - k2) / (1.0 - k2) * FRAC_PI_2).sin()
+    };
+    s / f
+}
+
+/// The Bernstein cubic with end values 0 and 1 and inner values `p1`, `p2`.
+fn bez1(s: Dual, p1: f64, p2: f64) -> Dual {
+    let r = 1.0 - s;
+    3.0 * r * r * s * p1 + 3.0 * r * s * s * p2 + s * s * s
+}
+
+fn cubic_bezier(t: Dual, x1: f64, y1: f64, x2: f64, y2: f64) -> Dual {
+    // x(s) is monotone for x1, x2 ∈ [0, 1]: Newton's method, bisection as the fallback.
+    let (mut lo, mut hi) = (0.0, 1.0);
+    let mut s = t.v;
+    for _ in 0..100 {
+        let x = bez1(Dual::new(s, 1.0), x1, x2);
+        let f = x.v - t.v;
+        if f.abs() <= 1e-15 {
+            break;
+        }
+        if f < 0.0 {
+            lo = s;
+        } else {
+            hi = s;
+        }
+        let newton = s - f / x.d;
+        s = if x.d > 0.0 && newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if hi - lo <= 1e-15 {
+            break;
+        }
+    }
+    // dy/dτ = y′(s) / x′(s), chained onto t's own derivative.
+    let x = bez1(Dual::new(s, 1.0), x1, x2);
+    let y = bez1(Dual::new(s, 1.0), y1, y2);
+    let slope = if x.d > 0.0 { y.d / x.d } else { 0.0 };
+    Dual::new(y.v, slope * t.d)
+}
+
+fn bounce_out(t: Dual) -> Dual {
+    const N: f64 = 7.5625;
+    const D: f64 = 2.75;
+    if t.v < 1.0 / D {
+        N * t * t
+    } else if t.v < 2.0 / D {
+        let u = t - 1.5 / D;
+        N * u * u + 0.75
+    } else if t.v < 2.5 / D {
+        let u = t - 2.25 / D;
+        N * u * u + 0.9375
+    } else {
+        let u = t - 2.625 / D;
+        N * u * u + 0.984_375
+    }
+}
+
+/// The "in" shape of each family; "out" and "in-out" follow from it except where Penner
+/// gave in-out its own constants (back, elastic).
+fn penner_in(f: Family, t: Dual) -> Dual {
+    match f {
+        Family::Quad => t.powi(2),
+        Family::Cubic => t.powi(3),
+        Family::Quart => t.powi(4),
+        Family::Quint => t.powi(5),
+        Family::Sine => 1.0 - (t * FRAC_PI_2).cos(),
+        Family::Expo => {
+            if t.v == 0.0 {
+                Dual::constant(0.0)
+            } else {
+                (10.0 * (t - 1.0)).exp2()
+            }
+        }
+        Family::Circ => 1.0 - (1.0 - t * t).sqrt(),
+        Family::Back => back_in(t, BACK_S),
+        Family::Elastic => elastic_in(t, ELASTIC_PERIOD),
+        Family::Bounce => 1.0 - bounce_out(1.0 - t),
+    }
+}
+
+fn back_in(t: Dual, s: f64) -> Dual {
+    t * t * ((s + 1.0) * t - s)
+}
+
+/// Penner's elastic with amplitude 1: `−2^{10(t−1)} sin((t − 1 − p/4) 2π / p)`.
+fn elastic_in(t: Dual, p: f64) -> Dual {
+    if t.v == 0.0 || t.v == 1.0 {
+        return Dual::new(t.v, 0.0);
+    }
+    -(10.0 * (t - 1.0)).exp2() * ((t - 1.0 - p / 4.0) * (TAU / p)).sin()
+}
+
+fn penner(f: Family, mode: Mode, t: Dual) -> Dual {
+    match mode {
+        Mode::In => penner_in(f, t),
+        Mode::Out if f == Family::Bounce => bounce_out(t),
+        Mode::Out => 1.0 - penner_in(f, 1.0 - t),
+        Mode::InOut => {
+            let (inner, scale): (fn(Dual) -> Dual, bool) = match f {
+                Family::Back => (|t| back_in(t, BACK_S * 1.525), true),
+                Family::Elastic => (|t| elastic_in(t, ELASTIC_PERIOD * 1.5), true),
+                _ => (|t| t, false),
+            };
+            let g = |t: Dual| if scale { inner(t) } else { penner_in(f, t) };
+            if t.v < 0.5 {
+                0.5 * g(2.0 * t)
+            } else {
+                1.0 - 0.5 * g(2.0 - 2.0 * t)
+            }
+        }
+    }
+}
+
+const FAMILIES: [(&str, Family); 10] = [
+    ("quad", Family::Quad),
+    ("cubic", Family::Cubic),
+    ("quart", Family::Quart),
+    ("quint", Family::Quint),
+    ("sine", Family::Sine),
+    ("expo", Family::Expo),
+    ("circ", Family::Circ),
+    ("back", Family::Back),
+    ("elastic", Family::Elastic),
+    ("bounce", Family::Bounce),
+];
+
+impl Ease {
+    /// Every ease that has a name: "linear", "sine", "smoothstep" and the Penner names.
+    pub fn names() -> Vec<String> {
+        let mut out = vec!["linear".to_string(), "sine".into(), "smoothstep".into()];
+        for (f, _) in FAMILIES {
+            for m in ["in", "out", "in-out"] {
+                out.push(format!("{f}-{m}"));
+            }
+        }
+        out
+    }
+
+    /// The ease called `name`.
+    pub fn try_from_name(name: &str) -> Option<Ease> {
+        match name {
+            "linear" => return Some(Ease::Linear),
+            "sine" => return Some(Ease::Sine),
+            "smoothstep" => return Some(Ease::Smoothstep),
+            _ => {}
+        }
+        let (family, mode) = name.split_once('-')?;
+        let family = FAMILIES.iter().find(|(n, _)| *n == family)?.1;
+        let mode = match mode {
+            "in" => Mode::In,
+            "out" => Mode::Out,
+            "in-out" => Mode::InOut,
+            _ => return None,
+        };
+        Some(Ease::Penner(family, mode))
+    }
+
+    /// Build and check the object forms.
+    fn from_object(key: &str, values: &[f64]) -> Result<Ease, String> {
+        let finite = values.iter().all(|v| v.is_finite());
+        let want = |n: usize| {
+            if values.len() == n && finite {
+                Ok(())
+            } else {
+                Err(format!("{key}: must be {n} finite number(s)"))
+            }
+        };
+        let unit = |name: &str, v: f64| {
+            if (0.0..=1.0).contains(&v) {
+                Ok(v)
+            } else {
+                Err(format!("{name}: must be in [0, 1], got {v}"))
+            }
+        };
+        match key {
+            "accelerate" => {
+                let [a, d] = [values[0], values[1]];
+                let (a, d) = (unit("accelerate", a)?, unit("decelerate", d)?);
+                if a + d > 1.0 {
+                    return Err(format!("accelerate + decelerate must be at most 1, got {}", a + d));
+                }
+                Ok(Ease::Accelerate { a, d })
+            }
+            "sineCruise" => {
+                want(2)?;
+                let (k1, k2) = (unit("sineCruise[0]", values[0])?, unit("sineCruise[1]", values[1])?);
+                if k1 > k2 {
+                    return Err(format!("sineCruise: k1 must not exceed k2, got [{k1}, {k2}]"));
+                }
+                Ok(Ease::SineCruise { k1, k2 })
+            }
+            "cubicBezier" => {
+                want(4)?;
+                let x1 = unit("cubicBezier[0]", values[0])?;
+                let x2 = unit("cubicBezier[2]", values[2])?;
+                Ok(Ease::CubicBezier { x1, y1: values[1], x2, y2: values[3] })
+            }
+            "steps" => {
+                want(1)?;
+                let n = values[0];
+                if n.fract() != 0.0 || !(1.0..=MAX_STEPS as f64).contains(&n) {
+                    return Err(format!("steps: must be an integer in [1, {MAX_STEPS}], got {n}"));
+                }
+                Ok(Ease::Steps(n as u32))
+            }
+            _ => Err(format!(
+                "unknown ease object key `{key}`, expected accelerate/decelerate, sineCruise, cubicBezier or steps"
+            )),
+        }
+    }
+}
+
+/// `"name"` or `{ accelerate, decelerate }`, `{ sineCruise: [k1, k2] }`,
+/// `{ cubicBezier: [x1, y1, x2, y2] }`, `{ steps: n }`.
+impl<'de> Deserialize<'de> for Ease {
+    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
+        struct V;
+        impl<'de> Visitor<'de> for V {
+            type Value = Ease;
+            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
+                f.write_str("an ease name or an ease object")
+            }
+            fn visit_str<E: de::Error>(self, s: &str) -> Result<Ease, E> {
+                Ease::try_from_name(s).ok_or_else(|| {
+                    E::custom(format!(
+                        "unknown ease {s:?}, expected one of {}",
+                        Ease::names().join(", ")
+                    ))
+                })
+            }
+            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Ease, A::Error> {
+                let mut key = None;
+                let (mut acc, mut dec) = (None, None);
+                let mut values = Vec::new();
+                while let Some(k) = map.next_key::<String>()? {
+                    match k.as_str() {
+                        "accelerate" => acc = Some(map.next_value::<f64>()?),
+                        "decelerate" => dec = Some(map.next_value::<f64>()?),
+                        "sineCruise" | "cubicBezier" => values = map.next_value::<Vec<f64>>()?,
+                        "steps" => values = vec![map.next_value::<f64>()?],
+                        _ => {
+                            return Err(de::Error::custom(format!(
+                                "unknown ease object key `{k}`, expected accelerate/decelerate, sineCruise, cubicBezier or steps"
+                            )))
+                        }
+                    }
+                    if key.is_some() && !(k == "decelerate" || k == "accelerate") {
+                        return Err(de::Error::custom("an ease object has one form"));
+                    }
+                    if k != "decelerate" {
+                        key = Some(k);
+                    } else if key.is_none() {
+                        key = Some("accelerate".into());
+                    }
+                }
+                let key = key.ok_or_else(|| de::Error::custom("an empty ease object"))?;
+                if key == "accelerate" {
+                    values = vec![acc.unwrap_or(0.0), dec.unwrap_or(0.0)];
+                }
+                Ease::from_object(&key, &values).map_err(de::Error::custom)
+            }
+            fn visit_seq<A: SeqAccess<'de>>(self, _: A) -> Result<Ease, A::Error> {
+                Err(de::Error::custom(
+                    "an ease is a name or an object, not an array",
+                ))
+            }
+        }
+        d.deserialize_any(V)
+    }
+}
+
+/// Parse an ease on its own (the binding's `sampleEase`).
+pub fn parse_ease<'de, D: Deserializer<'de>>(d: D) -> Result<Ease, SpecError> {
+    crate::spec::deserialize_named::<Ease, D>(d).map_err(|e| SpecError::new("ease", e.rule))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn dual_numbers_differentiate() {
+        let t = Dual::new(0.3, 1.0);
+        let f = (t * t).sin() / (1.0 + t);
+        let h = 1e-6;
+        let g = |x: f64| (x * x).sin() / (1.0 + x);
+        assert!((f.d - (g(0.3 + h) - g(0.3 - h)) / (2.0 * h)).abs() < 1e-9);
+    }
+
+    #[test]
+    fn names_parse_and_unknown_names_do_not() {
+        for n in Ease::names() {
+            assert!(Ease::try_from_name(&n).is_some(), "{n}");
+        }
+        assert_eq!(Ease::names().len(), 33);
+        assert!(Ease::try_from_name("cubic").is_none());
+        assert!(Ease::try_from_name("cubic-sideways").is_none());
+    }
+}

@@ -1,0 +1,468 @@
+//! Eases, timing, loops and rotations of `Animation`; native and wasm32.
+
+mod common;
+
+use common::*;
+use glam::{DQuat, DVec3};
+use inbetween::animation::{Animation, AnimationSpec};
+use inbetween::ease::Ease;
+use inbetween::spec::deserialize_named;
+
+#[cfg(target_arch = "wasm32")]
+use wasm_bindgen_test::wasm_bindgen_test as test;
+
+fn anim(json: &str) -> Result<Animation, inbetween::SpecError> {
+    let spec: AnimationSpec = deserialize_named(&mut serde_json::Deserializer::from_str(json))?;
+    Animation::new(&spec)
+}
+
+fn ease(json: &str) -> Ease {
+    deserialize_named(&mut serde_json::Deserializer::from_str(json)).unwrap()
+}
+
+const PATH: &str =
+    r#"{"kind":"catmull-rom","points":[[0,0],[100,60],[220,40],[300,160],[180,260]]}"#;
+const LOOP: &str = r#"{"kind":"catmull-rom","closed":true,"points":[[0,0],[100,60],[220,40],[300,160],[180,260]]}"#;
+
+fn all_eases() -> Vec<Ease> {
+    let mut v: Vec<Ease> = Ease::names()
+        .iter()
+        .map(|n| Ease::try_from_name(n).unwrap())
+        .collect();
+    for j in [
+        r#"{"accelerate":0.2,"decelerate":0.3}"#,
+        r#"{"accelerate":0.5,"decelerate":0.5}"#,
+        r#"{"sineCruise":[0.25,0.75]}"#,
+        r#"{"sineCruise":[0,1]}"#,
+        r#"{"cubicBezier":[0.25,0.1,0.25,1]}"#,
+        r#"{"cubicBezier":[0.68,-0.55,0.27,1.55]}"#,
+        r#"{"steps":4}"#,
+    ] {
+        v.push(ease(j));
+    }
+    v
+}
+
+#[test]
+fn every_ease_starts_at_0_ends_at_1_and_is_monotone_where_its_family_is() {
+    for e in all_eases() {
+        assert_eq!(e.eval(0.0), 0.0, "{e:?}");
+        assert_eq!(e.eval(1.0), 1.0, "{e:?}");
+        let vals: Vec<f64> = (0..=1000).map(|k| e.eval(k as f64 / 1000.0)).collect();
+        assert!(vals.iter().all(|v| v.is_finite()));
+        if e.is_monotone() {
+            assert!(
+                vals.windows(2).all(|w| w[1] >= w[0] - 1e-15),
+                "{e:?} is not monotone"
+            );
+        }
+    }
+}
+
+#[test]
+fn ease_derivatives_agree_with_their_values() {
+    for e in all_eases() {
+        if matches!(e, Ease::Steps(_)) {
+            continue;
+        }
+        for k in 1..100 {
+            let t = k as f64 / 100.0 + 0.001;
+            let h = 1e-7;
+            let fd = (e.eval(t + h) - e.eval(t - h)) / (2.0 * h);
+            let d = e.eval_dual(t).d;
+            assert!(
+                (fd - d).abs() <= 1e-5 * (1.0 + d.abs()),
+                "{e:?} at {t}: {d} vs {fd}"
+            );
+        }
+    }
+}
+
+/// CSS cubic-bezier by plain bisection: an independent solver.
+fn css_reference(x1: f64, y1: f64, x2: f64, y2: f64, tau: f64) -> f64 {
+    let b = |s: f64, p1: f64, p2: f64| {
+        let r = 1.0 - s;
+        3.0 * r * r * s * p1 + 3.0 * r * s * s * p2 + s * s * s
+    };
+    let (mut lo, mut hi) = (0.0, 1.0);
+    for _ in 0..200 {
+        let mid = 0.5 * (lo + hi);
+        if b(mid, x1, x2) < tau {
+            lo = mid
+        } else {
+            hi = mid
+        }
+    }
+    b(0.5 * (lo + hi), y1, y2)
+}
+
+#[test]
+fn cubic_bezier_is_css_timing_for_the_keywords() {
+    let keywords = [
+        (0.25, 0.1, 0.25, 1.0),
+        (0.42, 0.0, 1.0, 1.0),
+        (0.0, 0.0, 0.58, 1.0),
+        (0.42, 0.0, 0.58, 1.0),
+    ];
+    for (x1, y1, x2, y2) in keywords {
+        let e = ease(&format!(r#"{{"cubicBezier":[{x1},{y1},{x2},{y2}]}}"#));
+        for k in 0..=100 {
+            let t = k as f64 / 100.0;
+            assert!(
+                (e.eval(t) - css_reference(x1, y1, x2, y2, t)).abs() <= 1e-9,
+                "({x1},{y1},{x2},{y2}) at {t}"
+            );
+        }
+    }
+    let in_out = ease(r#"{"cubicBezier":[0.42,0,0.58,1]}"#);
+    assert!((in_out.eval(0.5) - 0.5).abs() < 1e-12);
+    let (ein, eout) = (
+        ease(r#"{"cubicBezier":[0.42,0,1,1]}"#),
+        ease(r#"{"cubicBezier":[0,0,0.58,1]}"#),
+    );
+    for k in 0..=20 {
+        let t = k as f64 / 20.0;
+        assert!((eout.eval(t) - (1.0 - ein.eval(1.0 - t))).abs() < 1e-9);
+    }
+}
+
+#[test]
+fn closed_forms_of_named_eases() {
+    let t: f64 = 0.3;
+    assert!(
+        (ease(r#""sine""#).eval(t)
+            - ((std::f64::consts::PI * t - std::f64::consts::FRAC_PI_2).sin() + 1.0) / 2.0)
+            .abs()
+            < 1e-15
+    );
+    assert!((ease(r#""smoothstep""#).eval(t) - (3.0 * t * t - 2.0 * t * t * t)).abs() < 1e-15);
+    assert!((ease(r#""cubic-in""#).eval(t) - t.powi(3)).abs() < 1e-15);
+    assert!((ease(r#""quad-out""#).eval(t) - (1.0 - (1.0 - t).powi(2))).abs() < 1e-15);
+    assert!((ease(r#""back-in""#).eval(t) - t * t * (2.70158 * t - 1.70158)).abs() < 1e-15);
+    assert_eq!(ease(r#"{"steps":4}"#).eval(0.3), 0.25);
+    assert_eq!(ease(r#"{"steps":4}"#).eval(0.99), 0.75);
+    // Constant acceleration: at the end of the ramp a/2 · v with v = 1/(1 − a/2 − d/2).
+    let acc = ease(r#"{"accelerate":0.2,"decelerate":0.3}"#);
+    let v = 1.0 / (1.0 - 0.1 - 0.15);
+    assert!((acc.eval(0.2) - 0.1 * v).abs() < 1e-15);
+    assert!(
+        (acc.eval_dual(0.5).d - v).abs() < 1e-12,
+        "cruise at the peak speed"
+    );
+    assert!(ease(r#""back-in""#).eval(0.2) < 0.0, "back overshoots");
+    assert!(ease(r#""elastic-out""#).eval(0.2) > 1.0);
+}
+
+#[test]
+fn bad_eases_name_the_field() {
+    for (json, needle) in [
+        (
+            r#"{"path":PATH,"duration":2,"ease":"wobble"}"#,
+            "unknown ease \"wobble\"",
+        ),
+        (
+            r#"{"path":PATH,"duration":2,"ease":{"steps":2.5}}"#,
+            "steps: must be an integer",
+        ),
+        (
+            r#"{"path":PATH,"duration":2,"ease":{"accelerate":0.7,"decelerate":0.6}}"#,
+            "at most 1",
+        ),
+        (
+            r#"{"path":PATH,"duration":2,"ease":{"cubicBezier":[1.2,0,0.5,1]}}"#,
+            "cubicBezier[0]",
+        ),
+        (
+            r#"{"path":PATH,"duration":2,"ease":{"spin":1}}"#,
+            "unknown ease object key",
+        ),
+    ] {
+        let e = anim(&json.replace("PATH", PATH)).unwrap_err();
+        assert!(
+            e.field.starts_with("ease") && e.to_string().contains(needle),
+            "{e}"
+        );
+    }
+}
+
+#[test]
+fn bad_animation_specs_name_the_field() {
+    for (json, field) in [
+        (r#"{"path":PATH,"duration":0}"#, "duration"),
+        (r#"{"path":PATH,"duration":-1}"#, "duration"),
+        (
+            r#"{"path":PATH,"duration":2,"keyTimes":[0,1,1,1.5,2]}"#,
+            "keyTimes[2]",
+        ),
+        (
+            r#"{"path":PATH,"duration":2,"keyTimes":[0,1,2]}"#,
+            "keyTimes",
+        ),
+        (
+            r#"{"path":PATH,"duration":2,"keyTimes":[0.1,1,1.2,1.5,2]}"#,
+            "keyTimes[0]",
+        ),
+        (
+            r#"{"path":PATH,"duration":2,"keyTimes":[0,1,1.2,1.5,3]}"#,
+            "keyTimes[4]",
+        ),
+        (r#"{"path":PATH,"duration":2,"speed":"fast"}"#, "speed"),
+        (r#"{"path":PATH,"duration":2,"loop":"forever"}"#, "loop"),
+        (
+            r#"{"path":PATH,"duration":2,"rotations":[0,1]}"#,
+            "rotations",
+        ),
+        (
+            r#"{"path":PATH,"duration":2,"channels":{"scale":[1,2]}}"#,
+            "channels.scale",
+        ),
+        (
+            r#"{"path":{"kind":"linear","points":[[0,0]]},"duration":2}"#,
+            "path.points",
+        ),
+    ] {
+        let e = anim(&json.replace("PATH", PATH)).unwrap_err();
+        assert_eq!(e.field, field, "{json}: {e}");
+    }
+    let e = anim(&format!(r#"{{"path":{PATH},"duration":2,"extra":1}}"#)).unwrap_err();
+    assert!(e.to_string().contains("unknown field `extra`"), "{e}");
+    let q = r#"{"path":{"kind":"linear","points":[[0,0,0],[1,0,0]]},"duration":1,"rotations":[[0,0,0,2],[0,0,0,1]]}"#;
+    let e = anim(q).unwrap_err();
+    assert_eq!(e.field, "rotations[0]");
+    assert!(e.rule.contains("unit quaternion"));
+}
+
+#[test]
+fn keyed_timing_passes_every_key_at_its_time() {
+    let a = anim(&format!(
+        r#"{{"path":{PATH},"duration":4,"keyTimes":[0,0.5,2,3,4]}}"#
+    ))
+    .unwrap();
+    let keys = [
+        [0.0, 0.0],
+        [100.0, 60.0],
+        [220.0, 40.0],
+        [300.0, 160.0],
+        [180.0, 260.0],
+    ];
+    for (k, t) in keys.iter().zip([0.0, 0.5, 2.0, 3.0, 4.0]) {
+        close(a.position_at(t), v2(k[0], k[1]), 1e-12);
+    }
+    let closed = anim(&format!(r#"{{"path":{LOOP},"duration":5}}"#)).unwrap();
+    for (i, k) in keys.iter().enumerate() {
+        close(closed.position_at(i as f64), v2(k[0], k[1]), 1e-12);
+    }
+}
+
+#[test]
+fn constant_speed_is_constant() {
+    for path in [PATH, LOOP] {
+        let a = anim(&format!(
+            r#"{{"path":{path},"duration":3,"speed":"constant"}}"#
+        ))
+        .unwrap();
+        let len = a.path().length();
+        let want = len / 3.0;
+        for k in 0..=300 {
+            let t = 3.0 * k as f64 / 300.0 * 0.999;
+            assert!(
+                (a.speed_at(t) - want).abs() <= 1e-8 * want,
+                "speed {} vs {want}",
+                a.speed_at(t)
+            );
+        }
+        // Equal time steps give equal arc lengths.
+        let n = 60;
+        for k in 0..n {
+            let (t0, t1) = (3.0 * k as f64 / n as f64, 3.0 * (k + 1) as f64 / n as f64);
+            let ds = a.distance_at(t1.min(3.0 - 1e-12)) - a.distance_at(t0);
+            assert!((ds - len / n as f64).abs() <= 1e-8 * len, "{ds}");
+        }
+    }
+}
+
+#[test]
+fn ease_in_out_shapes_distance_over_time() {
+    let a = anim(&format!(
+        r#"{{"path":{PATH},"duration":2,"speed":"constant","ease":"smoothstep"}}"#
+    ))
+    .unwrap();
+    let len = a.path().length();
+    for k in 0..=20 {
+        let tau: f64 = k as f64 / 20.0;
+        let want = (3.0 * tau * tau - 2.0 * tau.powi(3)) * len;
+        assert!((a.distance_at(2.0 * tau) - want).abs() <= 1e-9 * len);
+    }
+    assert!(a.speed_at(0.0) < 1e-9 && a.speed_at(2.0) < 1e-9);
+}
+
+#[test]
+fn repeat_and_pingpong_are_continuous_at_the_wrap() {
+    let r = anim(&format!(
+        r#"{{"path":{LOOP},"duration":2,"loop":"repeat"}}"#
+    ))
+    .unwrap();
+    let size = r.path().size();
+    let h = 1e-6;
+    for k in 1..4 {
+        let t = 2.0 * k as f64;
+        let step = 2.0 * h * r.speed_at(t);
+        close(
+            r.position_at(t - h),
+            r.position_at(t + h),
+            1.001 * step + 1e-9 * size,
+        );
+        assert!(
+            (r.speed_at(t - h) - r.speed_at(t + h)).abs() <= 1e-4 * r.speed_at(t + h),
+            "velocity jumps at {t}"
+        );
+        let v_before = (r.position_at(t) - r.position_at(t - h)) / h;
+        let v_after = (r.position_at(t + h) - r.position_at(t)) / h;
+        assert!((v_before - v_after).length() <= 1e-3 * v_after.length());
+    }
+    let p = anim(&format!(
+        r#"{{"path":{PATH},"duration":2,"loop":"pingpong"}}"#
+    ))
+    .unwrap();
+    close(p.position_at(2.0 - h), p.position_at(2.0 + h), 1e-3);
+    close(p.position_at(3.0), p.position_at(1.0), 1e-12);
+    close(p.position_at(4.0), p.position_at(0.0), 1e-12);
+    let once = anim(&format!(r#"{{"path":{PATH},"duration":2}}"#)).unwrap();
+    close(once.position_at(5.0), v2(180.0, 260.0), 0.0);
+    close(once.position_at(-1.0), v2(0.0, 0.0), 0.0);
+    assert_eq!(once.speed_at(5.0), 0.0);
+}
+
+#[test]
+fn repeat_has_no_drift_at_large_times() {
+    let r = anim(&format!(
+        r#"{{"path":{LOOP},"duration":2.5,"loop":"repeat","ease":"sine"}}"#
+    ))
+    .unwrap();
+    let size = r.path().size();
+    for t in [0.3, 1.1, 2.2] {
+        let k = 4_000_000.0;
+        close(r.position_at(t), r.position_at(t + k * 2.5), 1e-9 * size);
+    }
+}
+
+#[test]
+fn overshoot_holds_open_paths_and_carries_closed_ones_around() {
+    let open = anim(&format!(
+        r#"{{"path":{PATH},"duration":1,"ease":"back-in"}}"#
+    ))
+    .unwrap();
+    close(open.position_at(0.2), v2(0.0, 0.0), 0.0);
+    let closed = anim(&format!(
+        r#"{{"path":{LOOP},"duration":1,"ease":"back-in","speed":"constant"}}"#
+    ))
+    .unwrap();
+    let e = Ease::try_from_name("back-in").unwrap().eval(0.2);
+    assert!(e < 0.0);
+    let len = closed.path().length();
+    close(
+        closed.position_at(0.2),
+        closed.path().point_at_distance(len + e * len),
+        1e-9 * len,
+    );
+}
+
+#[test]
+fn path_orientation_follows_the_tangent_in_2d() {
+    let a = anim(&format!(
+        r#"{{"path":{PATH},"duration":2,"orient":"path","rotations":[0,0,0,0,1]}}"#
+    ))
+    .unwrap();
+    let mut s = Vec::new();
+    a.state_into(0.0, &mut s);
+    let d = a.path().derivative_at(0.0, 1);
+    assert!((s[2] - d.y.atan2(d.x)).abs() < 1e-12);
+    s.clear();
+    a.state_into(2.0, &mut s);
+    let d = a.path().derivative_at(1.0, 1);
+    assert!(
+        (s[2] - (d.y.atan2(d.x) + 1.0)).abs() < 1e-12,
+        "key rotation on top"
+    );
+}
+
+#[test]
+fn angle_keys_take_the_shorter_arc_and_loop_with_their_winding() {
+    let a = anim(&format!(
+        r#"{{"path":{LOOP},"duration":5,"loop":"repeat","rotations":[0,1.5,3.0,4.5,6.0]}}"#
+    ))
+    .unwrap();
+    let angle = |t: f64| {
+        let mut s = Vec::new();
+        a.state_into(t, &mut s);
+        s[2]
+    };
+    assert!((angle(1.0) - 1.5).abs() < 1e-12);
+    // 4.5 → 6.0 is +1.5; 6.0 back to 0 is +0.283 (mod 2π): the loop winds once.
+    let h = 1e-6;
+    let jump = inbetween::rotation::wrap_angle(angle(5.0 + h) - angle(5.0 - h));
+    assert!(jump.abs() < 1e-4, "no jump at the seam");
+}
+
+#[test]
+fn quaternion_paths_stay_unit_and_never_flip() {
+    let q = |axis: [f64; 3], a: f64| {
+        let r = DQuat::from_axis_angle(DVec3::from_array(axis).normalize(), a);
+        format!("[{},{},{},{}]", r.x, r.y, r.z, r.w)
+    };
+    // The third key is given in the far hemisphere (−q): it must not flip the object.
+    let keys = [
+        q([0.0, 0.0, 1.0], 0.0),
+        q([0.0, 1.0, 1.0], 1.2),
+        {
+            let r = -DQuat::from_axis_angle(DVec3::X, 2.0);
+            format!("[{},{},{},{}]", r.x, r.y, r.z, r.w)
+        },
+        q([1.0, 1.0, 0.0], 2.8),
+    ];
+    for kind in ["linear", "catmull-rom"] {
+        let spec = format!(
+            r#"{{"path":{{"kind":"{kind}","points":[[0,0,0],[1,2,0],[3,1,1],[4,3,2]]}},"duration":3,"orient":"path","rotations":[{}]}}"#,
+            keys.join(",")
+        );
+        let a = anim(&spec).unwrap();
+        let mut prev: Option<DQuat> = None;
+        for k in 0..=3000 {
+            let mut s = Vec::new();
+            a.state_into(3.0 * k as f64 / 3000.0, &mut s);
+            let cur = DQuat::from_xyzw(s[3], s[4], s[5], s[6]);
+            assert!((cur.length() - 1.0).abs() < 1e-12);
+            if let Some(p) = prev {
+                assert!(
+                    p.dot(cur) > 0.99,
+                    "{kind}: a flip at frame {k}: {}",
+                    p.dot(cur)
+                );
+            }
+            prev = Some(cur);
+        }
+    }
+}
+
+#[test]
+fn channels_follow_the_path_timing() {
+    let a = anim(&format!(r#"{{"path":{PATH},"duration":4,"channels":{{"scale":[1,2,3,4,5],"colour":[[1,0,0],[0,1,0],[0,0,1],[1,1,0],[0,1,1]]}}}}"#)).unwrap();
+    let c = a.channels_at(1.0);
+    let colour = c.iter().find(|c| c.0 == "colour").unwrap();
+    let scale = c.iter().find(|c| c.0 == "scale").unwrap();
+    assert!(scale.1 && scale.2 == vec![2.0]);
+    assert!(!colour.1 && colour.2 == vec![0.0, 1.0, 0.0]);
+    let mid = a.channels_at(0.5);
+    let scale = mid.iter().find(|c| c.0 == "scale").unwrap();
+    assert!(scale.2[0] > 1.0 && scale.2[0] < 2.0);
+}
+
+#[test]
+fn inbetweens_are_the_frame_times_of_one_cycle() {
+    let a = anim(&format!(r#"{{"path":{PATH},"duration":2}}"#)).unwrap();
+    let t = a.frame_times(12.0).unwrap();
+    assert_eq!(t.len(), 24);
+    assert_eq!(t[1], 1.0 / 12.0);
+    assert_eq!(a.frame_times(0.0).unwrap_err().field, "fps");
+    assert_eq!(a.frame_times(1e9).unwrap_err().field, "fps");
+}
