@@ -11,7 +11,7 @@ cargo fmt --check
 step "clippy (native)"
 cargo clippy --all-targets -- -D warnings
 step "clippy (wasm32)"
-cargo clippy --all-targets --target wasm32-unknown-unknown -- -D warnings
+cargo clippy --lib --tests --target wasm32-unknown-unknown -- -D warnings  # benches are native tools
 step "native unit and integration tests"
 cargo test
 step "wasm tests in headless Chromium"

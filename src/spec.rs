@@ -120,6 +120,13 @@ pub fn deserialize_named<'de, T: Deserialize<'de>, D: Deserializer<'de>>(
         // serde-wasm-bindgen's messages carry the JS "Error: " prefix; the caller adds its own.
         let rule = e.into_inner().to_string();
         let rule = rule.strip_prefix("Error: ").unwrap_or(&rule).to_string();
+        // A JS string is iterable, so serde-wasm-bindgen walks it as a sequence and JS
+        // itself throws: say what was expected instead.
+        let rule = if rule.starts_with("TypeError") {
+            "invalid type: expected an array".to_string()
+        } else {
+            rule
+        };
         SpecError::new(field, rule)
     })
 }

@@ -3,10 +3,12 @@
 //! Every export returns `Result<_, JsError>`, so bad input throws an `Error` whose message
 //! names the field or argument; nothing here can panic on user input.
 
+use crate::animation::{Animation, AnimationSpec};
 use crate::basis::Basis;
 use crate::curve::Curve;
+use crate::ease::{parse_ease, Ease};
 use crate::error::{count, finite, SpecError};
-use crate::spec::{CurveSpec, Kind};
+use crate::spec::{deserialize_named, CurveSpec, Kind};
 use glam::DVec3;
 use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
@@ -37,7 +39,13 @@ fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
 /// serde-wasm-bindgen reads only the fields a struct names, so unknown keys of a JS
 /// spec object are caught here, with serde's wording.
 fn check_keys(value: &JsValue, fields: &[&str], at: &str) -> Result<(), JsError> {
-    if !value.is_object() || Array::is_array(value) {
+    if Array::is_array(value) {
+        return Err(err(SpecError::new(
+            at,
+            "invalid type: an array, expected an object",
+        )));
+    }
+    if !value.is_object() {
         return Ok(()); // the deserializer reports the wrong type
     }
     for key in Object::keys(value.unchecked_ref::<Object>()).iter() {
@@ -191,6 +199,69 @@ impl JsCurve {
             .collect())
     }
 
+    /// The polyline of the flatness recursion with ratio `1 + epsilon`.
+    pub fn flatten(&self, epsilon: f64) -> Result<Vec<f64>, JsError> {
+        let points = self.inner.flatten(epsilon).map_err(err)?;
+        Ok(flat(&points, self.inner.dim()))
+    }
+
+    /// The recursion's leaves, `4 + 2·dim` numbers each:
+    /// `segment, t0, t1, depth, from (dim), to (dim)`.
+    #[wasm_bindgen(js_name = flattenTree)]
+    pub fn flatten_tree(&self, epsilon: f64) -> Result<Vec<f64>, JsError> {
+        let dim = self.inner.dim();
+        let leaves = self.inner.flatten_tree(epsilon).map_err(err)?;
+        let mut out = Vec::with_capacity(leaves.len() * (4 + 2 * dim));
+        for l in &leaves {
+            out.extend_from_slice(&[l.segment as f64, l.t0, l.t1, l.depth as f64]);
+            out.extend_from_slice(&l.from.to_array()[..dim]);
+            out.extend_from_slice(&l.to.to_array()[..dim]);
+        }
+        Ok(out)
+    }
+
+    /// A polyline within `tolerance` of the curve, with close to the fewest segments.
+    #[wasm_bindgen(js_name = flattenTolerance)]
+    pub fn flatten_tolerance(&self, tolerance: f64) -> Result<Vec<f64>, JsError> {
+        let points = self.inner.flatten_tolerance(tolerance).map_err(err)?;
+        Ok(flat(&points, self.inner.dim()))
+    }
+
+    /// The arc length of the whole curve.
+    pub fn length(&self) -> f64 {
+        self.inner.length()
+    }
+
+    /// Arc length from the start to `u`.
+    #[wasm_bindgen(js_name = distanceAt)]
+    pub fn distance_at(&self, u: f64) -> Result<f64, JsError> {
+        Ok(self.inner.distance_at(arg("u", u)?))
+    }
+
+    /// The `u` at arc length `s` (clamped open, wrapped closed).
+    #[wasm_bindgen(js_name = uAtDistance)]
+    pub fn u_at_distance(&self, s: f64) -> Result<f64, JsError> {
+        Ok(self.inner.u_at_distance(arg("s", s)?))
+    }
+
+    /// The point at arc length `s`.
+    #[wasm_bindgen(js_name = pointAtDistance)]
+    pub fn point_at_distance(&self, s: f64) -> Result<Float64Array, JsError> {
+        Ok(coords(
+            self.inner.point_at_distance(arg("s", s)?),
+            self.inner.dim(),
+        ))
+    }
+
+    /// `count` points equally spaced along the curve, both ends included.
+    #[wasm_bindgen(js_name = sampleEvenly)]
+    pub fn sample_evenly(&self, count_: f64) -> Result<Vec<f64>, JsError> {
+        let n = count("count", count_, 2, MAX_SAMPLES).map_err(err)?;
+        let mut out = Vec::new();
+        self.inner.sample_evenly_into(n, &mut out);
+        Ok(out)
+    }
+
     /// `{ u, distance }` of the curve point nearest to `point`.
     pub fn nearest(&self, point: Vec<f64>) -> Result<Object, JsError> {
         let p = self.point_arg("point", &point)?;
@@ -200,6 +271,132 @@ impl JsCurve {
         set(&o, "distance", distance);
         Ok(o)
     }
+}
+
+/// A keyframed animation. `new Animation({ path, duration, keyTimes?, speed?, ease?, loop?,
+/// orient?, rotations?, channels? })`.
+#[wasm_bindgen(js_name = Animation)]
+pub struct JsAnimation {
+    inner: Animation,
+}
+
+#[wasm_bindgen(js_class = Animation)]
+impl JsAnimation {
+    #[wasm_bindgen(constructor)]
+    pub fn new(spec: JsValue) -> Result<JsAnimation, JsError> {
+        check_keys(&spec, AnimationSpec::FIELDS, "spec")?;
+        if spec.is_object() {
+            let path =
+                Reflect::get(&spec, &JsValue::from_str("path")).unwrap_or(JsValue::UNDEFINED);
+            check_keys(&path, CurveSpec::FIELDS, "path")?;
+        }
+        let spec: AnimationSpec =
+            deserialize_named(serde_wasm_bindgen::Deserializer::from(spec)).map_err(err)?;
+        Ok(JsAnimation {
+            inner: Animation::new(&spec).map_err(err)?,
+        })
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn duration(&self) -> f64 {
+        self.inner.duration()
+    }
+
+    /// The time at which the object passes each joint (each key of interpolating kinds).
+    #[wasm_bindgen(getter, js_name = keyTimes)]
+    pub fn key_times(&self) -> Vec<f64> {
+        self.inner.key_times().to_vec()
+    }
+
+    /// The path's length.
+    #[wasm_bindgen(getter, js_name = pathLength)]
+    pub fn path_length(&self) -> f64 {
+        self.inner.path().length()
+    }
+
+    /// The position at time `t` (seconds).
+    #[wasm_bindgen(js_name = positionAt)]
+    pub fn position_at(&self, t: f64) -> Result<Float64Array, JsError> {
+        let p = self.inner.position_at(arg("t", t)?);
+        Ok(coords(p, self.inner.path().dim()))
+    }
+
+    /// Arc length travelled along the path so far in this cycle.
+    #[wasm_bindgen(js_name = distanceAt)]
+    pub fn distance_at(&self, t: f64) -> Result<f64, JsError> {
+        Ok(self.inner.distance_at(arg("t", t)?))
+    }
+
+    /// The speed, ≥ 0, in the path's units per second.
+    #[wasm_bindgen(js_name = speedAt)]
+    pub fn speed_at(&self, t: f64) -> Result<f64, JsError> {
+        Ok(self.inner.speed_at(arg("t", t)?))
+    }
+
+    /// 2D: `[x, y, angle]`; 3D: `[x, y, z, qx, qy, qz, qw]`.
+    #[wasm_bindgen(js_name = stateAt)]
+    pub fn state_at(&self, t: f64) -> Result<Vec<f64>, JsError> {
+        let mut out = Vec::with_capacity(7);
+        self.inner.state_into(arg("t", t)?, &mut out);
+        Ok(out)
+    }
+
+    /// The states at each of `times`, concatenated.
+    #[wasm_bindgen(js_name = sampleStates)]
+    pub fn sample_states(&self, times: Vec<f64>) -> Result<Vec<f64>, JsError> {
+        let mut out = Vec::with_capacity(times.len() * self.inner.state_len());
+        for (i, &t) in times.iter().enumerate() {
+            self.inner
+                .state_into(arg(&format!("times[{i}]"), t)?, &mut out);
+        }
+        Ok(out)
+    }
+
+    /// The states at the frame times `k / fps` of one cycle.
+    pub fn inbetweens(&self, fps: f64) -> Result<Vec<f64>, JsError> {
+        let times = self.inner.frame_times(fps).map_err(err)?;
+        let mut out = Vec::with_capacity(times.len() * self.inner.state_len());
+        for t in times {
+            self.inner.state_into(t, &mut out);
+        }
+        Ok(out)
+    }
+
+    /// `{ name: value }` of every channel at time `t`: numbers, or arrays for vectors.
+    #[wasm_bindgen(js_name = channelsAt)]
+    pub fn channels_at(&self, t: f64) -> Result<Object, JsError> {
+        let o = Object::new();
+        for (name, scalar, v) in self.inner.channels_at(arg("t", t)?) {
+            if scalar {
+                set(&o, name, v[0]);
+            } else {
+                set(&o, name, Float64Array::from(&v[..]));
+            }
+        }
+        Ok(o)
+    }
+
+    /// The ease at normalized time `tau ∈ [0, 1]`.
+    #[wasm_bindgen(js_name = easeAt)]
+    pub fn ease_at(&self, tau: f64) -> Result<f64, JsError> {
+        Ok(self.inner.ease().eval(arg("tau", tau)?))
+    }
+}
+
+/// `count` values of an ease (a name or an ease object) at `τ = k / (count − 1)`.
+#[wasm_bindgen(js_name = sampleEase)]
+pub fn sample_ease(ease: JsValue, count_: f64) -> Result<Vec<f64>, JsError> {
+    let n = count("count", count_, 2, MAX_SAMPLES).map_err(err)?;
+    let ease = parse_ease(serde_wasm_bindgen::Deserializer::from(ease)).map_err(err)?;
+    Ok((0..n)
+        .map(|k| ease.eval(k as f64 / (n - 1) as f64))
+        .collect())
+}
+
+/// Every ease name, for menus.
+#[wasm_bindgen(js_name = easeNames)]
+pub fn ease_names() -> Vec<String> {
+    Ease::names()
 }
 
 fn basis_of(kind: &str) -> Result<Basis, JsError> {

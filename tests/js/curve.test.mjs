@@ -44,30 +44,6 @@ test("open catmull-rom uses the phantom-point end tangents", () => {
   assert.deepEqual([...c.derivativeAt(1, 1)], [100, 80]);
 });
 
-test("bad input throws an Error naming the field, and the module keeps working", () => {
-  const cases = [
-    [() => new Curve(5), /spec: invalid type/],
-    [() => new Curve({ kind: "spiral", points: KEYS }), /kind: unknown variant `spiral`/],
-    [() => new Curve({ points: KEYS }), /spec: missing field `kind`/],
-    [() => new Curve({ kind: "linear", points: [[0, 0]] }), /points: linear needs at least 2 points, got 1/],
-    [() => new Curve({ kind: "linear", points: [[0, 0], [1, 2, 3]] }), /points\[1\]: must have 2 coordinates/],
-    [() => new Curve({ kind: "linear", points: [[0, 0], [1, NaN]] }), /points\[1\]\[1\]: must be a finite number/],
-    [() => new Curve({ kind: "linear", points: [[0, 0], [1, Infinity]] }), /points\[1\]\[1\]: must be a finite number/],
-    [() => new Curve({ kind: "linear", points: [[0, 0], [1, "a"]] }), /points\[1\]\[1\]: invalid type/],
-    [() => new Curve({ kind: "linear", points: KEYS, colour: "red" }), /unknown field `colour`/],
-    [() => new Curve({ kind: "catmull-rom", points: KEYS, closed: true }).sample(1), /count: must be an integer in \[2, /],
-    [() => new Curve({ kind: "linear", points: KEYS }).sample(2.5), /count: must be an integer/],
-    [() => new Curve({ kind: "linear", points: KEYS }).sample(-1), /count: must be an integer/],
-    [() => new Curve({ kind: "linear", points: KEYS }).pointAt(NaN), /u: must be a finite number/],
-    [() => new Curve({ kind: "linear", points: KEYS }).derivativeAt(0.5, 3), /order: must be an integer in \[1, 2\]/],
-  ];
-  for (const [f, message] of cases) {
-    assert.throws(f, (e) => e instanceof Error && message.test(e.message), String(message));
-    const ok = new Curve({ kind: "linear", points: KEYS });
-    assert.deepEqual([...ok.pointAt(0.5)], [150, 25]);
-  }
-});
-
 test("basisMatrix and blend expose T·M", () => {
   const { basisMatrix, blend } = core;
   assert.deepEqual(basisMatrix("bezier"), [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]);

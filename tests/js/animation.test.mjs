@@ -1,0 +1,86 @@
+// Arc length, flattening and Animation through the built package, in Node.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import core from "./core.mjs";
+
+const { Curve, Animation, sampleEase, easeNames } = core;
+const PATH = { kind: "catmull-rom", points: [[0, 0], [100, 60], [220, 40], [300, 160], [180, 260]] };
+
+test("arc length: a polyline's length and its inverse", () => {
+  const c = new Curve({ kind: "linear", points: [[0, 0], [30, 40], [30, 100]] });
+  assert.ok(Math.abs(c.length() - 110) < 1e-12);
+  assert.ok(Math.abs(c.distanceAt(0.5) - 50) < 1e-12);
+  assert.ok(Math.abs(c.uAtDistance(80) - 0.75) < 1e-12);
+  const p = c.pointAtDistance(80);
+  assert.ok(Math.abs(p[0] - 30) < 1e-12 && Math.abs(p[1] - 70) < 1e-12);
+  const even = c.sampleEvenly(12);
+  assert.equal(even.length, 24);
+  for (let k = 1; k < 12; k++) {
+    const d = Math.hypot(even[2 * k] - even[2 * k - 2], even[2 * k + 1] - even[2 * k - 1]);
+    assert.ok(Math.abs(d - 10) < 1e-9, `spacing ${d}`);
+  }
+});
+
+test("flatten, flattenTree and flattenTolerance", () => {
+  const c = new Curve({ kind: "bezier", points: [[0, 0], [100, 100], [200, -100], [300, 0]] });
+  const poly = c.flatten(0.001);
+  const tree = c.flattenTree(0.001);
+  const stride = 4 + 2 * 2;
+  assert.equal(tree.length / stride + 1, poly.length / 2);
+  assert.deepEqual([...poly.slice(0, 2)], [0, 0]);
+  assert.deepEqual([...poly.slice(-2)], [300, 0]);
+  for (let i = 0; i < tree.length; i += stride) assert.ok(tree[i + 3] >= 0 && tree[i + 2] > tree[i + 1]);
+  const tol = c.flattenTolerance(0.25);
+  assert.deepEqual([...tol.slice(-2)], [300, 0]);
+  assert.ok(tol.length / 2 < poly.length / 2 + 100);
+  assert.throws(() => c.flatten(0), /epsilon: must be a finite number > 0/);
+  assert.throws(() => c.flattenTolerance(1e-12), /tolerance: must be at least/);
+});
+
+test("Animation: keyed timing, constant speed, loops, states", () => {
+  const a = new Animation({ path: PATH, duration: 4, keyTimes: [0, 0.5, 2, 3, 4] });
+  assert.equal(a.duration, 4);
+  assert.deepEqual([...a.keyTimes], [0, 0.5, 2, 3, 4]);
+  assert.deepEqual([...a.positionAt(2)], [220, 40]);
+  const s = a.stateAt(1);
+  assert.equal(s.length, 3);
+  const c = new Animation({ path: PATH, duration: 2, speed: "constant", loop: "repeat" });
+  const v = c.speedAt(0.3);
+  assert.ok(Math.abs(v - c.pathLength / 2) < 1e-8 * v);
+  const p1 = c.positionAt(0.7), p2 = c.positionAt(0.7 + 2 * 1000);
+  assert.ok(Math.hypot(p1[0] - p2[0], p1[1] - p2[1]) < 1e-9);
+  assert.ok(Math.abs(c.distanceAt(1) - c.pathLength / 2) < 1e-9 * c.pathLength);
+  const frames = c.inbetweens(12);
+  assert.equal(frames.length, 24 * 3);
+  const states = c.sampleStates(new Float64Array([0, 1, 2]));
+  assert.equal(states.length, 9);
+  assert.ok(Math.abs(c.easeAt(0.5) - 0.5) < 1e-15);
+});
+
+test("Animation: 3D with quaternion keys and channels", () => {
+  const a = new Animation({
+    path: { kind: "catmull-rom", points: [[0, 0, 0], [1, 2, 0], [3, 1, 1]] },
+    duration: 2,
+    orient: "path",
+    rotations: [[0, 0, 0, 1], [0, 0, Math.SQRT1_2, Math.SQRT1_2], [0, 0, 1, 0]],
+    channels: { scale: [1, 2, 3], colour: [[1, 0, 0], [0, 1, 0], [0, 0, 1]] },
+  });
+  const s = a.stateAt(0.5);
+  assert.equal(s.length, 7);
+  assert.ok(Math.abs(Math.hypot(s[3], s[4], s[5], s[6]) - 1) < 1e-12);
+  const ch = a.channelsAt(1);
+  assert.equal(ch.scale, 2);
+  assert.deepEqual([...ch.colour], [0, 1, 0]);
+});
+
+test("eases sample from names and objects", () => {
+  const names = easeNames();
+  assert.ok(names.includes("elastic-in-out") && names.includes("smoothstep") && names.length === 33);
+  for (const n of names) {
+    const v = sampleEase(n, 11);
+    assert.equal(v[0], 0);
+    assert.equal(v[10], 1);
+  }
+  assert.deepEqual([...sampleEase({ steps: 2 }, 5)], [0, 0, 0.5, 0.5, 1]);
+  assert.throws(() => sampleEase("wobble", 5), /ease: unknown ease "wobble"/);
+});
