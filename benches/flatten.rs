@@ -193,19 +193,27 @@ fn curve_of(c: &Cubic) -> Curve {
 }
 
 /// The largest ε (a power of two) whose recursion keeps within `tol` on this cubic, by
-/// bisection on the exponent: the recursion tuned as well as it can be, per curve.
-fn tuned_epsilon(c: &Cubic, curve: &Curve, tol: f64) -> f64 {
+/// bisection on the exponent: the recursion tuned as well as it can be, per curve. Each
+/// leaf knows its `t` range, so it is checked against its own chord by sampling.
+fn tuned_epsilon(curve: &Curve, tol: f64) -> f64 {
+    let seg = curve.segments()[0];
+    let within = |eps: f64| {
+        curve.flatten_tree(eps).is_ok_and(|leaves| {
+            leaves.iter().all(|l| {
+                (1..16).all(|j| {
+                    let p = seg.eval(l.t0 + (l.t1 - l.t0) * j as f64 / 16.0);
+                    let ab = l.to - l.from;
+                    let l2 = ab.length_squared();
+                    let s = if l2 > 0.0 { ((p - l.from).dot(ab) / l2).clamp(0.0, 1.0) } else { 0.0 };
+                    p.distance(l.from + s * ab) <= tol
+                })
+            })
+        })
+    };
     let (mut ok, mut bad) = (-44i32, 0i32);
     while ok + 1 < bad {
         let mid = (ok + bad) / 2;
-        let pass = curve
-            .flatten(2f64.powi(mid))
-            .is_ok_and(|p| worst_distance(c, &p, tol) <= tol);
-        if pass {
-            ok = mid
-        } else {
-            bad = mid
-        }
+        if within(2f64.powi(mid)) { ok = mid } else { bad = mid }
     }
     2f64.powi(ok)
 }

@@ -285,62 +285,64 @@ impl Animation {
         Ok(anim)
     }
 
-    /// Joints of the path: `m + 1` open, `m` closed (for interpolating kinds, one per key).
-    fn joint_count(path: &Curve) -> usize {
-        path.segment_count() + usize::from(!path.is_closed())
+    /// A curve of the path's kind and options through per-point values (hermite, which has
+    /// no tangents for them, gives them Catmull-Rom's).
+    fn keyed_curve(
+        spec: &AnimationSpec,
+        values: &[DVec3],
+        dim: usize,
+        field: &str,
+    ) -> Result<Curve, SpecError> {
+        let mut s = spec.path.clone();
+        if s.kind == Kind::Hermite {
+            s.kind = Kind::CatmullRom;
+        }
+        Curve::from_vectors(&s, values, None, dim).map_err(|e| e.within(field))
     }
 
     fn rotations(spec: &AnimationSpec, path: &Curve) -> Result<Rotations, SpecError> {
         let Some(keys) = &spec.rotations else {
             return Ok(Rotations::None);
         };
-        let joints = Self::joint_count(path);
-        if keys.len() != joints {
-            let rule = format!(
-                "must have one rotation per key ({joints}), got {}",
-                keys.len()
-            );
+        let n = spec.path.points.len();
+        if keys.len() != n {
+            let rule = format!("must have one rotation per point ({n}), got {}", keys.len());
             return Err(SpecError::new("rotations", rule));
         }
-        let smooth = spec.path.kind != Kind::Linear;
         if path.dim() == 2 {
-            let mut angles = Vec::with_capacity(joints);
+            let mut angles = Vec::with_capacity(n);
             for (i, k) in keys.iter().enumerate() {
                 match k {
                     Value::Scalar(a) => angles.push(finite(&format!("rotations[{i}]"), *a)?),
                     Value::Vector(_) => {
-                        return Err(SpecError::new(
-                            format!("rotations[{i}]"),
-                            "a 2D rotation is an angle in radians",
-                        ))
+                        let rule = "a 2D rotation is an angle in radians";
+                        return Err(SpecError::new(format!("rotations[{i}]"), rule));
                     }
                 }
             }
             let mut un = unwrap_angles(&angles);
             let closed = path.is_closed();
-            // A closed path carries its winding separately, so the angle curve is periodic.
+            // A closed path carries its winding (a whole number of turns) separately, as
+            // `winding · u`, so that the angle curve itself is periodic.
             let winding = if closed {
-                let last = un[joints - 1];
+                let last = un[n - 1];
                 last + wrap_angle(un[0] - last) - un[0]
             } else {
                 0.0
             };
             for (i, a) in un.iter_mut().enumerate() {
-                *a -= winding * i as f64 / joints as f64;
+                *a -= winding * i as f64 / n as f64;
             }
-            let kind = if smooth {
-                Kind::CatmullRom
-            } else {
-                Kind::Linear
-            };
-            let mut s = CurveSpec::new(kind, Vec::new());
-            s.closed = closed;
             let pts: Vec<DVec3> = un.iter().map(|a| DVec3::new(*a, 0.0, 0.0)).collect();
-            let curve =
-                Curve::from_vectors(&s, &pts, None, 1).map_err(|e| e.within("rotations"))?;
+            let curve = Self::keyed_curve(spec, &pts, 1, "rotations")?;
             return Ok(Rotations::Angles { curve, winding });
         }
-        let mut quats = Vec::with_capacity(joints);
+        if !spec.path.kind.is_interpolating() {
+            let rule = "3D rotations need a path through its keys (linear, hermite, catmull-rom, natural)";
+            return Err(SpecError::new("rotations", rule));
+        }
+        let smooth = spec.path.kind != Kind::Linear;
+        let mut quats = Vec::with_capacity(n);
         for (i, k) in keys.iter().enumerate() {
             let field = format!("rotations[{i}]");
             let v = match k {
@@ -402,12 +404,7 @@ impl Animation {
             }
             pts.push(DVec3::from_array(p));
         }
-        // Hermite has no tangents for a channel: its values take Catmull-Rom's.
-        let mut s = spec.path.clone();
-        if s.kind == Kind::Hermite {
-            s.kind = Kind::CatmullRom;
-        }
-        let curve = Curve::from_vectors(&s, &pts, None, dim).map_err(|e| e.within(&field))?;
+        let curve = Self::keyed_curve(spec, &pts, dim, &field)?;
         Ok(Channel {
             name: name.to_string(),
             scalar,
