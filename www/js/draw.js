@@ -1,47 +1,119 @@
-// Drawing on the stage, in world units; every number comes from the core.
+// Drawing the stage in world units. Every position comes from the core or the scene.
 
-function color(name) {
-  return getComputedStyle(document.documentElement).getPropertyValue(name).trim();
+/** The colours of the current scheme, read from the CSS once per frame. */
+export function palette() {
+  const css = getComputedStyle(document.documentElement);
+  const get = (name) => css.getPropertyValue(name).trim();
+  return {
+    curve: get("--curve"),
+    key: get("--key"),
+    handle: get("--muted"),
+    object: get("--object"),
+    select: get("--focus"),
+    fg: get("--fg"),
+  };
+}
+
+/** Where a key's rotation knob sits, in world units: `px` screen pixels along its angle. */
+export function knobPosition(key, px, view) {
+  const r = px / view.scale;
+  return [key.x + r * Math.cos(key.angle), key.y + r * Math.sin(key.angle)];
+}
+
+/** Hermite's tangent handle: the Bézier point key + tangent / 3. */
+export function tangentHandle(key, tangent) {
+  return [key.x + tangent[0] / 3, key.y + tangent[1] / 3];
 }
 
 /** Stroke a curve through its exact Bézier form (toBezier), as d3-shape does. */
-export function strokeCurve(ctx, curve, { width = 3, style = color("--curve") } = {}) {
+export function strokeCurve(ctx, curve, view, { width = 3, style }) {
   const v = curve.toBezier();
-  const d = curve.dim;
   ctx.beginPath();
   ctx.moveTo(v[0], v[1]);
-  for (let i = d; i + 3 * d <= v.length; i += 3 * d) {
-    ctx.bezierCurveTo(v[i], v[i + 1], v[i + d], v[i + d + 1], v[i + 2 * d], v[i + 2 * d + 1]);
+  for (let i = 2; i + 6 <= v.length; i += 6) {
+    ctx.bezierCurveTo(v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4], v[i + 5]);
   }
-  ctx.lineWidth = width / ctx.getTransform().a * (window.devicePixelRatio || 1);
+  ctx.lineWidth = width / view.scale;
   ctx.strokeStyle = style;
   ctx.stroke();
 }
 
-export function drawKeys(ctx, points, { radius = 6, selected = -1 } = {}) {
-  const fill = color("--key");
-  for (let i = 0; i < points.length; i++) {
-    const [x, y] = points[i];
-    ctx.beginPath();
-    ctx.arc(x, y, i === selected ? radius * 1.4 : radius, 0, Math.PI * 2);
-    ctx.fillStyle = fill;
-    ctx.fill();
-  }
+function line(ctx, a, b) {
+  ctx.moveTo(a[0], a[1]);
+  ctx.lineTo(b[0], b[1]);
 }
 
-/** The keyframed object: a rounded arrow at (x, y) pointing along `angle` (radians). */
-export function drawObject(ctx, x, y, angle = 0, scale = 1) {
+/** Bezier inner points and hermite tangents, with the lines that tie them to their keys. */
+export function drawHandles(ctx, scene, view, colors) {
+  const px = 1 / view.scale;
+  ctx.beginPath();
+  const ends = [];
+  const n = scene.keys.length;
+  if (scene.handles) {
+    scene.handles.forEach(([h1, h2], i) => {
+      const a = scene.keys[i], b = scene.keys[(i + 1) % n];
+      line(ctx, [a.x, a.y], h1);
+      line(ctx, [b.x, b.y], h2);
+      ends.push(h1, h2);
+    });
+  }
+  if (scene.tangents) {
+    scene.keys.forEach((k, i) => {
+      const h = tangentHandle(k, scene.tangents[i]);
+      line(ctx, [k.x, k.y], h);
+      ends.push(h);
+    });
+  }
+  ctx.lineWidth = px;
+  ctx.strokeStyle = colors.handle;
+  ctx.stroke();
+  ctx.fillStyle = colors.handle;
+  for (const [x, y] of ends) ctx.fillRect(x - 4 * px, y - 4 * px, 8 * px, 8 * px);
+}
+
+/** Keys as dots, the selected one ringed, each with its rotation knob. */
+export function drawKeys(ctx, scene, view, selected, colors) {
+  const px = 1 / view.scale;
+  scene.keys.forEach((k, i) => {
+    const [kx, ky] = knobPosition(k, 26, view);
+    ctx.beginPath();
+    ctx.moveTo(k.x, k.y);
+    ctx.lineTo(kx, ky);
+    ctx.lineWidth = px;
+    ctx.strokeStyle = colors.key;
+    ctx.stroke();
+    ctx.beginPath();
+    ctx.arc(kx, ky, 3.5 * px, 0, 2 * Math.PI);
+    ctx.fillStyle = colors.key;
+    ctx.fill();
+    ctx.beginPath();
+    ctx.arc(k.x, k.y, 6.5 * px, 0, 2 * Math.PI);
+    ctx.fill();
+    if (i === selected) {
+      ctx.beginPath();
+      ctx.arc(k.x, k.y, 11 * px, 0, 2 * Math.PI);
+      ctx.lineWidth = 2.5 * px;
+      ctx.strokeStyle = colors.select;
+      ctx.stroke();
+    }
+  });
+}
+
+/** The keyframed object: an arrow at (x, y) pointing along `angle`, scaled. */
+export function drawObject(ctx, x, y, angle, scale, view, color, alpha = 1) {
+  const s = (scale / view.scale) * 1.2;
   ctx.save();
+  ctx.globalAlpha = alpha;
   ctx.translate(x, y);
   ctx.rotate(angle);
-  ctx.scale(scale, scale);
+  ctx.scale(s, s);
   ctx.beginPath();
   ctx.moveTo(16, 0);
   ctx.lineTo(-10, 11);
   ctx.lineTo(-5, 0);
   ctx.lineTo(-10, -11);
   ctx.closePath();
-  ctx.fillStyle = color("--object");
+  ctx.fillStyle = color;
   ctx.fill();
   ctx.restore();
 }

@@ -1,39 +1,150 @@
-// The playground: load the core, build the scene's curve, draw and animate it.
+// The playground: wires the core, the store, the stage, the timeline and the panel, and
+// draws one frame per animation frame from the state.
 import { loadCore } from "./core.js";
 import { View } from "./view.js";
-import { strokeCurve, drawKeys, drawObject } from "./draw.js";
-import { DEFAULT_SCENE } from "./scene.js";
+import { palette, strokeCurve, drawHandles, drawKeys, drawObject } from "./draw.js";
+import { defaultScene } from "./scene.js";
+import { Store } from "./store.js";
+import { Editor } from "./editor.js";
+import { Timeline } from "./timeline.js";
+import { Controls } from "./controls.js";
+import * as storage from "./storage.js";
 
-const status = document.getElementById("status");
+const $ = (id) => document.getElementById(id);
+const status = $("status");
 
-function report(error) {
-  status.textContent = String(error.message ?? error);
-  status.className = "error";
+function report(message, error = true) {
+  status.textContent = message;
+  status.className = error ? "error" : "";
+}
+
+/** The scene to open with: the share link's, else the saved one, else the default. */
+function initialScene(validate) {
+  try {
+    const fromHash = storage.sceneFromHash(location.hash, validate);
+    if (fromHash) return { scene: fromHash, note: "Opened the scene from the link." };
+  } catch (e) {
+    return { scene: defaultScene(), note: `The link's scene could not be read (${e.message}); showing the default scene.`, error: true };
+  }
+  try {
+    const saved = storage.load(validate);
+    if (saved) return { scene: saved, note: "" };
+  } catch (e) {
+    return { scene: defaultScene(), note: `The saved scene could not be read (${e.message}); showing the default scene.`, error: true };
+  }
+  return { scene: defaultScene(), note: "" };
 }
 
 async function boot() {
   const core = await loadCore();
-  const view = new View(document.getElementById("stage"));
-  const scene = structuredClone(DEFAULT_SCENE);
-  const curve = new core.Curve(scene.path);
-  const app = { core, view, scene, curve, frames: 0, object: null };
-  window.inbetween = app; // for the console and the e2e tests
+  const validate = (spec) => new core.Animation(spec).free();
+  const start = initialScene(validate);
+  const store = new Store(core, start.scene);
+  if (start.note) report(start.note, !!start.error);
+  if (start.error) storage.save(store.scene); // replace the broken entry
 
-  const start = performance.now();
-  function frame(now) {
-    view.resize();
-    view.begin();
-    strokeCurve(view.ctx, curve);
-    drawKeys(view.ctx, scene.points ?? scene.path.points);
-    const u = ((now - start) / 1000 / scene.duration) % 1;
-    const [x, y] = curve.pointAt(u);
-    const [dx, dy] = curve.derivativeAt(u, 1);
-    drawObject(view.ctx, x, y, Math.atan2(dy, dx));
-    app.object = { u, x, y };
+  const view = new View($("stage"));
+  const clock = window.inbetweenClock ?? { now: () => performance.now() };
+  const app = { core, store, view, frames: 0, object: null, frameMs: [], clock };
+  window.inbetween = app; // for the console and the end-to-end tests
+
+  const controls = new Controls(store, $);
+  const timeline = new Timeline(store, {
+    play: $("play"),
+    track: $("track"),
+    playhead: $("playhead"),
+    marks: $("marks"),
+    readout: $("readout"),
+  });
+  new Editor(store, view, { onSelect: () => controls.render() });
+  store.on("change", () => {
+    controls.render();
+    if (status.classList.contains("error")) report("", false);
+  });
+  store.on("error", (e) => report(e.message));
+
+  $("undo").addEventListener("click", () => store.undo());
+  $("redo").addEventListener("click", () => store.redo());
+  $("reset").addEventListener("click", () => {
+    store.commit(defaultScene());
+    report("Reset to the default scene (Undo brings yours back).", false);
+  });
+  $("export").addEventListener("click", () => storage.download("scene.json", storage.sceneText(store.scene)));
+  $("import").addEventListener("change", async (e) => {
+    const file = e.target.files[0];
+    e.target.value = "";
+    if (!file) return;
+    try {
+      if (file.size > storage.MAX_FILE_BYTES) throw new Error(`scene: larger than ${storage.MAX_FILE_BYTES / 1024} KB`);
+      const scene = storage.parseScene(await file.text(), validate);
+      if (store.commit(scene)) report(`Imported ${file.name}.`, false);
+    } catch (err) {
+      report(`Import failed, the scene is unchanged: ${err.message}`);
+    }
+  });
+  $("share").addEventListener("click", async () => {
+    const url = storage.shareUrl(store.scene);
+    $("share-url").value = url;
+    history.replaceState(null, "", url);
+    try {
+      await navigator.clipboard.writeText(url);
+      report("Link copied.", false);
+    } catch {
+      report("Link ready below.", false);
+    }
+  });
+
+  document.addEventListener("keydown", (e) => {
+    const mod = e.ctrlKey || e.metaKey;
+    if (mod && (e.key === "z" || e.key === "Z")) {
+      e.shiftKey ? store.redo() : store.undo();
+      e.preventDefault();
+    } else if (mod && e.key === "y") {
+      store.redo();
+      e.preventDefault();
+    } else if (e.key === " " && !e.target.closest("input, select, button, textarea, summary")) {
+      timeline.toggle();
+      e.preventDefault();
+    }
+  });
+
+  controls.render();
+
+  // Time follows the clock from an anchor, so that long runs do not accumulate rounding.
+  let anchor = clock.now();
+  let base = store.time;
+  function frame() {
+    const now = clock.now();
+    if (store.playing) store.time = base + (now - anchor) / 1000;
+    else {
+      base = store.time;
+      anchor = now;
+    }
+    const t0 = performance.now();
+    draw(app);
+    timeline.render();
+    app.frameMs.push(performance.now() - t0);
+    if (app.frameMs.length > 600) app.frameMs.shift();
     app.frames++;
     requestAnimationFrame(frame);
   }
   requestAnimationFrame(frame);
 }
 
-boot().catch(report);
+/** One frame of the stage, from the state. */
+function draw(app) {
+  const { store, view } = app;
+  const colors = palette();
+  view.resize();
+  view.begin();
+  const ctx = view.ctx;
+  drawHandles(ctx, store.scene, view, colors);
+  strokeCurve(ctx, store.curve, view, { style: colors.curve });
+  drawKeys(ctx, store.scene, view, store.selected, colors);
+  const [x, y, angle] = store.animation.stateAt(store.time);
+  const scale = store.animation.channelsAt(store.time).scale ?? 1;
+  drawObject(ctx, x, y, angle, scale, view, colors.object);
+  app.object = { x, y, angle, scale, time: store.time };
+}
+
+boot().catch((e) => report(`inbetween could not start: ${e.message}`));

@@ -1,18 +1,186 @@
-// The default scene: the page opens on it, the embed shows it.
+// The scene: what a person edits, kept as plain data, and its conversion to and from the
+// core's Animation spec. Exported files and share links carry { format, version, animation }.
+//
+// Every kind keeps the same keys (the points a person places). Kind-specific extras live
+// beside them: a tangent per key for hermite, two inner control points per segment for
+// bezier. Converting between kinds uses the core (toBezier, derivativeAt), never page math.
+
+export const FORMAT = "inbetween-scene";
+export const VERSION = 1;
+
+export const KINDS = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
 
 export const DEFAULT_SCENE = Object.freeze({
-  path: {
-    kind: "catmull-rom",
-    closed: true,
-    points: [
-      [170, 300],
-      [330, 120],
-      [560, 170],
-      [800, 110],
-      [780, 440],
-      [480, 480],
-      [300, 420],
-    ],
-  },
+  kind: "catmull-rom",
+  closed: true,
+  alpha: 0.5,
+  tension: 0,
+  clamped: true,
+  keys: [
+    { x: 170, y: 300, angle: 0, scale: 1 },
+    { x: 330, y: 120, angle: 0, scale: 1.3 },
+    { x: 560, y: 170, angle: 0, scale: 1 },
+    { x: 800, y: 110, angle: 0, scale: 1.6 },
+    { x: 780, y: 440, angle: 0, scale: 1 },
+    { x: 480, y: 480, angle: 0, scale: 0.8 },
+    { x: 300, y: 420, angle: 0, scale: 1 },
+  ],
+  tangents: null,
+  handles: null,
   duration: 6,
+  keyTimes: null,
+  speed: "keyed",
+  ease: "linear",
+  loop: "repeat",
+  orient: "path",
+  title: "",
 });
+
+export function defaultScene() {
+  return structuredClone(DEFAULT_SCENE);
+}
+
+/** Segments of the scene's path. */
+export function segmentCount(scene) {
+  const n = scene.keys.length;
+  if (scene.kind === "bspline" && !scene.closed) return scene.clamped ? n + 1 : n - 3;
+  return scene.closed ? n : n - 1;
+}
+
+/** The points the core is given: keys, with bezier's inner control points between them. */
+export function pathPoints(scene) {
+  const keys = scene.keys.map((k) => [k.x, k.y]);
+  if (scene.kind !== "bezier") return keys;
+  const out = [];
+  const m = scene.closed ? keys.length : keys.length - 1;
+  for (let i = 0; i < m; i++) out.push(keys[i], scene.handles[i][0], scene.handles[i][1]);
+  if (!scene.closed) out.push(keys[keys.length - 1]);
+  return out;
+}
+
+/** For each core point, the key it belongs to (bezier handles belong to their nearer key). */
+export function pointOwners(scene) {
+  const n = scene.keys.length;
+  if (scene.kind !== "bezier") return scene.keys.map((_, i) => i);
+  const out = [];
+  const m = scene.closed ? n : n - 1;
+  for (let i = 0; i < m; i++) out.push(i, i, (i + 1) % n);
+  if (!scene.closed) out.push(n - 1);
+  return out;
+}
+
+/** The path spec of the scene. */
+export function pathSpec(scene) {
+  const spec = { kind: scene.kind, points: pathPoints(scene), closed: scene.closed };
+  if (scene.kind === "catmull-rom") Object.assign(spec, { alpha: scene.alpha, tension: scene.tension });
+  if (scene.kind === "bspline") spec.clamped = scene.clamped;
+  if (scene.kind === "hermite") spec.tangents = scene.tangents;
+  return spec;
+}
+
+/** The Animation spec of the scene. */
+export function animationSpec(scene) {
+  const owners = pointOwners(scene);
+  const spec = {
+    path: pathSpec(scene),
+    duration: scene.duration,
+    speed: scene.speed,
+    ease: scene.ease,
+    loop: scene.loop,
+    orient: scene.orient,
+    rotations: owners.map((i) => scene.keys[i].angle),
+    channels: { scale: owners.map((i) => scene.keys[i].scale) },
+  };
+  if (scene.keyTimes) spec.keyTimes = scene.keyTimes;
+  return spec;
+}
+
+/** The exported document. */
+export function toDocument(scene) {
+  const doc = { format: FORMAT, version: VERSION, animation: animationSpec(scene) };
+  if (scene.title) doc.title = scene.title;
+  return doc;
+}
+
+/**
+ * A scene from an exported document. Throws an Error naming what is wrong; `validate`
+ * (the core's Animation constructor) has the last word on every number.
+ */
+export function fromDocument(doc, validate) {
+  if (typeof doc !== "object" || doc === null || Array.isArray(doc)) throw new Error("scene: must be a JSON object");
+  if (doc.format !== FORMAT) throw new Error(`format: must be "${FORMAT}"`);
+  if (doc.version !== VERSION) throw new Error(`version: must be ${VERSION}, got ${JSON.stringify(doc.version)}`);
+  if (doc.title !== undefined && typeof doc.title !== "string") throw new Error("title: must be a string");
+  const a = doc.animation;
+  validate(a); // throws the core's message for anything out of range
+  const path = a.path;
+  const pts = path.points;
+  if (path.points[0].length !== 2) throw new Error("animation.path.points: the playground edits 2D scenes");
+  const bezier = path.kind === "bezier";
+  const keyIndex = bezier ? pts.map((_, i) => i).filter((i) => i % 3 === 0) : pts.map((_, i) => i);
+  const rotations = a.rotations ?? pts.map(() => 0);
+  const scale = a.channels?.scale ?? pts.map(() => 1);
+  if (typeof scale[0] !== "number") throw new Error("animation.channels.scale: must be numbers");
+  const scene = {
+    ...defaultScene(),
+    kind: path.kind,
+    closed: !!path.closed,
+    alpha: path.alpha ?? 0,
+    tension: path.tension ?? 0,
+    clamped: path.clamped ?? true,
+    keys: keyIndex.map((i) => ({ x: pts[i][0], y: pts[i][1], angle: rotations[i], scale: scale[i] })),
+    tangents: path.kind === "hermite" ? path.tangents.map((t) => [...t]) : null,
+    handles: null,
+    duration: a.duration,
+    keyTimes: a.keyTimes ?? null,
+    speed: a.speed ?? "keyed",
+    ease: a.ease ?? "linear",
+    loop: a.loop ?? "once",
+    orient: a.orient ?? "fixed",
+    title: doc.title ?? "",
+  };
+  if (bezier) {
+    const m = path.closed ? pts.length / 3 : (pts.length - 1) / 3;
+    scene.handles = Array.from({ length: m }, (_, i) => [[...pts[3 * i + 1]], [...pts[3 * i + 2]]]);
+  }
+  return scene;
+}
+
+/**
+ * The scene as another kind with the same keys. Hermite's tangents and bezier's inner points
+ * come from the Catmull-Rom spline through the keys, computed by the core.
+ */
+export function withKind(scene, kind, core) {
+  const next = { ...scene, kind, tangents: null, handles: null, keyTimes: null };
+  if (kind === "hermite" || kind === "bezier") {
+    const cr = new core.Curve({
+      kind: "catmull-rom",
+      points: scene.keys.map((k) => [k.x, k.y]),
+      closed: scene.closed,
+    });
+    if (kind === "hermite") {
+      const m = cr.segmentCount;
+      next.tangents = scene.keys.map((_, i) => [...cr.derivativeAt(i / m, 1)]);
+    } else {
+      const v = cr.toBezier();
+      next.handles = Array.from({ length: cr.segmentCount }, (_, i) => [
+        [v[6 * i + 2], v[6 * i + 3]],
+        [v[6 * i + 4], v[6 * i + 5]],
+      ]);
+    }
+    cr.free();
+  }
+  return next;
+}
+
+/** The scene with the closed flag changed, its extras re-derived where their count changes. */
+export function withClosed(scene, closed, core) {
+  const next = { ...scene, closed, keyTimes: null };
+  return scene.kind === "bezier" ? withKind(next, "bezier", core) : next;
+}
+
+/** The fewest keys the scene's kind accepts. */
+export function minKeys(scene) {
+  if (scene.closed) return 3;
+  return scene.kind === "bspline" && !scene.clamped ? 4 : 2;
+}

@@ -1,0 +1,138 @@
+// The panel: form controls bound to the scene. Each change is one undoable edit.
+import { withKind, withClosed } from "./scene.js";
+import { withDuration, setAngle, setScale } from "./edits.js";
+
+/** Eases offered besides the named ones: one of each object form. */
+const EASE_PRESETS = [
+  ["accelerate 30 % / decelerate 30 %", { accelerate: 0.3, decelerate: 0.3 }],
+  ["sine ease-in / cruise / ease-out", { sineCruise: [0.2, 0.8] }],
+  ["CSS ease", { cubicBezier: [0.25, 0.1, 0.25, 1] }],
+  ["CSS ease-in-out", { cubicBezier: [0.42, 0, 0.58, 1] }],
+  ["steps(6)", { steps: 6 }],
+];
+
+/** Draw an ease's graph over τ ∈ [0, 1], from the core's samples. */
+export function drawEase(canvas, core, ease, color) {
+  const ctx = canvas.getContext("2d");
+  const dpr = window.devicePixelRatio || 1;
+  const w = canvas.clientWidth || canvas.width;
+  const h = canvas.clientHeight || canvas.height;
+  canvas.width = Math.round(w * dpr);
+  canvas.height = Math.round(h * dpr);
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, w, h);
+  const v = core.sampleEase(ease, 64);
+  const pad = 6;
+  const y = (e) => h - pad - (h - 2 * pad) * e * 0.8 - (h - 2 * pad) * 0.1;
+  ctx.beginPath();
+  for (let i = 0; i < v.length; i++) {
+    const x = pad + ((w - 2 * pad) * i) / (v.length - 1);
+    i ? ctx.lineTo(x, y(v[i])) : ctx.moveTo(x, y(v[i]));
+  }
+  ctx.strokeStyle = color;
+  ctx.lineWidth = 1.5;
+  ctx.stroke();
+}
+
+export class Controls {
+  constructor(store, $) {
+    this.store = store;
+    this.$ = $;
+    const core = store.core;
+    this.eases = [...core.easeNames().map((n) => [n, n]), ...EASE_PRESETS];
+    for (const [label, ease] of this.eases) {
+      const o = document.createElement("option");
+      o.value = JSON.stringify(ease);
+      o.textContent = label;
+      $("ease").append(o);
+    }
+    this.gallery();
+    const edit = (f) => store.commit(f(store.scene));
+    $("kind").addEventListener("change", (e) => edit((s) => withKind(s, e.target.value, core)));
+    $("closed").addEventListener("change", (e) => edit((s) => withClosed(s, e.target.checked, core)));
+    $("alpha").addEventListener("change", (e) => edit((s) => ({ ...s, alpha: Number(e.target.value) })));
+    $("tension").addEventListener("input", (e) => {
+      if (store.dragStart === null) store.beginDrag();
+      store.drag({ ...store.scene, tension: Number(e.target.value) });
+    });
+    $("tension").addEventListener("change", () => store.endDrag());
+    $("clamped").addEventListener("change", (e) => edit((s) => ({ ...s, clamped: e.target.checked, keyTimes: null })));
+    $("duration").addEventListener("change", (e) => {
+      const d = Number(e.target.value);
+      if (!(d > 0)) return this.render();
+      edit((s) => withDuration(s, d));
+    });
+    $("speed").addEventListener("change", (e) => edit((s) => ({ ...s, speed: e.target.value })));
+    $("ease").addEventListener("change", (e) => edit((s) => ({ ...s, ease: JSON.parse(e.target.value) })));
+    $("loop").addEventListener("change", (e) => edit((s) => ({ ...s, loop: e.target.value })));
+    $("orient").addEventListener("change", (e) => edit((s) => ({ ...s, orient: e.target.checked ? "path" : "fixed" })));
+    $("key-angle").addEventListener("change", (e) => {
+      const i = store.selected;
+      if (i >= 0) edit((s) => setAngle(s, i, (Number(e.target.value) * Math.PI) / 180));
+    });
+    $("key-scale").addEventListener("change", (e) => {
+      const i = store.selected;
+      const v = Number(e.target.value);
+      if (i >= 0 && v > 0) edit((s) => setScale(s, i, v));
+    });
+  }
+
+  /** A small preview of every ease, each a button that picks it. */
+  gallery() {
+    const { store, $ } = this;
+    const box = $("ease-gallery");
+    const color = getComputedStyle(document.documentElement).getPropertyValue("--curve").trim();
+    for (const [label, ease] of this.eases) {
+      const b = document.createElement("button");
+      b.type = "button";
+      b.dataset.ease = JSON.stringify(ease);
+      b.setAttribute("aria-label", `ease ${label}`);
+      const c = document.createElement("canvas");
+      c.width = 56;
+      c.height = 40;
+      const span = document.createElement("span");
+      span.textContent = label.length > 14 ? label.slice(0, 13) + "…" : label;
+      b.append(c, span);
+      b.addEventListener("click", () => store.commit({ ...store.scene, ease }));
+      box.append(b);
+      requestAnimationFrame(() => drawEase(c, store.core, ease, color));
+    }
+  }
+
+  /** Show the scene's values. */
+  render() {
+    const { store, $ } = this;
+    const s = store.scene;
+    $("kind").value = s.kind;
+    $("closed").checked = s.closed;
+    $("alpha").value = String(s.alpha);
+    $("tension").value = String(s.tension);
+    $("tension-value").textContent = s.tension.toFixed(2);
+    $("clamped").checked = s.clamped;
+    for (const el of document.querySelectorAll("[data-for]")) el.hidden = el.dataset.for !== s.kind;
+    if (document.activeElement !== $("duration")) $("duration").value = String(s.duration);
+    $("speed").value = s.speed;
+    const ease = JSON.stringify(s.ease);
+    if (![...$("ease").options].some((o) => o.value === ease)) {
+      const o = document.createElement("option");
+      o.value = ease;
+      o.textContent = `custom ${ease}`;
+      $("ease").append(o);
+    }
+    $("ease").value = ease;
+    for (const b of $("ease-gallery").children) b.setAttribute("aria-pressed", String(b.dataset.ease === ease));
+    const color = getComputedStyle(document.documentElement).getPropertyValue("--curve").trim();
+    drawEase($("ease-preview"), store.core, s.ease, color);
+    $("loop").value = s.loop;
+    $("orient").checked = s.orient === "path";
+    const i = store.selected;
+    $("key-fields").disabled = i < 0;
+    if (i >= 0) {
+      $("key-angle").value = ((s.keys[i].angle * 180) / Math.PI).toFixed(1);
+      $("key-scale").value = String(s.keys[i].scale);
+    }
+    $("undo").disabled = !store.history.past.length;
+    $("redo").disabled = !store.history.future.length;
+    $("title").textContent = s.title; // text, never markup
+  }
+}

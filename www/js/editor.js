@@ -1,0 +1,148 @@
+// Editing on the canvas: pick, drag, add and delete keys, their handles and rotation knobs.
+// Picking on the curve uses the core's Curve.nearest.
+import * as edits from "./edits.js";
+import { knobPosition, tangentHandle } from "./draw.js";
+
+const KEY_RADIUS = 11; // screen pixels
+const HANDLE_RADIUS = 9;
+const CURVE_RADIUS = 10;
+
+/** What is under the screen point (sx, sy): the nearest pickable thing, or null. */
+export function pick(store, view, sx, sy) {
+  const scene = store.scene;
+  const near = (p, r) => {
+    const [x, y] = view.toScreen(p[0], p[1]);
+    return Math.hypot(x - sx, y - sy) <= r;
+  };
+  for (let i = scene.keys.length - 1; i >= 0; i--) {
+    if (near(knobPosition(scene.keys[i], 26, view), HANDLE_RADIUS)) return { type: "angle", index: i };
+  }
+  for (let i = scene.keys.length - 1; i >= 0; i--) {
+    const k = scene.keys[i];
+    if (near([k.x, k.y], KEY_RADIUS)) return { type: "key", index: i };
+  }
+  if (scene.handles) {
+    for (let s = 0; s < scene.handles.length; s++) {
+      for (const which of [0, 1]) {
+        if (near(scene.handles[s][which], HANDLE_RADIUS)) return { type: "handle", index: s, which };
+      }
+    }
+  }
+  if (scene.tangents) {
+    for (let i = 0; i < scene.keys.length; i++) {
+      if (near(tangentHandle(scene.keys[i], scene.tangents[i]), HANDLE_RADIUS)) return { type: "tangent", index: i };
+    }
+  }
+  return null;
+}
+
+export class Editor {
+  constructor(store, view, { onSelect }) {
+    this.store = store;
+    this.view = view;
+    this.onSelect = onSelect;
+    this.active = null;
+    const c = view.canvas;
+    c.addEventListener("pointerdown", (e) => this.down(e));
+    c.addEventListener("pointermove", (e) => this.move(e));
+    c.addEventListener("pointerup", (e) => this.up(e));
+    c.addEventListener("pointercancel", (e) => this.up(e));
+    c.addEventListener("keydown", (e) => this.key(e));
+  }
+
+  local(e) {
+    const r = this.view.canvas.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  }
+
+  select(i) {
+    this.store.selected = i;
+    this.onSelect(i);
+  }
+
+  down(e) {
+    if (e.button !== 0) return;
+    const [sx, sy] = this.local(e);
+    const [x, y] = this.view.toWorld(sx, sy);
+    const { store } = this;
+    store.beginDrag();
+    let hit = pick(store, this.view, sx, sy);
+    if (!hit) {
+      // Near the curve: a new key in that segment; elsewhere: a new last key.
+      const { u, distance } = store.curve.nearest([x, y]);
+      const m = store.curve.segmentCount;
+      let next;
+      if (distance * this.view.scale <= CURVE_RADIUS) {
+        const seg = Math.min(Math.floor(u * m), m - 1);
+        next = edits.insertKey(store.scene, seg, u * m - seg, x, y, store.core);
+      } else {
+        next = edits.appendKey(store.scene, x, y, store.core);
+      }
+      if (!store.drag(next)) return store.endDrag();
+      hit = { type: "key", index: this.added(next) };
+    }
+    if (hit.type === "key" || hit.type === "angle") this.select(hit.index);
+    this.active = hit;
+    this.view.canvas.setPointerCapture?.(e.pointerId);
+    e.preventDefault();
+  }
+
+  /** The index of the key an insertion added: the first that differs from before the drag. */
+  added(next) {
+    const before = JSON.parse(this.store.dragStart).keys;
+    const i = next.keys.findIndex((k, j) => !before[j] || before[j].x !== k.x || before[j].y !== k.y);
+    return i < 0 ? next.keys.length - 1 : i;
+  }
+
+  move(e) {
+    if (!this.active) return;
+    const [x, y] = this.view.toWorld(...this.local(e));
+    const { store } = this;
+    const a = this.active;
+    const s = store.scene;
+    if (a.type === "key") store.drag(edits.moveKey(s, a.index, x, y));
+    else if (a.type === "handle") store.drag(edits.moveHandle(s, a.index, a.which, x, y));
+    else if (a.type === "tangent") store.drag(edits.moveTangent(s, a.index, x, y));
+    else if (a.type === "angle") {
+      const k = s.keys[a.index];
+      store.drag(edits.setAngle(s, a.index, Math.atan2(y - k.y, x - k.x)));
+    }
+  }
+
+  up() {
+    if (!this.active && this.store.dragStart === null) return;
+    this.active = null;
+    this.store.endDrag();
+  }
+
+  key(e) {
+    const { store } = this;
+    const i = store.selected;
+    const n = store.scene.keys.length;
+    if (e.key === "Tab") {
+      const next = i + (e.shiftKey ? -1 : 1);
+      if (next < 0 || next >= n) {
+        this.select(-1); // let focus move on past the last key
+        return;
+      }
+      this.select(next);
+      e.preventDefault();
+      return;
+    }
+    if (i < 0) return;
+    if (e.key === "Delete" || e.key === "Backspace") {
+      const next = edits.deleteKey(store.scene, i);
+      if (next && store.commit(next)) this.select(Math.min(i, next.keys.length - 1));
+      e.preventDefault();
+      return;
+    }
+    if (e.key === "Escape") return this.select(-1);
+    const step = (e.shiftKey ? 10 : 1) / this.view.scale;
+    const d = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] }[e.key];
+    if (d) {
+      const k = store.scene.keys[i];
+      store.commit(edits.moveKey(store.scene, i, k.x + d[0], k.y + d[1]));
+      e.preventDefault();
+    }
+  }
+}

@@ -1,0 +1,102 @@
+// The page's state in one place: the scene, the core objects built from it, the clock's
+// time, the selection. Views read it each frame; edits go through `commit` or a drag.
+import { animationSpec, pathSpec, defaultScene } from "./scene.js";
+import { History } from "./history.js";
+import { save } from "./storage.js";
+
+export class Store {
+  constructor(core, scene = defaultScene()) {
+    this.core = core;
+    this.history = new History();
+    this.listeners = new Set();
+    this.time = 0;
+    this.playing = true;
+    this.selected = -1;
+    this.dragStart = null;
+    this.built = null;
+    const built = this.build(scene);
+    this.scene = scene;
+    this.apply(built);
+  }
+
+  /** The core objects for `scene`; throws the core's Error when the scene is invalid. */
+  build(scene) {
+    const animation = new this.core.Animation(animationSpec(scene));
+    let curve;
+    try {
+      curve = new this.core.Curve(pathSpec(scene));
+    } catch (e) {
+      animation.free();
+      throw e;
+    }
+    return { animation, curve };
+  }
+
+  apply({ animation, curve }) {
+    if (this.built) {
+      this.built.animation.free();
+      this.built.curve.free();
+    }
+    this.built = { animation, curve };
+    this.animation = animation;
+    this.curve = curve;
+    if (this.selected >= this.scene.keys.length) this.selected = this.scene.keys.length - 1;
+  }
+
+  /** Replace the scene; false (and nothing changed) when the core rejects it. */
+  set(next, { record = true, persist = true } = {}) {
+    let built;
+    try {
+      built = this.build(next);
+    } catch (e) {
+      this.emit("error", e);
+      return false;
+    }
+    if (record) this.history.record(this.scene);
+    this.scene = next;
+    this.apply(built);
+    if (persist) save(next);
+    this.emit("change");
+    return true;
+  }
+
+  /** An edit the person made, undoable. */
+  commit(next) {
+    return this.set(next);
+  }
+
+  /** A drag: one history entry for the whole gesture. */
+  beginDrag() {
+    this.dragStart = JSON.stringify(this.scene);
+  }
+
+  drag(next) {
+    return this.set(next, { record: false, persist: false });
+  }
+
+  endDrag() {
+    if (this.dragStart !== null && this.dragStart !== JSON.stringify(this.scene)) {
+      this.history.record(JSON.parse(this.dragStart));
+      save(this.scene);
+    }
+    this.dragStart = null;
+  }
+
+  undo() {
+    const prev = this.history.undo(this.scene);
+    if (prev) this.set(prev, { record: false });
+  }
+
+  redo() {
+    const next = this.history.redo(this.scene);
+    if (next) this.set(next, { record: false });
+  }
+
+  on(event, f) {
+    this.listeners.add([event, f]);
+  }
+
+  emit(event, data) {
+    for (const [e, f] of this.listeners) if (e === event) f(data);
+  }
+}
