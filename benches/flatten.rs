@@ -92,10 +92,11 @@ fn bez(c: &Cubic) -> inbetween::CubicBez {
     inbetween::CubicBez::new(v(c[0]), v(c[1]), v(c[2]), v(c[3]))
 }
 
-/// The worst distance from the cubic to the polyline. Each vertex is matched to its curve
-/// parameter by walking forward from the previous vertex's (fine steps, then golden-section
-/// refinement), so loops and cusps are followed in order; each stretch of curve between two
-/// matched vertices is then sampled against the chords around it.
+/// The worst distance from the cubic to the polyline, over dense samples of the curve.
+/// Each sample is first measured against the chords near the last nearest one (a window
+/// that follows the curve); when that finds nothing within the tolerance, against every
+/// chord. So a reported worst above the tolerance is exact for its sample, and a worst
+/// within it is an upper bound of the true one.
 fn worst_distance(c: &Cubic, poly: &[DVec3], tol: f64) -> f64 {
     let b = bez(c);
     let to_seg = |p: DVec3, a: DVec3, q: DVec3| {
@@ -109,48 +110,36 @@ fn worst_distance(c: &Cubic, poly: &[DVec3], tol: f64) -> f64 {
         p.distance(a + s * ab)
     };
     let segs = poly.len() - 1;
-    let step = 1.0 / (64.0 * segs as f64);
-    let near = 2.0 * tol;
-    let mut ts = vec![0.0];
-    let mut t = 0.0f64;
-    for v in &poly[1..segs] {
-        let d = |t: f64| b.eval(t.min(1.0)).distance(*v);
-        // Forward to the first point within reach of the vertex, then down to its minimum.
-        while t < 1.0 && d(t) > near {
-            t += step;
-        }
-        while t < 1.0 && d(t + step) < d(t) {
-            t += step;
-        }
-        let (mut lo, mut hi) = ((t - step).max(*ts.last().unwrap()), (t + step).min(1.0));
-        for _ in 0..60 {
-            let (m1, m2) = (lo + (hi - lo) * 0.382, lo + (hi - lo) * 0.618);
-            if d(m1) < d(m2) {
-                hi = m2
-            } else {
-                lo = m1
+    let n = (16 * segs).max(2048);
+    let mut j = 0usize;
+    let mut worst: f64 = 0.0;
+    for k in 0..=n {
+        let p = b.eval(k as f64 / n as f64);
+        let (lo, hi) = (j.saturating_sub(2), (j + 16).min(segs - 1));
+        let (mut best, mut arg) = (f64::INFINITY, j);
+        for i in lo..=hi {
+            let d = to_seg(p, poly[i], poly[i + 1]);
+            if d < best {
+                best = d;
+                arg = i;
             }
         }
-        t = 0.5 * (lo + hi);
-        ts.push(t);
-    }
-    ts.push(1.0);
-    let mut worst: f64 = 0.0;
-    for k in 0..segs {
-        for j in 0..=32 {
-            let p = b.eval(ts[k] + (ts[k + 1] - ts[k]) * j as f64 / 32.0);
-            let lo = k.saturating_sub(1);
-            let hi = (k + 1).min(segs - 1);
-            let d = (lo..=hi)
-                .map(|i| to_seg(p, poly[i], poly[i + 1]))
-                .fold(f64::INFINITY, f64::min);
-            worst = worst.max(d);
+        if best > tol {
+            for i in 0..segs {
+                let d = to_seg(p, poly[i], poly[i + 1]);
+                if d < best {
+                    best = d;
+                    arg = i;
+                }
+            }
         }
+        j = arg;
+        worst = worst.max(best);
     }
     worst
 }
 
-/// The vertex-matching checker against brute force (every sample against every chord)
+/// The windowed checker against brute force (every sample against every chord)
 /// on the first 300 cubics: it must never report less than brute force does.
 fn validate_checker(set: &[Cubic], curves: &[Curve]) {
     let mut worst_gap: f64 = 0.0;
@@ -204,7 +193,11 @@ fn tuned_epsilon(curve: &Curve, tol: f64) -> f64 {
                     let p = seg.eval(l.t0 + (l.t1 - l.t0) * j as f64 / 16.0);
                     let ab = l.to - l.from;
                     let l2 = ab.length_squared();
-                    let s = if l2 > 0.0 { ((p - l.from).dot(ab) / l2).clamp(0.0, 1.0) } else { 0.0 };
+                    let s = if l2 > 0.0 {
+                        ((p - l.from).dot(ab) / l2).clamp(0.0, 1.0)
+                    } else {
+                        0.0
+                    };
                     p.distance(l.from + s * ab) <= tol
                 })
             })
@@ -213,7 +206,11 @@ fn tuned_epsilon(curve: &Curve, tol: f64) -> f64 {
     let (mut ok, mut bad) = (-44i32, 0i32);
     while ok + 1 < bad {
         let mid = (ok + bad) / 2;
-        if within(2f64.powi(mid)) { ok = mid } else { bad = mid }
+        if within(2f64.powi(mid)) {
+            ok = mid
+        } else {
+            bad = mid
+        }
     }
     2f64.powi(ok)
 }
@@ -247,22 +244,36 @@ fn lyon_flatten(c: &Cubic, tol: f64, out: &mut Vec<DVec3>) {
 }
 
 fn main() {
+    if let Ok(t) = std::env::var("PROFILE_TOL") {
+        // Only ours, many times, for a profiler.
+        let tol: f64 = t.parse().unwrap();
+        let curves: Vec<Curve> = cubics().iter().map(curve_of).collect();
+        for _ in 0..20 {
+            for c in &curves {
+                black_box(c.flatten_tolerance(tol).unwrap());
+            }
+        }
+        return;
+    }
     let set = cubics();
     let curves: Vec<Curve> = set.iter().map(curve_of).collect();
     println!(
         "{} cubics; segments relative to kurbo; worst = max distance / tolerance found",
         set.len()
     );
-    validate_checker(&set, &curves);
+    if std::env::var("QUICK").is_err() {
+        validate_checker(&set, &curves);
+    }
     println!();
     println!("| tolerance | method | segments | × kurbo | worst | ns/curve |");
     println!("| --- | --- | ---: | ---: | ---: | ---: |");
     for tol in [0.01, 0.25, 1.0] {
-        let eps: Vec<f64> = set
-            .iter()
-            .zip(&curves)
-            .map(|(c, k)| tuned_epsilon(c, k, tol))
-            .collect();
+        let quick = std::env::var("QUICK").is_ok();
+        let eps: Vec<f64> = if quick {
+            vec![]
+        } else {
+            curves.iter().map(|k| tuned_epsilon(k, tol)).collect()
+        };
         let mut rows: Vec<(&str, usize, f64, f64)> = Vec::new();
         let mut out = Vec::new();
         let mut run = |name: &'static str, f: &mut dyn FnMut(usize, &mut Vec<DVec3>)| {
@@ -288,17 +299,19 @@ fn main() {
         run("inbetween flattenTolerance", &mut |i, out| {
             *out = curves[i].flatten_tolerance(tol).unwrap()
         });
-        run(
-            "inbetween flatten(ε), ε tuned per cubic",
-            &mut |i, out| *out = curves[i].flatten(eps[i]).unwrap(),
-        );
+        if !quick {
+            run(
+                "inbetween flatten(ε), ε tuned per cubic",
+                &mut |i, out| *out = curves[i].flatten(eps[i]).unwrap(),
+            );
+        }
         run("kurbo flatten", &mut |i, out| {
             kurbo_flatten(&set[i], tol, out)
         });
         run("lyon_geom for_each_flattened (Wang)", &mut |i, out| {
             lyon_flatten(&set[i], tol, out)
         });
-        let kurbo = rows[2].1 as f64;
+        let kurbo = rows.iter().find(|r| r.0 == "kurbo flatten").unwrap().1 as f64;
         for (name, segs, worst, ns) in rows {
             println!(
                 "| {tol} | {name} | {segs} | {:.3} | {worst:.3} | {ns:.0} |",

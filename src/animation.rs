@@ -338,7 +338,8 @@ impl Animation {
             return Ok(Rotations::Angles { curve, winding });
         }
         if !spec.path.kind.is_interpolating() {
-            let rule = "3D rotations need a path through its keys (linear, hermite, catmull-rom, natural)";
+            let rule =
+                "3D rotations need a path through its keys (linear, hermite, catmull-rom, natural)";
             return Err(SpecError::new("rotations", rule));
         }
         let smooth = spec.path.kind != Kind::Linear;

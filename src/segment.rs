@@ -64,26 +64,39 @@ impl Segment {
             2.0 * b.dot(c),
         ];
         let f = |t: f64| ((k[0] * t + k[1]) * t + k[2]) * t + k[3];
+        let df = |t: f64| (3.0 * k[0] * t + 2.0 * k[1]) * t + k[2];
         let mut roots = [None; 2];
         let mut found = 0;
         // |Q′|², a quartic, has at most two minima; each is a sign change on this grid
-        // unless two roots share a cell, where the speed barely varies anyway.
-        const GRID: usize = 24;
+        // unless a minimum and the maximum share a cell, where the speed barely varies.
+        const GRID: usize = 16;
         let mut prev = (0.0, f(0.0));
         for i in 1..=GRID {
             let t = i as f64 / GRID as f64;
             let next = (t, f(t));
             if found < 2 && prev.1 < 0.0 && next.1 >= 0.0 {
+                // Newton's method from the secant, kept in the bracket.
                 let (mut lo, mut hi) = (prev.0, next.0);
-                for _ in 0..52 {
-                    let mid = 0.5 * (lo + hi);
-                    if f(mid) < 0.0 {
-                        lo = mid;
+                let mut r = lo - prev.1 * (hi - lo) / (next.1 - prev.1);
+                for _ in 0..30 {
+                    let (fr, d) = (f(r), df(r));
+                    if fr < 0.0 {
+                        lo = r;
                     } else {
-                        hi = mid;
+                        hi = r;
+                    }
+                    let step = if d > 0.0 { fr / d } else { f64::INFINITY };
+                    let next_r = r - step;
+                    r = if next_r > lo && next_r < hi {
+                        next_r
+                    } else {
+                        0.5 * (lo + hi)
+                    };
+                    if step.abs() <= 1e-16 || hi - lo <= 1e-16 {
+                        break;
                     }
                 }
-                roots[found] = Some(0.5 * (lo + hi));
+                roots[found] = Some(r);
                 found += 1;
             }
             prev = next;

@@ -42,9 +42,10 @@ pub const MAX_FLATTEN_POINTS: usize = 1 << 20;
 pub const MIN_RELATIVE_TOLERANCE: f64 = 1e-10;
 
 /// [`Curve::flatten_tolerance`] tabulates the density over this many intervals per
-/// segment, halving each until the density is linear to this accuracy, or at most this deep.
+/// segment, halving each until the density is linear to this accuracy (see
+/// [`refine_density`]), or at most this deep.
 const DENSITY_INTERVALS: usize = 4;
-const DENSITY_LINEARITY: f64 = 0.01;
+const DENSITY_ACCURACY: f64 = 0.1;
 const DENSITY_MAX_DEPTH: u32 = 12;
 const START_MARGIN: f64 = 1.03;
 
@@ -224,9 +225,9 @@ fn density_table(seg: &Segment, tol: f64, table: &mut Vec<Node>) {
     }
 }
 
-/// Push the nodes of `(left, right]`, halving until the density is close to linear.
-/// An interval worth less than a quarter of one chord (`chord = √(8τ)` of the integral)
-/// is not refined: its shape cannot move a vertex by much.
+/// Push the nodes of `(left, right]`, halving while the linear model's error in the
+/// integral, about `h · |g(mid) − mean|`, exceeds [`DENSITY_ACCURACY`] of one chord
+/// (`chord = √(8τ)` in units of the integral): finer than that cannot move a vertex.
 fn refine_density(
     seg: &Segment,
     left: Node,
@@ -239,11 +240,7 @@ fn refine_density(
     let gm = density(seg, tm);
     let mean = 0.5 * (left.g + gb);
     let h = 0.5 * (tb - left.t);
-    let worth = h * (mean + gm);
-    if depth < DENSITY_MAX_DEPTH
-        && worth > 0.25 * chord
-        && (gm - mean).abs() > DENSITY_LINEARITY * (gm + mean)
-    {
+    if depth < DENSITY_MAX_DEPTH && 2.0 * h * (gm - mean).abs() > DENSITY_ACCURACY * chord {
         let mid = refine_density(seg, left, (tm, gm), chord, depth + 1, table);
         return refine_density(seg, mid, (tb, gb), chord, depth + 1, table);
     }

@@ -107,7 +107,9 @@ fn semicubical_cusp_matches_its_closed_form() {
         (c.length() - exact) / exact
     );
     assert!((c.distance_at(0.5) - exact / 2.0).abs() <= 1e-10 * exact);
-    assert!((c.u_at_distance(exact / 2.0) - 0.5).abs() <= 1e-9);
+    // At the cusp s(t) − s(½) grows like (t − ½)², so u is only defined to √ε there; the
+    // point is not: it is within 1e-9 of the cusp.
+    close(c.point_at_distance(exact / 2.0), DVec3::ZERO, 1e-9);
 }
 
 #[test]

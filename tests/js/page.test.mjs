@@ -7,8 +7,8 @@ let env;
 before(async () => (env = await open()));
 after(() => env?.close());
 
-/** The canvas pixel (device pixels) under world point (x, y), and whether it is inked. */
-function inkAt(p, points) {
+/** Whether the canvas is inked at world points (device pixels under each). */
+export function inkAt(p, points) {
   return p.evaluate((points) => {
     const { view } = window.inbetween;
     const ctx = view.canvas.getContext("2d");
@@ -31,7 +31,7 @@ for (const dpr of [1, 2]) {
 
     // Points of the curve, from the core, are inked on the canvas.
     const samples = await p.evaluate(() => {
-      const s = window.inbetween.curve.sample(40);
+      const s = window.inbetween.store.curve.sample(40);
       const out = [];
       for (let i = 0; i < s.length; i += 2) out.push([s[i], s[i + 1]]);
       return out;
@@ -39,7 +39,6 @@ for (const dpr of [1, 2]) {
     const ink = await inkAt(p, samples);
     const inked = ink.filter(Boolean).length;
     assert.ok(inked >= samples.length - 2, `curve drawn at ${inked} of ${samples.length} sampled points`);
-    // …and a point far from the curve is not.
     const [blank] = await inkAt(p, [[480, 300]]);
     assert.equal(blank, false, "the middle of the loop is empty");
 

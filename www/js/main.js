@@ -123,7 +123,8 @@ async function boot() {
     const t0 = performance.now();
     draw(app);
     timeline.render();
-    app.frameMs.push(performance.now() - t0);
+    app.frameMs.push(performance.now() - t0 + store.pendingMs);
+    store.pendingMs = 0;
     if (app.frameMs.length > 600) app.frameMs.shift();
     app.frames++;
     requestAnimationFrame(frame);

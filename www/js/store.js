@@ -14,6 +14,8 @@ export class Store {
     this.selected = -1;
     this.dragStart = null;
     this.built = null;
+    /** Milliseconds spent rebuilding since the last frame: part of that frame's work. */
+    this.pendingMs = 0;
     const built = this.build(scene);
     this.scene = scene;
     this.apply(built);
@@ -46,11 +48,14 @@ export class Store {
   /** Replace the scene; false (and nothing changed) when the core rejects it. */
   set(next, { record = true, persist = true } = {}) {
     let built;
+    const t0 = performance.now();
     try {
       built = this.build(next);
     } catch (e) {
       this.emit("error", e);
       return false;
+    } finally {
+      this.pendingMs += performance.now() - t0;
     }
     if (record) this.history.record(this.scene);
     this.scene = next;

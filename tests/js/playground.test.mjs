@@ -1,0 +1,279 @@
+// End-to-end tests of the playground's editing, timing and keeping of work.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { writeFileSync, mkdtempSync } from "node:fs";
+import { tmpdir } from "node:os";
+import { join } from "node:path";
+import { open, page, shot } from "./browser.mjs";
+
+let env;
+before(async () => (env = await open()));
+after(() => env?.close());
+
+/** Page coordinates of a world point on the stage. */
+function screen(p, x, y) {
+  return p.evaluate(([x, y]) => {
+    const { view } = window.inbetween;
+    const r = view.canvas.getBoundingClientRect();
+    const [sx, sy] = view.toScreen(x, y);
+    return [r.left + sx, r.top + sy];
+  }, [x, y]);
+}
+
+const scene = (p) => p.evaluate(() => structuredClone(window.inbetween.store.scene));
+const exported = (p) => p.evaluate(() => JSON.stringify(window.inbetween.store.animation.keyTimes) + JSON.stringify(window.inbetween.store.curve.toBezier()));
+const waitFrames = (p, n = 3) => p.evaluate((n) => new Promise((done) => {
+  const f0 = window.inbetween.frames;
+  const tick = () => (window.inbetween.frames >= f0 + n ? done() : requestAnimationFrame(tick));
+  tick();
+}), n);
+
+/** A fresh page with no saved scene. */
+async function fresh(opts) {
+  const p = await page(env, "", opts);
+  await p.evaluate(() => localStorage.clear());
+  await p.reload();
+  await p.waitForFunction(() => window.inbetween?.frames > 2);
+  return p;
+}
+
+test("add, move and delete a key change the curve, and undo and redo walk back", async () => {
+  const p = await fresh();
+  const before = await scene(p);
+  const bez0 = await exported(p);
+
+  // Click far from the curve: a new last key.
+  const [ax, ay] = await screen(p, 900, 560);
+  await p.mouse.click(ax, ay);
+  let s = await scene(p);
+  assert.equal(s.keys.length, before.keys.length + 1);
+  assert.deepEqual([Math.round(s.keys.at(-1).x), Math.round(s.keys.at(-1).y)], [900, 560]);
+  assert.notEqual(await exported(p), bez0);
+  await shot(p, "edit-add-key");
+
+  // Click on the curve: inserted into that segment.
+  const onCurve = await p.evaluate(() => [...window.inbetween.store.curve.pointAt(0.05)]);
+  const [cx, cy] = await screen(p, onCurve[0], onCurve[1]);
+  await p.mouse.click(cx, cy);
+  s = await scene(p);
+  assert.equal(s.keys.length, before.keys.length + 2);
+  assert.ok(Math.hypot(s.keys[1].x - onCurve[0], s.keys[1].y - onCurve[1]) < 2, "inserted as key 1, in segment 0");
+
+  // Drag key 3 to a new place; the pixels there become ink.
+  const k = s.keys[3];
+  const [kx, ky] = await screen(p, k.x, k.y);
+  const [tx, ty] = await screen(p, k.x + 60, k.y + 70);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.mouse.move((kx + tx) / 2, (ky + ty) / 2, { steps: 3 });
+  await p.mouse.move(tx, ty, { steps: 3 });
+  await p.mouse.up();
+  s = await scene(p);
+  assert.ok(Math.abs(s.keys[3].x - (k.x + 60)) < 1 && Math.abs(s.keys[3].y - (k.y + 70)) < 1);
+  await waitFrames(p);
+  const inked = await p.evaluate(([x, y]) => {
+    const { view } = window.inbetween;
+    const [sx, sy] = view.toScreen(x, y);
+    return view.ctx.getImageData(Math.round(sx * view.dpr), Math.round(sy * view.dpr), 1, 1).data[3] > 0;
+  }, [k.x + 60, k.y + 70]);
+  assert.ok(inked, "the moved key is drawn where it was dropped");
+
+  // Delete the selected key (3) with the keyboard.
+  await p.focus("#stage");
+  await p.keyboard.press("Delete");
+  s = await scene(p);
+  assert.equal(s.keys.length, before.keys.length + 1);
+
+  // Undo three times (delete, drag, insert), then redo once.
+  const mod = process.platform === "darwin" ? "Meta" : "Control";
+  for (let i = 0; i < 3; i++) await p.keyboard.press(`${mod}+z`);
+  s = await scene(p);
+  assert.equal(s.keys.length, before.keys.length + 1, "back to after the first add");
+  await p.keyboard.press(`${mod}+Shift+z`);
+  s = await scene(p);
+  assert.equal(s.keys.length, before.keys.length + 2);
+  // Arrow keys nudge the selected key.
+  await p.evaluate(() => (window.inbetween.store.selected = 0));
+  const x0 = (await scene(p)).keys[0].x;
+  await p.keyboard.press("Shift+ArrowRight");
+  const x1 = (await scene(p)).keys[0].x;
+  assert.ok(x1 > x0, "nudged right");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});
+
+test("every kind draws, keeps the keys, and the closed toggle opens the loop", async () => {
+  const p = await fresh();
+  const keys = (await scene(p)).keys.map((k) => [k.x, k.y]);
+  for (const kind of ["linear", "hermite", "bezier", "bspline", "natural", "catmull-rom"]) {
+    await p.selectOption("#kind", kind);
+    const s = await scene(p);
+    assert.equal(s.kind, kind);
+    assert.deepEqual(s.keys.map((k) => [k.x, k.y]), keys, `${kind} keeps the keys`);
+    await waitFrames(p);
+    await shot(p, `kind-${kind}`);
+  }
+  // Bezier from Catmull-Rom keeps the shape exactly: the same Bézier points.
+  await p.selectOption("#alpha", "0");
+  const crBez = await p.evaluate(() => [...window.inbetween.store.curve.toBezier()]);
+  await p.selectOption("#kind", "bezier");
+  const bez = await p.evaluate(() => [...window.inbetween.store.curve.toBezier()]);
+  assert.equal(bez.length, crBez.length);
+  bez.forEach((v, i) => assert.ok(Math.abs(v - crBez[i]) < 1e-9));
+  await p.selectOption("#kind", "catmull-rom");
+  await p.uncheck("#closed");
+  assert.equal(await p.evaluate(() => window.inbetween.store.curve.closed), false);
+  await waitFrames(p);
+  await shot(p, "open-curve");
+  await p.check("#closed");
+  assert.equal(await p.evaluate(() => window.inbetween.store.curve.closed), true);
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});
+
+test("scrubbing puts the object where Animation.positionAt says; retiming a key moves it", async () => {
+  const p = await fresh();
+  const box = await p.locator("#track").boundingBox();
+  await p.mouse.click(box.x + box.width * 0.4, box.y + box.height / 2);
+  await waitFrames(p);
+  const r = await p.evaluate(() => {
+    const { store, object } = window.inbetween;
+    const q = store.animation.positionAt(store.time);
+    return { playing: store.playing, time: store.time, duration: store.scene.duration, q: [...q], object };
+  });
+  assert.equal(r.playing, false, "scrubbing pauses");
+  assert.ok(Math.abs(r.time - 0.4 * r.duration) < 0.05 * r.duration);
+  assert.ok(Math.hypot(r.object.x - r.q[0], r.object.y - r.q[1]) < 1e-9);
+  await shot(p, "scrubbed");
+
+  // Drag the third key-time mark to the right: key times change, strictly increasing.
+  const mark = p.locator(".mark:not(.fixed)").nth(1);
+  const mb = await mark.boundingBox();
+  await p.mouse.move(mb.x + mb.width / 2, mb.y + mb.height / 2);
+  await p.mouse.down();
+  await p.mouse.move(mb.x + 40, mb.y + mb.height / 2, { steps: 4 });
+  await p.mouse.up();
+  const kt = await p.evaluate(() => [...window.inbetween.store.animation.keyTimes]);
+  const even = await p.evaluate(() => window.inbetween.store.scene.duration / window.inbetween.store.curve.segmentCount);
+  assert.ok(kt[2] > 2 * even + 0.05, `retimed: ${kt}`);
+  for (let i = 1; i < kt.length; i++) assert.ok(kt[i] > kt[i - 1]);
+
+  // Space plays again.
+  await p.focus("#stage");
+  await p.keyboard.press(" ");
+  assert.equal(await p.evaluate(() => window.inbetween.store.playing), true);
+  // Speed, ease, loop and orient controls reach the animation.
+  await p.selectOption("#speed", "constant");
+  await p.selectOption("#ease", JSON.stringify("cubic-in-out"));
+  await p.selectOption("#loop", "pingpong");
+  const spec = await p.evaluate(() => window.inbetween.store.scene);
+  assert.equal(spec.speed, "constant");
+  assert.equal(spec.ease, "cubic-in-out");
+  assert.equal(spec.loop, "pingpong");
+  await p.click("summary");
+  await shot(p, "ease-gallery");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});
+
+test("the scene survives a reload, imports a valid file, rejects a broken one, and shares a link", async () => {
+  const p = await fresh();
+  const [ax, ay] = await screen(p, 880, 540);
+  await p.mouse.click(ax, ay);
+  const edited = await scene(p);
+  await p.reload();
+  await p.waitForFunction(() => window.inbetween?.frames > 2);
+  assert.deepEqual((await scene(p)).keys, edited.keys, "autosaved and restored");
+
+  const dir = mkdtempSync(join(tmpdir(), "inbetween-"));
+  const good = join(dir, "good.json");
+  const doc = {
+    format: "inbetween-scene",
+    version: 1,
+    animation: { path: { kind: "natural", points: [[100, 100], [300, 400], [600, 150]] }, duration: 3, loop: "repeat" },
+  };
+  writeFileSync(good, JSON.stringify(doc));
+  await p.setInputFiles("#import", good);
+  await p.waitForFunction(() => window.inbetween.store.scene.kind === "natural");
+  assert.equal((await scene(p)).keys.length, 3);
+
+  for (const [name, text, why] of [
+    ["broken.json", "{ not json", /not JSON/],
+    ["version.json", JSON.stringify({ ...doc, version: 99 }), /version: must be 1/],
+    ["range.json", JSON.stringify({ ...doc, animation: { ...doc.animation, duration: -1 } }), /duration: must be > 0/],
+    ["big.json", " ".repeat(300 * 1024), /larger than 256 KB/],
+  ]) {
+    const f = join(dir, name);
+    writeFileSync(f, text);
+    const beforeImport = await scene(p);
+    await p.setInputFiles("#import", f);
+    await p.waitForFunction(() => document.getElementById("status").textContent.includes("Import failed"));
+    assert.match(await p.textContent("#status"), why, name);
+    assert.deepEqual(await scene(p), beforeImport, `${name} leaves the scene untouched`);
+  }
+  await shot(p, "import-error");
+
+  // The share link carries the scene to a fresh page.
+  await p.click("#share");
+  const url = await p.inputValue("#share-url");
+  assert.match(url, /#scene=/);
+  const q = await page(env, url.slice(env.url.length));
+  assert.equal(await q.evaluate(() => window.inbetween.store.scene.kind), "natural");
+  assert.deepEqual(await scene(q), await scene(p));
+  await q.context().close();
+
+  // Reset brings back the default scene, and undo brings the imported one back.
+  await p.click("#reset");
+  assert.equal((await scene(p)).kind, "catmull-rom");
+  await p.click("#undo");
+  assert.equal((await scene(p)).kind, "natural");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});
+
+test("dragging a key on a 200-key curve keeps the page's work per frame small", async () => {
+  const p = await fresh();
+  await p.evaluate(() => {
+    const { store } = window.inbetween;
+    const keys = Array.from({ length: 200 }, (_, i) => ({
+      x: 40 + (880 * i) / 199,
+      y: 300 + 200 * Math.sin(i * 0.35),
+      angle: 0,
+      scale: 1,
+    }));
+    store.commit({ ...store.scene, keys, closed: false, keyTimes: null });
+  });
+  const k = (await scene(p)).keys[100];
+  const [kx, ky] = await screen(p, k.x, k.y);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.evaluate(() => (window.inbetween.frameMs.length = 0));
+  for (let i = 1; i <= 60; i++) {
+    await p.mouse.move(kx + i * 1.5, ky + Math.sin(i / 5) * 20);
+    await waitFrames(p, 1);
+  }
+  await p.mouse.up();
+  const ms = await p.evaluate(() => [...window.inbetween.frameMs].sort((a, b) => a - b));
+  const p95 = ms[Math.floor(ms.length * 0.95)];
+  console.log(`200-key drag: ${ms.length} frames, median ${ms[ms.length >> 1].toFixed(2)} ms, p95 ${p95.toFixed(2)} ms per frame`);
+  assert.ok(p95 <= 8 * 2, `p95 ${p95} ms (goal 8 ms, asserted with 2× slack)`);
+  await shot(p, "drag-200-keys");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});
+
+test("a corrupted saved scene and a broken share link are reported and replaced by the default", async () => {
+  const p = await page(env, "");
+  await p.evaluate(() => localStorage.setItem("inbetween.scene", "{{{ corrupted"));
+  await p.reload();
+  await p.waitForFunction(() => window.inbetween?.frames > 2);
+  assert.match(await p.textContent("#status"), /saved scene could not be read/);
+  assert.equal((await scene(p)).keys.length, 7);
+  const q = await page(env, "#scene=%%%notbase64");
+  assert.match(await q.textContent("#status"), /link's scene could not be read/);
+  assert.equal((await scene(q)).keys.length, 7);
+  assert.deepEqual(p.errors, []);
+  assert.deepEqual(q.errors, []);
+  await p.context().close();
+  await q.context().close();
+});
