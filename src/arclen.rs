@@ -21,7 +21,7 @@ use crate::segment::Segment;
 use glam::DVec3;
 
 /// The accuracy of each piece of the quadrature, relative to its segment's polygon length.
-pub const ARC_ACCURACY: f64 = 1e-14;
+pub const ARC_ACCURACY: f64 = 1e-12;
 
 /// The deepest a segment's quadrature halves: pieces of `2⁻⁴⁰` of a segment.
 const MAX_DEPTH: u32 = 40;
@@ -162,9 +162,17 @@ fn solve(seg: &Segment, ta: f64, sa: f64, tb: f64, sb: f64, s: f64) -> f64 {
         return tb;
     }
     let (mut lo, mut hi) = (ta, tb);
-    let mut t = ta + (tb - ta) * (s - sa) / (sb - sa);
+    // A second-order guess, Δt = Δs/v − v′Δs²/(2v³), else the linear one.
+    let mut t = predict(seg, ta, s - sa).unwrap_or(-1.0);
+    if !(t > ta && t < tb) {
+        t = ta + (tb - ta) * (s - sa) / (sb - sa);
+    }
+    let done = 1e-14 * (sb - sa);
     for _ in 0..60 {
         let f = sa + gauss_length(seg, ta, t) - s;
+        if f.abs() <= done {
+            return t;
+        }
         if f < 0.0 {
             lo = t;
         } else {
@@ -228,26 +236,125 @@ impl Curve {
 
     /// `count ≥ 2` points equally spaced along the curve, both ends included, appended to
     /// `out` with `dim` coordinates each.
+    ///
+    /// The points are found in order, each from the last: a second-order step of the
+    /// inverse, `Δt = Δs/v − v′Δs²/(2v³)` (`v = |Q′|`), then one Newton correction with the
+    /// arc length of the short step by 5-point Gauss–Legendre. Where that would not be
+    /// safe (near zero speed, across a segment's end, or a correction that is not small),
+    /// the table's own search is used instead. Either way the spacing is within the
+    /// table's error bound.
     pub fn sample_evenly_into(&self, count: usize, out: &mut Vec<f64>) {
         let table = self.arc_table();
+        let segs = self.segments();
         let len = table.length();
         let dim = self.dim();
+        let m = segs.len();
         out.reserve(count * dim);
-        for k in 0..count {
-            let p = if k + 1 == count {
-                let m = self.segment_count();
-                if self.is_closed() {
-                    self.segments()[0].bez.p0
-                } else {
-                    self.segments()[m - 1].bez.p3
-                }
-            } else {
-                let (i, t) = table.locate(self.segments(), len * k as f64 / (count - 1) as f64);
-                self.segments()[i].eval(t)
+        let push = |p: DVec3, out: &mut Vec<f64>| out.extend_from_slice(&p.to_array()[..dim]);
+        push(segs[0].bez.p0, out);
+        let step = len / (count - 1) as f64;
+        // The last point found: segment, local t, arc length from the start; and the
+        // table's piece that holds it.
+        let (mut i, mut t, mut s) = (0usize, 0.0f64, 0.0f64);
+        let mut piece = table.first[0];
+        for k in 1..count - 1 {
+            let target = step * k as f64;
+            while i + 1 < m && table.seg_start[i + 1] < target {
+                i += 1;
+                (t, s) = (0.0, table.seg_start[i]);
+                piece = table.first[i];
+            }
+            while piece + 2 < table.first[i + 1] && table.nodes[piece + 1].1 < target {
+                piece += 1;
+            }
+            // Step from whichever is nearer below the target: the last point or the piece's start.
+            let (pt, ps) = table.nodes[piece];
+            if ps > s {
+                (t, s) = (pt, ps);
+            }
+            let seg = &segs[i];
+            let next = step_along(
+                seg,
+                t,
+                target - s,
+                table.seg_start[i + 1] - table.seg_start[i],
+            );
+            t = match next {
+                Some(t1) => t1,
+                None => table.locate(segs, target).1,
             };
-            out.extend_from_slice(&p.to_array()[..dim]);
+            s = target;
+            push(seg.eval(t), out);
+        }
+        let end = if self.is_closed() {
+            segs[0].bez.p0
+        } else {
+            segs[m - 1].bez.p3
+        };
+        push(end, out);
+    }
+}
+
+/// 5-point Gauss–Legendre nodes (positive half, centre first) and weights.
+const GL5_X: [f64; 3] = [0.0, 0.538_469_310_105_683_1, 0.906_179_845_938_664];
+const GL5_W: [f64; 3] = [
+    0.568_888_888_888_888_9,
+    0.478_628_670_499_366_5,
+    0.236_926_885_056_189_1,
+];
+
+fn gauss5_length(seg: &Segment, a: f64, b: f64) -> f64 {
+    let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
+    let mut sum = GL5_W[0] * seg.deriv(c).length();
+    for k in 1..3 {
+        let dx = h * GL5_X[k];
+        sum += GL5_W[k] * (seg.deriv(c - dx).length() + seg.deriv(c + dx).length());
+    }
+    sum * h
+}
+
+/// The second-order inverse step `t0 + Δs/v − v′Δs²/(2v³)`, where the speed is not zero.
+fn predict(seg: &Segment, t0: f64, ds: f64) -> Option<f64> {
+    let d1 = seg.deriv(t0);
+    let v = d1.length();
+    if !(v > 0.0) {
+        return None;
+    }
+    let dv = d1.dot(seg.deriv2(t0)) / v;
+    Some(t0 + ds / v - dv * ds * ds / (2.0 * v * v * v))
+}
+
+/// The `t` at arc length `ds` past `t0` in `seg` (whose length is `seg_len`), or `None`
+/// where the fast step is not safe.
+fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
+    if !(seg.deriv(t0).length() > 1e-3 * seg_len) || ds < 0.0 {
+        return None;
+    }
+    let mut t1 = predict(seg, t0, ds)?;
+    if !(t1 > t0 && t1 <= 1.0) {
+        return None;
+    }
+    for _ in 0..4 {
+        let err = ds
+            - if ds < 1e-2 * seg_len {
+                gauss5_length(seg, t0, t1)
+            } else {
+                gauss_length(seg, t0, t1)
+            };
+        let v1 = seg.deriv(t1).length();
+        // A correction larger than a tenth of the step means the step was not short.
+        if !(v1 > 0.0) || err.abs() > 0.1 * ds {
+            return None;
+        }
+        t1 += err / v1;
+        if !(t1 > t0 && t1 <= 1.0) {
+            return None;
+        }
+        if err.abs() <= 1e-9 * ds {
+            break;
         }
     }
+    Some(t1)
 }
 
 #[cfg(test)]
