@@ -317,7 +317,7 @@ fn gauss5_length(seg: &Segment, a: f64, b: f64) -> f64 {
 fn predict(seg: &Segment, t0: f64, ds: f64) -> Option<f64> {
     let d1 = seg.deriv(t0);
     let v = d1.length();
-    if !(v > 0.0) {
+    if v <= 0.0 {
         return None;
     }
     let dv = d1.dot(seg.deriv2(t0)) / v;
@@ -327,7 +327,7 @@ fn predict(seg: &Segment, t0: f64, ds: f64) -> Option<f64> {
 /// The `t` at arc length `ds` past `t0` in `seg` (whose length is `seg_len`), or `None`
 /// where the fast step is not safe.
 fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
-    if !(seg.deriv(t0).length() > 1e-3 * seg_len) || ds < 0.0 {
+    if seg.deriv(t0).length() <= 1e-3 * seg_len || ds < 0.0 {
         return None;
     }
     let mut t1 = predict(seg, t0, ds)?;
@@ -343,7 +343,7 @@ fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
             };
         let v1 = seg.deriv(t1).length();
         // A correction larger than a tenth of the step means the step was not short.
-        if !(v1 > 0.0) || err.abs() > 0.1 * ds {
+        if v1 <= 0.0 || err.abs() > 0.1 * ds {
             return None;
         }
         t1 += err / v1;
