@@ -31,18 +31,29 @@ pub fn segments(c: &[DVec3], closed: bool) -> Vec<Segment> {
     hermite::segments(c, &d, closed)
 }
 
-/// Solve `a[i] x[i−1] + b[i] x[i] + c[i] x[i+1] = r[i]` (`a[0]`, `c[n−1]` unused).
-fn thomas(a: &[f64], b: &[f64], c: &[f64], r: &[DVec3]) -> Vec<DVec3> {
+/// Solve the tridiagonal system with every off-diagonal entry 1 and the diagonal
+/// `[first, 4, …, 4, last]` (the Thomas algorithm: forward elimination, back substitution).
+fn solve_141(first: f64, last: f64, r: &[DVec3]) -> Vec<DVec3> {
     let n = r.len();
-    let mut cp = vec![0.0; n];
-    let mut x = vec![DVec3::ZERO; n];
-    let mut denom = b[0];
-    cp[0] = c[0] / denom;
-    x[0] = r[0] / denom;
+    let diag = |i: usize| {
+        if i == 0 {
+            first
+        } else if i == n - 1 {
+            last
+        } else {
+            4.0
+        }
+    };
+    // cp[i] = c[i] / denom; x holds the eliminated right-hand side, then the solution.
+    let mut cp = Vec::with_capacity(n);
+    let mut x = Vec::with_capacity(n);
+    let mut denom = diag(0);
+    cp.push(1.0 / denom);
+    x.push(r[0] / denom);
     for i in 1..n {
-        denom = b[i] - a[i] * cp[i - 1];
-        cp[i] = c[i] / denom;
-        x[i] = (r[i] - a[i] * x[i - 1]) / denom;
+        denom = diag(i) - cp[i - 1];
+        cp.push(1.0 / denom);
+        x.push((r[i] - x[i - 1]) / denom);
     }
     for i in (0..n - 1).rev() {
         x[i] = x[i] - cp[i] * x[i + 1];
@@ -52,33 +63,24 @@ fn thomas(a: &[f64], b: &[f64], c: &[f64], r: &[DVec3]) -> Vec<DVec3> {
 
 fn open_tangents(c: &[DVec3]) -> Vec<DVec3> {
     let n = c.len();
-    let mut b = vec![4.0; n];
-    b[0] = 2.0;
-    b[n - 1] = 2.0;
-    let ones = vec![1.0; n];
     let r: Vec<DVec3> = (0..n)
         .map(|i| 3.0 * (c[(i + 1).min(n - 1)] - c[i.saturating_sub(1)]))
         .collect();
-    thomas(&ones, &b, &ones, &r)
+    solve_141(2.0, 2.0, &r)
 }
 
 fn periodic_tangents(c: &[DVec3]) -> Vec<DVec3> {
     let n = c.len();
-    let r: Vec<DVec3> = (0..n)
-        .map(|i| 3.0 * (c[(i + 1) % n] - c[(i + n - 1) % n]))
-        .collect();
-    // A = T + u vᵀ with u = [γ, 0, …, 0, 1], v = [1, 0, …, 0, 1/γ] and γ = −b[0]
+    let r: Vec<DVec3> = (0..n).map(|i| 3.0 * (c[(i + 1) % n] - c[(i + n - 1) % n])).collect();
+    // A = T + u vᵀ with u = [γ, 0, …, 0, 1], v = [1, 0, …, 0, 1/γ] and γ = −4
     // (Numerical Recipes, §2.7): solve T x = r and T z = u, then x − z (v·x)/(1 + v·z).
     let gamma = -4.0;
-    let ones = vec![1.0; n];
-    let mut b = vec![4.0; n];
-    b[0] -= gamma;
-    b[n - 1] -= 1.0 / gamma;
-    let x = thomas(&ones, &b, &ones, &r);
+    let (first, last) = (4.0 - gamma, 4.0 - 1.0 / gamma);
+    let x = solve_141(first, last, &r);
     let mut u = vec![DVec3::ZERO; n];
     u[0] = DVec3::splat(gamma);
     u[n - 1] = DVec3::ONE;
-    let z = thomas(&ones, &b, &ones, &u);
+    let z = solve_141(first, last, &u);
     let factor = (x[0] + x[n - 1] / gamma) / (DVec3::ONE + z[0] + z[n - 1] / gamma);
     x.iter().zip(&z).map(|(x, z)| *x - factor * *z).collect()
 }
