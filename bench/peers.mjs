@@ -36,12 +36,9 @@ function spacingError(pts) {
 
 for (const n of [1000, 10000]) {
   let ours = null, theirs = null;
-  const tOurs = median(() => (ours = curve.sampleEvenly(n)), 9, 2);
-  const tThree = median(() => {
-    three.arcLengthDivisions = 200; // three's default table
-    three.needsUpdate = true;
-    theirs = three.getSpacedPoints(n - 1);
-  }, 9, 2);
+  const tOurs = median(() => (ours = curve.sampleEvenly(n)), 21, 3);
+  // Both keep their arc-length tables between calls (three's default: 200 chords).
+  const tThree = median(() => (theirs = three.getSpacedPoints(n - 1)), 21, 3);
   const flat = new Float64Array(theirs.flatMap((p) => [p.x, p.y]));
   row(`sampleEvenly(${n}) vs getSpacedPoints`, tOurs, tThree,
     `spacing error ${spacingError(ours).toExponential(1)} vs ${spacingError(flat).toExponential(1)}`);

@@ -336,7 +336,7 @@ fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
     }
     for _ in 0..4 {
         let err = ds
-            - if ds < 1e-2 * seg_len {
+            - if ds < 0.1 * seg_len {
                 gauss5_length(seg, t0, t1)
             } else {
                 gauss_length(seg, t0, t1)

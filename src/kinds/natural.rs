@@ -71,7 +71,9 @@ fn open_tangents(c: &[DVec3]) -> Vec<DVec3> {
 
 fn periodic_tangents(c: &[DVec3]) -> Vec<DVec3> {
     let n = c.len();
-    let r: Vec<DVec3> = (0..n).map(|i| 3.0 * (c[(i + 1) % n] - c[(i + n - 1) % n])).collect();
+    let r: Vec<DVec3> = (0..n)
+        .map(|i| 3.0 * (c[(i + 1) % n] - c[(i + n - 1) % n]))
+        .collect();
     // A = T + u vᵀ with u = [γ, 0, …, 0, 1], v = [1, 0, …, 0, 1/γ] and γ = −4
     // (Numerical Recipes, §2.7): solve T x = r and T z = u, then x − z (v·x)/(1 + v·z).
     let gamma = -4.0;
