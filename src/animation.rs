@@ -12,7 +12,7 @@
 //! path and carries it on around a closed one. Rotations and channels are evaluated at the
 //! same segment and local `t` as the position, so they share the path's kind and timing.
 
-use crate::curve::Curve;
+use crate::curve::{coordinate, Curve};
 use crate::ease::Ease;
 use crate::error::{finite, SpecError};
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
@@ -143,6 +143,14 @@ impl AnimationSpec {
     ];
 }
 
+/// The shortest and longest durations accepted, in seconds: beyond them speeds and key
+/// times lose their meaning in f64.
+pub const MIN_DURATION: f64 = 1e-6;
+pub const MAX_DURATION: f64 = 1e9;
+
+/// The smallest gap between key times, as a fraction of the duration.
+pub const MIN_KEY_GAP: f64 = 1e-9;
+
 /// The most frames `inbetweens` returns.
 pub const MAX_FRAMES: usize = 1 << 20;
 
@@ -180,8 +188,8 @@ pub struct Place {
     pub t: f64,
     /// `u` on the path.
     pub u: f64,
-    /// `d t / d time`, signed (negative while going backwards).
-    pub rate: f64,
+    /// The speed `|dQ/dtime|` along the path.
+    pub speed: f64,
     /// Arc length travelled in this cycle.
     pub travelled: f64,
     /// +1 forwards, −1 backwards (the second half of pingpong).
@@ -227,6 +235,11 @@ fn increasing(field: &str, v: &[f64], first: f64, last: f64) -> Result<(), SpecE
             );
             return Err(SpecError::new(format!("{field}[{i}]"), rule));
         }
+        if v[i] - v[i - 1] < MIN_KEY_GAP * last {
+            let rule =
+                format!("must be at least {MIN_KEY_GAP:e} of the duration after the one before");
+            return Err(SpecError::new(format!("{field}[{i}]"), rule));
+        }
     }
     Ok(())
 }
@@ -240,6 +253,12 @@ impl Animation {
                 "duration",
                 format!("must be > 0, got {duration}"),
             ));
+        }
+        if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
+            let rule = format!(
+                "must be in [{MIN_DURATION:e}, {MAX_DURATION:e}] seconds, got {duration:e}"
+            );
+            return Err(SpecError::new("duration", rule));
         }
         let m = path.segment_count();
         let key_times = match &spec.key_times {
@@ -313,7 +332,7 @@ impl Animation {
             let mut angles = Vec::with_capacity(n);
             for (i, k) in keys.iter().enumerate() {
                 match k {
-                    Value::Scalar(a) => angles.push(finite(&format!("rotations[{i}]"), *a)?),
+                    Value::Scalar(a) => angles.push(coordinate(&format!("rotations[{i}]"), *a)?),
                     Value::Vector(_) => {
                         let rule = "a 2D rotation is an angle in radians";
                         return Err(SpecError::new(format!("rotations[{i}]"), rule));
@@ -401,7 +420,7 @@ impl Animation {
             }
             let mut p = [0.0; 3];
             for (j, x) in s.iter().enumerate() {
-                p[j] = finite(&format!("{field}[{i}]"), *x)?;
+                p[j] = coordinate(&format!("{field}[{i}]"), *x)?;
             }
             pts.push(DVec3::from_array(p));
         }
@@ -504,28 +523,24 @@ impl Animation {
             (0.0, e.v.clamp(0.0, 1.0))
         };
         let held = !closed && (e.v < 0.0 || e.v > 1.0);
-        let rate_factor = if held { 0.0 } else { 1.0 };
-        let (segment, lt, rate) = match self.speed {
+        let e_rate = if held { 0.0 } else { e_rate.abs() };
+        let (segment, lt, speed) = match self.speed {
             Speed::Keyed => {
+                // Segment i runs by its own t over [kt[i], kt[i+1]]: dt/dtime = ė·D/span.
                 let x = frac * self.duration;
                 let kt = &self.key_times;
                 let i = kt[1..m].partition_point(|&k| k <= x);
                 let span = kt[i + 1] - kt[i];
                 let lt = ((x - kt[i]) / span).clamp(0.0, 1.0);
-                (i, lt, e_rate * self.duration / span * rate_factor)
+                let v = self.path.segments()[i].deriv(lt).length();
+                (i, lt, v * (e_rate * (self.duration / span)))
             }
             Speed::Constant => {
                 let (i, lt) = self
                     .path
                     .arc_table()
                     .locate(self.path.segments(), frac * len);
-                let speed = self.path.segments()[i].deriv(lt).length();
-                let rate = if speed > 0.0 {
-                    e_rate * len / speed
-                } else {
-                    0.0
-                };
-                (i, lt, rate * rate_factor)
+                (i, lt, e_rate * len)
             }
         };
         let u = self.path.u_of(segment, lt);
@@ -546,7 +561,7 @@ impl Animation {
             segment,
             t: lt,
             u,
-            rate,
+            speed,
             travelled,
             direction,
         }
@@ -564,8 +579,7 @@ impl Animation {
 
     /// The speed `|dQ/dtime| ≥ 0`.
     pub fn speed_at(&self, t: f64) -> f64 {
-        let p = self.place(t);
-        self.path.segments()[p.segment].deriv(p.t).length() * p.rate.abs()
+        self.place(t).speed
     }
 
     /// 2D: `[x, y, angle]`; 3D: `[x, y, z, qx, qy, qz, qw]`.

@@ -26,6 +26,9 @@ pub const ARC_ACCURACY: f64 = 1e-12;
 /// The deepest a segment's quadrature halves: pieces of `2⁻⁴⁰` of a segment.
 const MAX_DEPTH: u32 = 40;
 
+/// The most pieces one segment's quadrature splits into (a near-cusp takes a few dozen).
+const MAX_SPLITS: usize = 1 << 12;
+
 /// 8-point Gauss–Legendre nodes on [−1, 1] (positive half) and weights.
 const GL8_X: [f64; 4] = [
     0.183_434_642_495_649_8,
@@ -73,7 +76,6 @@ impl ArcTable {
         for seg in segments {
             table.first.push(table.nodes.len());
             table.nodes.push((0.0, s));
-            let accuracy = ARC_ACCURACY * seg.bez.polygon_length();
             let mut breaks = [1.0; 3];
             for (b, r) in breaks
                 .iter_mut()
@@ -82,14 +84,21 @@ impl ArcTable {
                 *b = r;
             }
             breaks.sort_by(f64::total_cmp);
+            let mut q = Quadrature {
+                seg,
+                accuracy: ARC_ACCURACY * seg.bez.polygon_length(),
+                s,
+                budget: MAX_SPLITS,
+                nodes: &mut table.nodes,
+            };
             let mut a = 0.0;
             for &b in &breaks {
                 if b > a {
-                    let whole = gauss_length(seg, a, b);
-                    piece(seg, a, b, whole, accuracy, 0, &mut s, &mut table.nodes);
+                    q.piece(a, b, gauss_length(seg, a, b), 0);
                     a = b;
                 }
             }
+            s = q.s;
             table.seg_start.push(s);
         }
         table.first.push(table.nodes.len());
@@ -127,28 +136,36 @@ impl ArcTable {
     }
 }
 
-/// Accept `[a, b]` or halve it; append the ends of accepted pieces to `nodes`.
-#[allow(clippy::too_many_arguments)]
-fn piece(
-    seg: &Segment,
-    a: f64,
-    b: f64,
-    whole: f64,
+/// The adaptive quadrature of one segment, appending the ends of accepted pieces.
+struct Quadrature<'a> {
+    seg: &'a Segment,
     accuracy: f64,
-    depth: u32,
-    s: &mut f64,
-    nodes: &mut Vec<(f64, f64)>,
-) {
-    let m = 0.5 * (a + b);
-    let (l, r) = (gauss_length(seg, a, m), gauss_length(seg, m, b));
-    if depth >= MAX_DEPTH || (l + r - whole).abs() <= accuracy {
-        *s += l;
-        nodes.push((m, *s));
-        *s += r;
-        nodes.push((b, *s));
-    } else {
-        piece(seg, a, m, l, accuracy, depth + 1, s, nodes);
-        piece(seg, m, b, r, accuracy, depth + 1, s, nodes);
+    /// Arc length so far, from the curve's start.
+    s: f64,
+    /// Splits left: bounds the work where rounding keeps the halves from agreeing.
+    budget: usize,
+    nodes: &'a mut Vec<(f64, f64)>,
+}
+
+impl Quadrature<'_> {
+    /// Accept `[a, b]` (whose 8-point estimate is `whole`) or halve it. A piece is also
+    /// accepted when the halves agree to rounding (32 ulps), which huge or subnormal
+    /// coordinates can make coarser than `accuracy`.
+    fn piece(&mut self, a: f64, b: f64, whole: f64, depth: u32) {
+        let m = 0.5 * (a + b);
+        let (l, r) = (gauss_length(self.seg, a, m), gauss_length(self.seg, m, b));
+        let diff = (l + r - whole).abs();
+        let settled = diff <= self.accuracy || diff <= 32.0 * f64::EPSILON * (l + r);
+        if depth >= MAX_DEPTH || self.budget == 0 || settled {
+            self.s += l;
+            self.nodes.push((m, self.s));
+            self.s += r;
+            self.nodes.push((b, self.s));
+        } else {
+            self.budget -= 1;
+            self.piece(a, m, l, depth + 1);
+            self.piece(m, b, r, depth + 1);
+        }
     }
 }
 

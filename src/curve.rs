@@ -76,6 +76,18 @@ pub struct Joint {
     pub class: Continuity,
 }
 
+/// `x` as a coordinate: finite and within ±[`MAX_COORDINATE`], or an error naming `field`.
+pub fn coordinate(field: &str, x: f64) -> Result<f64, SpecError> {
+    finite(field, x)?;
+    if x.abs() > MAX_COORDINATE {
+        return Err(SpecError::new(
+            field,
+            format!("must be within ±{MAX_COORDINATE:e}, got {x:e}"),
+        ));
+    }
+    Ok(x)
+}
+
 /// The points of a spec as vectors, checked: 2 or 3 coordinates, all alike, finite.
 fn vectors(field: &str, points: &[Vec<f64>], dim: usize) -> Result<Vec<DVec3>, SpecError> {
     points
@@ -92,13 +104,11 @@ fn vectors(field: &str, points: &[Vec<f64>], dim: usize) -> Result<Vec<DVec3>, S
             let mut v = [0.0; 3];
             for (j, &x) in p.iter().enumerate() {
                 // Named only on failure: building the name for every coordinate is slow.
-                if !x.is_finite() || x.abs() > MAX_COORDINATE {
-                    let name = format!("{field}[{i}][{j}]");
-                    finite(&name, x)?;
-                    let rule = format!("must be within ±{MAX_COORDINATE:e}");
-                    return Err(SpecError::new(name, rule));
-                }
-                v[j] = x;
+                v[j] = if x.is_finite() && x.abs() <= MAX_COORDINATE {
+                    x
+                } else {
+                    coordinate(&format!("{field}[{i}][{j}]"), x)?
+                };
             }
             Ok(DVec3::from_array(v))
         })

@@ -172,12 +172,15 @@ fn wang_count(seg: &Segment, tol: f64) -> f64 {
     (0.75 * m / tol).sqrt().ceil().max(1.0)
 }
 
-/// The density `√(|Q′ × Q″| / |Q′|)` at `t` (0 where the speed vanishes).
+/// The density `√(|Q′ × Q″| / |Q′|)` at `t`. At a cusp the speed vanishes and the density
+/// peaks like `|t − t₀|^(−½)`, integrable; the speed is floored at 1e-9 of the segment's
+/// control polygon so that a sample right at the cusp stays finite.
 fn density(seg: &Segment, t: f64) -> f64 {
     let d1 = seg.deriv(t);
-    let speed = d1.length();
+    let floor = 1e-9 * seg.bez.polygon_length();
+    let speed = d1.length().max(floor);
     if speed == 0.0 {
-        return 0.0;
+        return 0.0; // the segment is a point
     }
     (d1.cross(seg.deriv2(t)).length() / speed).sqrt()
 }
@@ -330,7 +333,11 @@ fn segment_polyline(
 ) -> Result<(), SpecError> {
     // Start a little above the estimate: the κL²/8 model is asymptotic, and a first try
     // that passes saves a second pass over the segment.
-    let mut n = candidate_at_least((estimate(table, tol) * START_MARGIN).ceil() as usize);
+    let first = (estimate(table, tol) * START_MARGIN).ceil();
+    if first.is_nan() || first > budget as f64 {
+        return Err(too_many("tolerance")); // also where the estimate is not finite
+    }
+    let mut n = candidate_at_least(first as usize);
     let mut ts = Vec::with_capacity(n + 1);
     let start = out.len();
     let at = |t: f64| {

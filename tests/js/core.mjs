@@ -2,6 +2,7 @@
 import { readFileSync } from "node:fs";
 import * as core from "../../www/pkg/inbetween.js";
 
-core.initSync({ module: readFileSync(new URL("../../www/pkg/inbetween_bg.wasm", import.meta.url)) });
+/** The instance's exports (its `memory` among them). */
+export const wasm = core.initSync({ module: readFileSync(new URL("../../www/pkg/inbetween_bg.wasm", import.meta.url)) });
 
 export default core;

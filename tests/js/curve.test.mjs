@@ -94,3 +94,21 @@ test("nearest picks the closest curve point", () => {
   assert.throws(() => c.nearest([1, 2, 3]), /point: must have 2 coordinates/);
   assert.throws(() => c.nearest([1, NaN]), /point\[1\]: must be a finite number/);
 });
+
+test("building and freeing 100,000 Curves keeps wasm memory bounded", async () => {
+  const { wasm } = await import("./core.mjs");
+  const spec = { kind: "natural", points: KEYS, closed: true };
+  const warm = () => {
+    for (let i = 0; i < 1000; i++) {
+      const c = new Curve(spec);
+      c.length(); // builds and keeps the arc-length table too
+      c.free();
+    }
+  };
+  warm();
+  const before = wasm.memory.buffer.byteLength;
+  for (let k = 0; k < 100; k++) warm();
+  const after = wasm.memory.buffer.byteLength;
+  console.log(`wasm memory: ${before} bytes before, ${after} after 100,000 Curves`);
+  assert.ok(after <= before + 64 * 1024, `memory grew from ${before} to ${after}`);
+});

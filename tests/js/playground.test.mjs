@@ -277,3 +277,73 @@ test("a corrupted saved scene and a broken share link are reported and replaced 
   await p.context().close();
   await q.context().close();
 });
+
+test("the page has a strict Content-Security-Policy and renders scene text as text", async () => {
+  const p = await page(env, "");
+  const csp = await p.getAttribute('meta[http-equiv="Content-Security-Policy"]', "content");
+  assert.match(csp, /default-src 'self'/);
+  assert.match(csp, /script-src 'self' 'wasm-unsafe-eval'(;|$)/);
+  assert.doesNotMatch(csp, /'unsafe-inline'|'unsafe-eval'/);
+  // A shared scene whose title carries markup: shown as text, no element made from it.
+  const title = '<img src=x onerror="window.pwned=1"><b>bold</b>';
+  const url = await p.evaluate((title) => {
+    const doc = {
+      format: "inbetween-scene",
+      version: 1,
+      title,
+      animation: { path: { kind: "linear", points: [[100, 100], [800, 500]] }, duration: 2 },
+    };
+    const bytes = new TextEncoder().encode(JSON.stringify(doc));
+    let bin = "";
+    for (const b of bytes) bin += String.fromCharCode(b);
+    return "#scene=" + btoa(bin).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
+  }, title);
+  const q = await page(env, url);
+  assert.equal(await q.textContent("#title"), title);
+  assert.equal(await q.evaluate(() => document.querySelectorAll("#title *").length), 0);
+  assert.equal(await q.evaluate(() => window.pwned), undefined);
+  assert.deepEqual(p.errors, []);
+  assert.deepEqual(q.errors, []);
+  await p.context().close();
+  await q.context().close();
+});
+
+test("with an injected clock, 24 simulated hours show no drift and no growth of memory", async () => {
+  const init = () => {
+    window.inbetweenClock = { ms: 0, now() { return this.ms; } };
+  };
+  const p = await page(env, "", { init });
+  await p.evaluate(() => localStorage.clear());
+  const step = async (ms) =>
+    p.evaluate((ms) => new Promise((done) => {
+      window.inbetweenClock.ms += ms;
+      const f0 = window.inbetween.frames;
+      const tick = () => (window.inbetween.frames > f0 ? done() : requestAnimationFrame(tick));
+      requestAnimationFrame(tick);
+    }), ms);
+  const check = () => p.evaluate(() => {
+    const { store, object, clock } = window.inbetween;
+    const q = store.animation.positionAt(clock.ms / 1000);
+    return {
+      drift: Math.hypot(object.x - q[0], object.y - q[1]),
+      lag: Math.abs(store.time - clock.ms / 1000),
+      heap: performance.memory?.usedJSHeapSize ?? 0,
+    };
+  });
+  await step(16);
+  const start = await check();
+  let worst = 0;
+  const frames = 300;
+  for (let k = 0; k < frames; k++) {
+    await step((24 * 3600 * 1000) / frames + 0.37); // an awkward step: not a multiple of the duration
+    const c = await check();
+    worst = Math.max(worst, c.drift);
+    assert.ok(c.lag < 1e-6, `time lags the clock by ${c.lag} s`);
+  }
+  const end = await check();
+  console.log(`24 h: worst drift ${worst.toExponential(2)} px, JS heap ${start.heap} → ${end.heap} bytes`);
+  assert.ok(worst < 1e-6, `object drifted ${worst} px from Animation.positionAt`);
+  if (start.heap) assert.ok(end.heap < start.heap + 8 * 1024 * 1024, "JS heap grew by more than 8 MB");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

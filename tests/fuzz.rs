@@ -1,0 +1,226 @@
+//! Property-based fuzzing of specs and queries (native): nasty numbers everywhere — NaN,
+//! ±∞, 1e308, subnormals, duplicate points, zero tangents, huge counts. Nothing panics;
+//! every spec is either an error naming a field or a curve whose every output is finite.
+//!
+//! The test command runs proptest's default case count (256 per property, seeded by
+//! proptest's own persistence); the long run is
+//! `PROPTEST_CASES=1000000 cargo test --release --test fuzz`.
+#![cfg(not(target_arch = "wasm32"))]
+
+use glam::DVec3;
+use inbetween::animation::{Animation, AnimationSpec, LoopMode, Orient, Speed, Value};
+use inbetween::ease::Ease;
+use inbetween::spec::deserialize_named;
+use inbetween::{Curve, CurveSpec, Kind};
+use proptest::prelude::*;
+use proptest::strategy::ValueTree;
+use std::collections::BTreeMap;
+
+/// Numbers a careless or hostile caller sends: mostly ordinary, some at the edges of
+/// f64, a few invalid (so that most specs build and the queries get exercised).
+fn nasty() -> impl Strategy<Value = f64> {
+    prop_oneof![
+        120 => -1000.0..1000.0f64,
+        20 => -1e6..1e6f64,
+        4 => Just(0.0),
+        4 => Just(-0.0),
+        4 => Just(1e100),
+        4 => Just(-1e100),
+        4 => Just(5e-324),
+        4 => Just(1e-310),
+        1 => Just(f64::NAN),
+        1 => Just(f64::INFINITY),
+        1 => Just(f64::NEG_INFINITY),
+        1 => Just(1e308),
+    ]
+}
+
+/// Mostly well-formed points, some of another dimension, some repeated.
+fn points() -> impl Strategy<Value = Vec<Vec<f64>>> {
+    (
+        prop::collection::vec((prop::collection::vec(nasty(), 2..=3), any::<u8>()), 0..10),
+        2usize..=3,
+    )
+        .prop_map(|(raw, dim)| {
+            let mut out: Vec<Vec<f64>> = Vec::new();
+            for (mut p, how) in raw {
+                match how % 8 {
+                    0 if !out.is_empty() => p = out[out.len() - 1].clone(), // a duplicate
+                    1 => {}                                                 // any dimension
+                    _ => p.resize(dim, 0.0),
+                }
+                out.push(p);
+            }
+            out
+        })
+}
+
+fn kind() -> impl Strategy<Value = Kind> {
+    prop::sample::select(Kind::ALL.to_vec())
+}
+
+fn curve_spec() -> impl Strategy<Value = CurveSpec> {
+    (
+        kind(),
+        points(),
+        any::<bool>(),
+        any::<u8>(),
+        nasty(),
+        nasty(),
+        any::<Option<bool>>(),
+    )
+        .prop_map(|(kind, points, closed, t, alpha, tension, clamped)| {
+            let tangents = match t % 4 {
+                0 => None,
+                1 => Some(points.iter().map(|p| vec![0.0; p.len()]).collect()), // zero tangents
+                _ => Some(
+                    points
+                        .iter()
+                        .map(|p| p.iter().map(|x| x * 0.5 - 3.0).collect())
+                        .collect(),
+                ),
+            };
+            let mut s = CurveSpec::new(kind, points);
+            s.closed = closed;
+            s.tangents = tangents;
+            s.alpha = Some(if alpha.is_finite() {
+                alpha.abs().fract()
+            } else {
+                alpha
+            });
+            s.tension = Some(if tension.is_finite() {
+                tension.fract()
+            } else {
+                tension
+            });
+            s.clamped = clamped;
+            s
+        })
+}
+
+fn finite(v: DVec3) -> bool {
+    v.is_finite()
+}
+
+/// Every query on a built curve, with finite arguments (the binding rejects the others).
+fn exercise(c: &Curve, u: f64, count: usize, p: DVec3) -> Result<(), TestCaseError> {
+    prop_assert!(finite(c.point_at(u)));
+    prop_assert!(finite(c.derivative_at(u, 1)) && finite(c.derivative_at(u, 2)));
+    let mut out = Vec::new();
+    c.sample_into(count, &mut out);
+    prop_assert!(out.iter().all(|x| x.is_finite()));
+    prop_assert!(c.to_bezier().iter().all(|p| finite(*p)));
+    for j in c.continuity() {
+        prop_assert!(j.position.is_finite() && j.first.is_finite() && j.second.is_finite());
+    }
+    let (bez, t) = c.bezier_at(u);
+    let (a, b) = bez.split(t);
+    prop_assert!(a.to_array().iter().chain(&b.to_array()).all(|p| finite(*p)));
+    let (nu, nd) = c.nearest(p);
+    prop_assert!(nu.is_finite() && nd.is_finite());
+    let len = c.length();
+    prop_assert!(len.is_finite() && len >= 0.0);
+    prop_assert!(c.distance_at(u).is_finite());
+    prop_assert!(c.u_at_distance(u * len).is_finite());
+    prop_assert!(finite(c.point_at_distance(u * len)));
+    out.clear();
+    c.sample_evenly_into(count, &mut out);
+    prop_assert!(out.iter().all(|x| x.is_finite()));
+    if let Ok(poly) = c.flatten(0.01) {
+        prop_assert!(poly.iter().all(|p| finite(*p)));
+    }
+    let tol = (c.size() * 1e-3).max(1e-300);
+    if let Ok(poly) = c.flatten_tolerance(tol) {
+        prop_assert!(poly.iter().all(|p| finite(*p)));
+    }
+    Ok(())
+}
+
+proptest! {
+    #[test]
+    fn curves_build_or_say_why_and_then_answer_finitely(
+        spec in curve_spec(),
+        u in -3.0..3.0f64,
+        count in 2usize..300,
+        q in prop::collection::vec(-2000.0..2000.0f64, 3),
+    ) {
+        match Curve::new(&spec) {
+            Err(e) => prop_assert!(!e.field.is_empty() && !e.rule.is_empty()),
+            Ok(c) => exercise(&c, u, count, DVec3::new(q[0], q[1], if c.dim() == 3 { q[2] } else { 0.0 }))?,
+        }
+    }
+
+    #[test]
+    fn animations_build_or_say_why_and_then_answer_finitely(
+        path in curve_spec(),
+        duration in nasty(),
+        key_times in prop::option::of(prop::collection::vec(nasty(), 0..12)),
+        speed in prop::sample::select(vec![Speed::Keyed, Speed::Constant]),
+        ease_pick in 0usize..40,
+        ease_args in prop::collection::vec(nasty(), 4),
+        looping in prop::sample::select(vec![LoopMode::Once, LoopMode::Repeat, LoopMode::Pingpong]),
+        orient in prop::sample::select(vec![Orient::Fixed, Orient::Path]),
+        rot in prop::collection::vec(nasty(), 0..12),
+        quat in any::<bool>(),
+        times in prop::collection::vec(prop_oneof![-1e3..1e3f64, Just(1e7), Just(-1e15), Just(1e300)], 1..6),
+    ) {
+        let names = Ease::names();
+        // Object eases go through the parser, as from JS, so that its checks are exercised.
+        let ease = if ease_pick < names.len() {
+            Ease::try_from_name(&names[ease_pick])
+        } else {
+            let [a, b, c, d] = [ease_args[0], ease_args[1], ease_args[2], ease_args[3]];
+            let json = match ease_pick % 4 {
+                0 => serde_json::json!({ "accelerate": a, "decelerate": b }),
+                1 => serde_json::json!({ "cubicBezier": [a, b, c, d] }),
+                2 => serde_json::json!({ "sineCruise": [a, b] }),
+                _ => serde_json::json!({ "steps": a }),
+            };
+            deserialize_named::<Ease, _>(json).ok()
+        };
+        let n = path.points.len();
+        let rotations = (!rot.is_empty()).then(|| {
+            (0..n).map(|i| {
+                let x = rot[i % rot.len()];
+                if quat { Value::Vector(vec![0.0, 0.0, x.sin(), x.cos()]) } else { Value::Scalar(x) }
+            }).collect()
+        });
+        let mut channels = BTreeMap::new();
+        channels.insert("scale".to_string(), (0..n).map(|i| Value::Scalar(rot.get(i).copied().unwrap_or(1.0))).collect());
+        let spec = AnimationSpec {
+            path, duration, key_times, speed, ease, looping, orient, rotations, channels: Some(channels),
+        };
+        match Animation::new(&spec) {
+            Err(e) => prop_assert!(!e.field.is_empty() && !e.rule.is_empty()),
+            Ok(a) => {
+                for &t in &times {
+                    prop_assert!(finite(a.position_at(t)), "position at {}", t);
+                    prop_assert!(a.distance_at(t).is_finite());
+                    let v = a.speed_at(t);
+                    prop_assert!(v.is_finite() && v >= 0.0);
+                    let mut s = Vec::new();
+                    a.state_into(t, &mut s);
+                    prop_assert!(s.iter().all(|x| x.is_finite()), "state {:?} at {}", s, t);
+                    for (_, _, v) in a.channels_at(t) {
+                        prop_assert!(v.iter().all(|x| x.is_finite()));
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// The properties above must reach the queries: a good share of the generated specs build.
+#[test]
+fn generated_specs_mostly_build() {
+    let mut runner = proptest::test_runner::TestRunner::deterministic();
+    let mut built = 0;
+    for _ in 0..200 {
+        let spec = curve_spec().new_tree(&mut runner).unwrap().current();
+        built += usize::from(Curve::new(&spec).is_ok());
+    }
+    assert!(
+        built >= 40,
+        "only {built} of 200 generated curve specs build"
+    );
+}
