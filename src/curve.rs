@@ -301,6 +301,37 @@ impl Curve {
         }
     }
 
+    /// The curvature vector `κ N = (Q′ × Q″) × Q′ / |Q′|⁴` at `u` (zero where the speed is).
+    /// Its length is the curvature `κ = |Q′ × Q″| / |Q′|³`, the inverse of the radius of
+    /// the osculating circle; it points to that circle's centre.
+    pub fn curvature_vector(&self, u: f64) -> DVec3 {
+        let (i, t) = self.locate(u);
+        let (d1, d2) = (self.segments[i].deriv(t), self.segments[i].deriv2(t));
+        let s2 = d1.length_squared();
+        if s2 == 0.0 {
+            return DVec3::ZERO;
+        }
+        d1.cross(d2).cross(d1) / (s2 * s2)
+    }
+
+    /// The signed curvature at `u`: in 2D positive where the curve turns counter-clockwise
+    /// (in y-up axes), in 3D the curvature `κ ≥ 0`.
+    pub fn curvature_at(&self, u: f64) -> f64 {
+        let (i, t) = self.locate(u);
+        let (d1, d2) = (self.segments[i].deriv(t), self.segments[i].deriv2(t));
+        let speed = d1.length();
+        if speed == 0.0 {
+            return 0.0;
+        }
+        let c = d1.cross(d2);
+        let k = c.length() / (speed * speed * speed);
+        if self.dim == 2 && c.z < 0.0 {
+            -k
+        } else {
+            k
+        }
+    }
+
     /// `count` points at `u = k / (count − 1)`, interleaved with `dim` coordinates each,
     /// appended to `out`. `count ≥ 2`.
     pub fn sample_into(&self, count: usize, out: &mut Vec<f64>) {

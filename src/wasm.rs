@@ -152,6 +152,36 @@ impl JsCurve {
         Ok(out)
     }
 
+    /// The signed curvature at `u` (2D: positive turning counter-clockwise in y-up axes).
+    #[wasm_bindgen(js_name = curvatureAt)]
+    pub fn curvature_at(&self, u: f64) -> Result<f64, JsError> {
+        Ok(self.inner.curvature_at(arg("u", u)?))
+    }
+
+    /// The curvature vector `κN` at `u`: towards the centre of the osculating circle.
+    #[wasm_bindgen(js_name = curvatureVectorAt)]
+    pub fn curvature_vector_at(&self, u: f64) -> Result<Float64Array, JsError> {
+        Ok(coords(
+            self.inner.curvature_vector(arg("u", u)?),
+            self.inner.dim(),
+        ))
+    }
+
+    /// A curvature comb: at `count` values of `u`, the point and the curvature vector `κN`,
+    /// `2·dim` numbers each.
+    #[wasm_bindgen(js_name = curvatureComb)]
+    pub fn curvature_comb(&self, count_: f64) -> Result<Vec<f64>, JsError> {
+        let n = count("count", count_, 2, MAX_SAMPLES).map_err(err)?;
+        let dim = self.inner.dim();
+        let mut out = Vec::with_capacity(n * 2 * dim);
+        for k in 0..n {
+            let u = k as f64 / (n - 1) as f64;
+            out.extend_from_slice(&self.inner.point_at(u).to_array()[..dim]);
+            out.extend_from_slice(&self.inner.curvature_vector(u).to_array()[..dim]);
+        }
+        Ok(out)
+    }
+
     /// The Bézier control points of every segment, (3m + 1)·dim numbers.
     #[wasm_bindgen(js_name = toBezier)]
     pub fn to_bezier(&self) -> Vec<f64> {
@@ -374,6 +404,12 @@ impl JsAnimation {
             }
         }
         Ok(o)
+    }
+
+    /// The path's `u` where the object is at time `t`.
+    #[wasm_bindgen(js_name = uAt)]
+    pub fn u_at(&self, t: f64) -> Result<f64, JsError> {
+        Ok(self.inner.place(arg("t", t)?).u)
     }
 
     /// The ease at normalized time `tau ∈ [0, 1]`.

@@ -438,3 +438,28 @@ fn nearest_finds_the_closest_point() {
         }
     }
 }
+
+#[test]
+fn curvature_matches_the_parabolas_closed_form() {
+    // Q(t) = (t, t²) as a Hermite segment: κ = 2 / (1 + 4t²)^{3/2}, turning counter-clockwise.
+    let mut s = CurveSpec::new(Kind::Hermite, pts(&[[0.0, 0.0], [1.0, 1.0]]));
+    s.tangents = Some(pts(&[[1.0, 0.0], [1.0, 2.0]]));
+    let c = Curve::new(&s).unwrap();
+    for j in 0..=10 {
+        let t = j as f64 / 10.0;
+        let exact = 2.0 / (1.0 + 4.0 * t * t).powf(1.5);
+        assert!((c.curvature_at(t) - exact).abs() < 1e-14, "κ at {t}");
+        let v = c.curvature_vector(t);
+        assert!((v.length() - exact).abs() < 1e-14);
+        // The normal points into the parabola: perpendicular to the tangent (1, 2t), upwards.
+        assert!(v.dot(v2(1.0, 2.0 * t)).abs() < 1e-14 && v.y > 0.0);
+    }
+    let line = curve(Kind::Linear, &[[0.0, 0.0], [5.0, 5.0]], false);
+    assert_eq!(line.curvature_at(0.3), 0.0);
+    let cw = curve(
+        Kind::CatmullRom,
+        &[[0.0, 0.0], [5.0, 5.0], [10.0, 0.0]],
+        false,
+    );
+    assert!(cw.curvature_at(0.5) < 0.0, "turning clockwise is negative");
+}

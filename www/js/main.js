@@ -9,6 +9,8 @@ import { Editor } from "./editor.js";
 import { Timeline } from "./timeline.js";
 import { Controls } from "./controls.js";
 import * as storage from "./storage.js";
+import { Overlays } from "./overlays.js";
+import { Plots } from "./plots.js";
 
 const $ = (id) => document.getElementById(id);
 const status = $("status");
@@ -45,7 +47,9 @@ async function boot() {
 
   const view = new View($("stage"));
   const clock = window.inbetweenClock ?? { now: () => performance.now() };
-  const app = { core, store, view, frames: 0, object: null, frameMs: [], clock };
+  const overlays = new Overlays(store);
+  const plots = new Plots(store, { blend: $("plot-blend"), motion: $("plot-motion"), ease: $("plot-ease") });
+  const app = { core, store, view, frames: 0, object: null, frameMs: [], clock, overlays, plots };
   window.inbetween = app; // for the console and the end-to-end tests
 
   const controls = new Controls(store, $);
@@ -57,7 +61,9 @@ async function boot() {
     readout: $("readout"),
   });
   new Editor(store, view, { onSelect: () => controls.render() });
+  bindMathematics(overlays, view, $);
   store.on("change", () => {
+    plots.update();
     controls.render();
     if (status.classList.contains("error")) report("", false);
   });
@@ -123,6 +129,9 @@ async function boot() {
     const t0 = performance.now();
     draw(app);
     timeline.render();
+    plots.draw(palette());
+    $("flatten-count").textContent = String(overlays.stats.flatten);
+    $("tolerance-count").textContent = String(overlays.stats.tolerance);
     app.frameMs.push(performance.now() - t0 + store.pendingMs);
     store.pendingMs = 0;
     if (app.frameMs.length > 600) app.frameMs.shift();
@@ -132,6 +141,43 @@ async function boot() {
   requestAnimationFrame(frame);
 }
 
+/** The Mathematics panel: overlay toggles and their parameters, and the joint tooltips. */
+function bindMathematics(overlays, view, $) {
+  const show = overlays.show;
+  const sync = () => {
+    for (const el of document.querySelectorAll("[data-when]")) el.hidden = !show.on[el.dataset.when];
+  };
+  for (const box of document.querySelectorAll("[data-overlay]")) {
+    box.addEventListener("change", () => {
+      show.on[box.dataset.overlay] = box.checked;
+      sync();
+    });
+  }
+  $("u").addEventListener("input", (e) => {
+    show.u = Number(e.target.value);
+    $("u-value").textContent = show.u.toFixed(3);
+  });
+  $("eps").addEventListener("input", (e) => {
+    show.epsilon = 10 ** Number(e.target.value);
+    $("eps-value").textContent = show.epsilon.toPrecision(2);
+  });
+  $("ghost-kind").addEventListener("change", (e) => (show.ghost = e.target.value));
+  $("fps").addEventListener("change", (e) => (show.fps = Number(e.target.value)));
+  sync();
+  const tip = $("tip");
+  view.canvas.addEventListener("pointermove", (e) => {
+    const r = view.canvas.getBoundingClientRect();
+    const b = overlays.badgeAt(view, e.clientX - r.left, e.clientY - r.top);
+    tip.hidden = !b;
+    if (!b) return;
+    tip.textContent = `joint ${b.joint}: ${b.class}\njump in Q: ${b.position.toExponential(2)}\n` +
+      `in dQ/dt: ${b.first.toExponential(2)}\nin d²Q/dt²: ${b.second.toExponential(2)}`;
+    tip.style.left = `${e.clientX + 14}px`;
+    tip.style.top = `${e.clientY + 14}px`;
+  });
+  view.canvas.addEventListener("pointerleave", () => (tip.hidden = true));
+}
+
 /** One frame of the stage, from the state. */
 function draw(app) {
   const { store, view } = app;
@@ -139,8 +185,10 @@ function draw(app) {
   view.resize();
   view.begin();
   const ctx = view.ctx;
+  app.overlays.draw(ctx, view, colors, "under");
   drawHandles(ctx, store.scene, view, colors);
   strokeCurve(ctx, store.curve, view, { style: colors.curve });
+  app.overlays.draw(ctx, view, colors, "over");
   drawKeys(ctx, store.scene, view, store.selected, colors);
   const [x, y, angle] = store.animation.stateAt(store.time);
   const scale = store.animation.channelsAt(store.time).scale ?? 1;

@@ -1,0 +1,127 @@
+// End-to-end: the mathematics overlays and the plots.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { open, page, shot } from "./browser.mjs";
+
+let env;
+before(async () => (env = await open()));
+after(() => env?.close());
+
+const OVERLAYS = ["polygon", "decasteljau", "subdivision", "continuity", "frenet", "ghost", "onion"];
+
+/** A fingerprint of the stage's pixels, after two frames at a fixed time. */
+async function pixels(p) {
+  await p.evaluate(() => new Promise((done) => {
+    const f0 = window.inbetween.frames;
+    const tick = () => (window.inbetween.frames >= f0 + 2 ? done() : requestAnimationFrame(tick));
+    tick();
+  }));
+  return p.evaluate(() => {
+    const { view } = window.inbetween;
+    const d = view.ctx.getImageData(0, 0, view.canvas.width, view.canvas.height).data;
+    let inked = 0, sum = 0;
+    for (let i = 3; i < d.length; i += 4) if (d[i]) { inked++; sum = (sum + d[i - 3] * 3 + d[i - 2] * 5 + d[i - 1] * 7 + i) % 1e9; }
+    return { inked, sum };
+  });
+}
+
+async function paused(p) {
+  await p.evaluate(() => localStorage.clear());
+  await p.reload();
+  await p.waitForFunction(() => window.inbetween?.frames > 2);
+  await p.evaluate(() => {
+    const { store } = window.inbetween;
+    store.playing = false;
+    store.time = 1.3;
+  });
+}
+
+test("each overlay toggles and draws", async () => {
+  const p = await page(env, "");
+  await paused(p);
+  const base = await pixels(p);
+  for (const o of OVERLAYS) {
+    await p.check(`[data-overlay=${o}]`);
+    const on = await pixels(p);
+    assert.notDeepEqual(on, base, `${o} changes the stage`);
+    await shot(p, `overlay-${o}`);
+    await p.uncheck(`[data-overlay=${o}]`);
+    assert.deepEqual(await pixels(p), base, `${o} off restores the stage`);
+  }
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});
+
+test("overlays stay in step while a key is dragged", async () => {
+  const p = await page(env, "");
+  await paused(p);
+  await p.check("[data-overlay=decasteljau]");
+  await p.check("[data-overlay=subdivision]");
+  const check = () => p.evaluate(() => {
+    const { overlays, store } = window.inbetween;
+    const q = store.curve.pointAt(overlays.show.u);
+    const [x, y] = overlays.decasteljauPoint;
+    const shown = Number(document.getElementById("flatten-count").textContent);
+    const flat = store.curve.flatten(overlays.show.epsilon).length / 2 - 1;
+    const tol = Number(document.getElementById("tolerance-count").textContent);
+    const tolFlat = store.curve.flattenTolerance(overlays.show.tolerance).length / 2 - 1;
+    return { off: Math.hypot(x - q[0], y - q[1]), shown, flat, tol, tolFlat };
+  });
+  const k = await p.evaluate(() => window.inbetween.store.scene.keys[2]);
+  const at = await p.evaluate(([x, y]) => {
+    const { view } = window.inbetween;
+    const r = view.canvas.getBoundingClientRect();
+    const [sx, sy] = view.toScreen(x, y);
+    return [r.left + sx, r.top + sy];
+  }, [k.x, k.y]);
+  await p.mouse.move(at[0], at[1]);
+  await p.mouse.down();
+  for (let i = 1; i <= 8; i++) {
+    await p.mouse.move(at[0] + 12 * i, at[1] + 9 * i);
+    await p.evaluate(() => new Promise((d) => requestAnimationFrame(() => requestAnimationFrame(d))));
+    const c = await check();
+    assert.ok(c.off < 1e-9, "the de Casteljau point lies on the curve");
+    assert.equal(c.shown, c.flat, "the count shown is flatten(ε)'s");
+    assert.equal(c.tol, c.tolFlat, "the tolerance count is flattenTolerance's");
+  }
+  await p.mouse.up();
+  // Moving the ε slider changes the count.
+  const before = (await check()).shown;
+  await p.fill("#eps", "-4");
+  await p.dispatchEvent("#eps", "input");
+  await p.evaluate(() => new Promise((d) => requestAnimationFrame(() => requestAnimationFrame(d))));
+  assert.ok((await check()).shown > before, "a smaller ε gives more pieces");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});
+
+test("joint badges explain the jumps on hover, and the plots draw with cursors", async () => {
+  const p = await page(env, "");
+  await paused(p);
+  await p.check("[data-overlay=continuity]");
+  await pixels(p);
+  const badge = await p.evaluate(() => {
+    const { overlays, view } = window.inbetween;
+    const b = overlays.badges[1];
+    const r = view.canvas.getBoundingClientRect();
+    const [sx, sy] = view.toScreen(b.x, b.y);
+    return { x: r.left + sx, y: r.top + sy, cls: b.class };
+  });
+  await p.mouse.move(badge.x, badge.y);
+  const tip = await p.textContent("#tip");
+  assert.match(tip, new RegExp(`joint 1: ${badge.cls}`));
+  assert.match(tip, /in dQ\/dt/);
+  await shot(p, "continuity-tip");
+  for (const id of ["plot-blend", "plot-motion", "plot-ease"]) {
+    const inked = await p.evaluate((id) => {
+      const c = document.getElementById(id);
+      const d = c.getContext("2d").getImageData(0, 0, c.width, c.height).data;
+      let n = 0;
+      for (let i = 3; i < d.length; i += 4) n += d[i] > 0;
+      return n;
+    }, id);
+    assert.ok(inked > 200, `${id} draws (${inked} pixels)`);
+  }
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

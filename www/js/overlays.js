@@ -1,0 +1,253 @@
+// The mathematics drawn over the stage, each from the core's own numbers: control polygon
+// and B-spline A-frames, de Casteljau's construction, adaptive subdivision, continuity at the
+// joints, tangent/acceleration/curvature and the curvature comb, a ghost of another kind,
+// and an onion skin of the in-betweens.
+import { pathSpec, withKind } from "./scene.js";
+import { drawObject } from "./draw.js";
+
+export const OVERLAYS = ["polygon", "decasteljau", "subdivision", "continuity", "frenet", "ghost", "onion"];
+
+/** What the overlays show, beside the scene (not part of it, not undone). */
+export function defaultShow() {
+  return {
+    on: Object.fromEntries(OVERLAYS.map((o) => [o, false])),
+    u: 0.3,
+    epsilon: 0.01,
+    tolerance: 0.5,
+    ghost: "natural",
+    fps: 12,
+  };
+}
+
+const pts = (v, dim = 2) => {
+  const out = [];
+  for (let i = 0; i < v.length; i += dim) out.push([v[i], v[i + 1]]);
+  return out;
+};
+
+function polyline(ctx, points, close = false) {
+  ctx.beginPath();
+  points.forEach(([x, y], i) => (i ? ctx.lineTo(x, y) : ctx.moveTo(x, y)));
+  if (close) ctx.closePath();
+}
+
+function dots(ctx, points, r, color) {
+  ctx.fillStyle = color;
+  for (const [x, y] of points) {
+    ctx.beginPath();
+    ctx.arc(x, y, r, 0, 2 * Math.PI);
+    ctx.fill();
+  }
+}
+
+/** Colour of a subdivision depth. */
+const depthColor = (d) => `hsl(${(d * 47) % 360} 70% 45%)`;
+
+export class Overlays {
+  constructor(store) {
+    this.store = store;
+    this.show = defaultShow();
+    this.stats = { flatten: 0, tolerance: 0 };
+    this.badges = [];
+  }
+
+  /** Draw the overlays that are on, under (`layer` "under") or over the curve. */
+  draw(ctx, view, colors, layer) {
+    const { store, show } = this;
+    const px = 1 / view.scale;
+    if (layer === "under") {
+      if (show.on.ghost) this.ghost(ctx, px, colors);
+      if (show.on.onion) this.onion(ctx, view, colors);
+      if (show.on.subdivision) this.subdivision(ctx, px, colors);
+      return;
+    }
+    if (show.on.polygon) this.polygon(ctx, px, colors);
+    if (show.on.decasteljau) this.decasteljau(ctx, px, colors);
+    if (show.on.frenet) this.frenet(ctx, px, colors);
+    this.badges = show.on.continuity ? this.continuity(ctx, view) : [];
+  }
+
+  /** The scene's own points joined in order, and the Bézier polygon of every segment:
+   *  for B-splines the A-frames, thirds of the de Boor legs and their midpoints. */
+  polygon(ctx, px, colors) {
+    const { store } = this;
+    const own = pathSpec(store.scene).points;
+    ctx.setLineDash([]);
+    polyline(ctx, own, store.scene.closed);
+    ctx.lineWidth = 1.2 * px;
+    ctx.strokeStyle = colors.fg;
+    ctx.globalAlpha = 0.5;
+    ctx.stroke();
+    const bez = pts(store.curve.toBezier());
+    polyline(ctx, bez);
+    ctx.setLineDash([4 * px, 3 * px]);
+    ctx.strokeStyle = colors.handle;
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.globalAlpha = 1;
+    dots(ctx, bez, 2.5 * px, colors.handle);
+  }
+
+  decasteljau(ctx, px, colors) {
+    const levels = this.store.curve.deCasteljau(this.show.u);
+    const hues = [colors.handle, "#d08a00", "#8a4cc9"];
+    levels.slice(0, 3).forEach((l, i) => {
+      const p = pts(l);
+      polyline(ctx, p);
+      ctx.lineWidth = 1.5 * px;
+      ctx.strokeStyle = hues[i];
+      ctx.stroke();
+      dots(ctx, p, 3 * px, hues[i]);
+    });
+    const [q] = pts(levels[3]);
+    dots(ctx, [q], 6 * px, colors.select);
+    this.decasteljauPoint = q;
+  }
+
+  subdivision(ctx, px, colors) {
+    const { store, show } = this;
+    const d = store.curve.dim;
+    const stride = 4 + 2 * d;
+    const tree = store.curve.flattenTree(show.epsilon);
+    ctx.lineWidth = 5 * px;
+    ctx.lineCap = "round";
+    for (let i = 0; i < tree.length; i += stride) {
+      ctx.beginPath();
+      ctx.moveTo(tree[i + 4], tree[i + 5]);
+      ctx.lineTo(tree[i + 4 + d], tree[i + 5 + d]);
+      ctx.strokeStyle = depthColor(tree[i + 3]);
+      ctx.stroke();
+    }
+    ctx.lineCap = "butt";
+    const tol = pts(store.curve.flattenTolerance(show.tolerance), d);
+    dots(ctx, tol, 2.2 * px, colors.fg);
+    this.stats = { flatten: tree.length / stride, tolerance: tol.length - 1 };
+  }
+
+  /** A badge at every joint with its class; returns where they are, for hovering. */
+  continuity(ctx, view) {
+    const { curve } = this.store;
+    const m = curve.segmentCount;
+    const px = 1 / view.scale;
+    const out = [];
+    ctx.font = `${11 * px}px system-ui, sans-serif`;
+    ctx.textAlign = "center";
+    ctx.textBaseline = "middle";
+    for (const j of curve.continuity()) {
+      const [x, y] = curve.pointAt(j.joint / m);
+      const bx = x + 16 * px, by = y - 16 * px;
+      ctx.fillStyle = { C2: "#1f8a4c", C1: "#2458d6", G1: "#8a4cc9", C0: "#c93a24", none: "#000" }[j.class];
+      ctx.fillRect(bx - 11 * px, by - 7 * px, 22 * px, 14 * px);
+      ctx.fillStyle = "#fff";
+      ctx.fillText(j.class, bx, by + 0.5 * px);
+      out.push({ ...j, x: bx, y: by });
+    }
+    return out;
+  }
+
+  /** The joint badge under a screen point, if any. */
+  badgeAt(view, sx, sy) {
+    return this.badges.find((b) => {
+      const [x, y] = view.toScreen(b.x, b.y);
+      return Math.abs(x - sx) <= 12 && Math.abs(y - sy) <= 8;
+    });
+  }
+
+  /** Tangent, acceleration and osculating circle at the object; the curvature comb. */
+  frenet(ctx, px, colors) {
+    const { store } = this;
+    const c = store.curve;
+    const comb = c.curvatureComb(Math.min(400, 24 * c.segmentCount + 1));
+    const scale = 2000; // world units per unit curvature: a radius of 100 draws 20 long
+    ctx.beginPath();
+    const tips = [];
+    for (let i = 0; i < comb.length; i += 4) {
+      const tip = [comb[i] + scale * comb[i + 2], comb[i + 1] + scale * comb[i + 3]];
+      ctx.moveTo(comb[i], comb[i + 1]);
+      ctx.lineTo(tip[0], tip[1]);
+      tips.push(tip);
+    }
+    ctx.lineWidth = px;
+    ctx.strokeStyle = "#8a4cc9";
+    ctx.globalAlpha = 0.55;
+    ctx.stroke();
+    polyline(ctx, tips);
+    ctx.stroke();
+    ctx.globalAlpha = 1;
+
+    const u = store.animation.uAt(store.time);
+    const [x, y] = c.pointAt(u);
+    const m = c.segmentCount;
+    const arrow = (v, k, color) => {
+      ctx.beginPath();
+      ctx.moveTo(x, y);
+      ctx.lineTo(x + k * v[0], y + k * v[1]);
+      ctx.lineWidth = 2.5 * px;
+      ctx.strokeStyle = color;
+      ctx.stroke();
+    };
+    // Derivatives per unit of u (the local t runs m times as fast), shown at a fixed scale.
+    arrow(c.derivativeAt(u, 1), 0.25 / m, "#1f8a4c");
+    arrow(c.derivativeAt(u, 2), 0.05 / (m * m), "#d08a00");
+    // The osculating circle: its centre is p + κN / κ², from the core's curvature vector.
+    const kappa = c.curvatureAt(u);
+    const [kx, ky] = c.curvatureVectorAt(u);
+    const k2 = kx * kx + ky * ky;
+    if (k2 > 1e-12) {
+      const r = 1 / Math.sqrt(k2);
+      if (r < 5000) {
+        ctx.beginPath();
+        ctx.arc(x + kx / k2, y + ky / k2, r, 0, 2 * Math.PI);
+        ctx.setLineDash([3 * px, 3 * px]);
+        ctx.lineWidth = px;
+        ctx.strokeStyle = colors.fg;
+        ctx.globalAlpha = 0.5;
+        ctx.stroke();
+        ctx.setLineDash([]);
+        ctx.globalAlpha = 1;
+      }
+    }
+    this.frenetInfo = { u, kappa };
+  }
+
+  ghost(ctx, px, colors) {
+    const { store, show } = this;
+    let g;
+    try {
+      const spec = pathSpec(withKind(store.scene, show.ghost, store.core));
+      if (show.ghost === "catmull-rom") spec.alpha = store.scene.alpha === 0 ? 0.5 : 0;
+      g = new store.core.Curve(spec);
+    } catch {
+      return; // the other kind may need more keys than there are
+    }
+    const v = g.toBezier();
+    g.free();
+    ctx.beginPath();
+    ctx.moveTo(v[0], v[1]);
+    for (let i = 2; i + 6 <= v.length; i += 6) ctx.bezierCurveTo(v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4], v[i + 5]);
+    ctx.setLineDash([6 * px, 4 * px]);
+    ctx.lineWidth = 2 * px;
+    ctx.strokeStyle = colors.fg;
+    ctx.globalAlpha = 0.45;
+    ctx.stroke();
+    ctx.setLineDash([]);
+    ctx.globalAlpha = 1;
+  }
+
+  /** The in-betweens of one cycle as fading ghosts; the object at the key times solid. */
+  onion(ctx, view, colors) {
+    const { store, show } = this;
+    const a = store.animation;
+    const states = a.inbetweens(show.fps);
+    const n = states.length / 3;
+    const scale = a.channelsAt(0).scale ?? 1;
+    for (let k = 0; k < n; k++) {
+      drawObject(ctx, states[3 * k], states[3 * k + 1], states[3 * k + 2], scale * 0.8, view, colors.object, 0.12 + 0.3 * (k / n));
+    }
+    const keys = a.sampleStates(a.keyTimes);
+    for (let k = 0; k < keys.length; k += 3) {
+      drawObject(ctx, keys[k], keys[k + 1], keys[k + 2], scale * 0.9, view, colors.key, 0.9);
+    }
+    this.onionCount = n;
+  }
+}

@@ -1,0 +1,94 @@
+// Plots beside the stage, each on its own canvas with a cursor: the blending functions of
+// the current basis, distance and speed against time, and the ease. Samples come from the
+// core and are recomputed only when the scene changes.
+import { phase } from "./timeline.js";
+
+const BASIS_OF = { linear: "linear", hermite: "hermite", bezier: "bezier", bspline: "bspline", "catmull-rom": "catmull-rom", natural: "hermite" };
+const N = 120;
+
+function setup(canvas) {
+  const dpr = window.devicePixelRatio || 1;
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {
+    canvas.width = Math.round(w * dpr);
+    canvas.height = Math.round(h * dpr);
+  }
+  const ctx = canvas.getContext("2d");
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, w, h);
+  return { ctx, w, h };
+}
+
+/** Plot series (arrays of y over x ∈ [0, 1]) in a box with `lo..hi` on y, and a cursor at x. */
+function plot({ ctx, w, h }, series, colors, lo, hi, cursor, fg) {
+  const pad = 8;
+  const X = (x) => pad + x * (w - 2 * pad);
+  const Y = (y) => h - pad - ((y - lo) / (hi - lo || 1)) * (h - 2 * pad);
+  ctx.strokeStyle = fg;
+  ctx.globalAlpha = 0.25;
+  ctx.strokeRect(pad, pad, w - 2 * pad, h - 2 * pad);
+  ctx.globalAlpha = 1;
+  series.forEach((ys, k) => {
+    ctx.beginPath();
+    ys.forEach((y, i) => {
+      const x = X(i / (ys.length - 1));
+      i ? ctx.lineTo(x, Y(y)) : ctx.moveTo(x, Y(y));
+    });
+    ctx.strokeStyle = colors[k % colors.length];
+    ctx.lineWidth = 1.6;
+    ctx.stroke();
+  });
+  ctx.beginPath();
+  ctx.moveTo(X(cursor), pad);
+  ctx.lineTo(X(cursor), h - pad);
+  ctx.strokeStyle = fg;
+  ctx.lineWidth = 1;
+  ctx.stroke();
+}
+
+export class Plots {
+  constructor(store, els) {
+    this.store = store;
+    this.els = els; // { blend, motion, ease }
+    this.data = null;
+  }
+
+  /** Recompute the samples (after a change of the scene). */
+  update() {
+    const { store } = this;
+    const core = store.core;
+    const kind = BASIS_OF[store.scene.kind];
+    const blend = [[], [], [], []];
+    for (let i = 0; i <= N; i++) {
+      const w = core.blend(kind, i / N);
+      for (let k = 0; k < 4; k++) blend[k].push(w[k]);
+    }
+    const a = store.animation;
+    const d = a.duration;
+    const dist = [], speed = [];
+    for (let i = 0; i <= N; i++) {
+      const t = (d * i) / N * (1 - 1e-12);
+      dist.push(a.distanceAt(t));
+      speed.push(a.speedAt(t));
+    }
+    const ease = [...core.sampleEase(store.scene.ease, N + 1)];
+    this.data = { blend, dist, speed, ease, length: a.pathLength, vmax: Math.max(1e-9, ...speed) };
+  }
+
+  draw(colors) {
+    if (!this.data) this.update();
+    const { store, els, data } = this;
+    const d = store.scene.duration;
+    const p = phase(store.scene, store.time) / d;
+    // The cursor of the blending functions is the object's local t in its segment.
+    const u = store.animation.uAt(store.time);
+    const m = store.curve.segmentCount;
+    const lt = Math.min(u * m - Math.min(Math.floor(u * m), m - 1), 1);
+    const lo = Math.min(0, ...data.blend.flat()), hi = Math.max(1, ...data.blend.flat());
+    plot(setup(els.blend), data.blend, ["#2458d6", "#c93a24", "#1f8a4c", "#d08a00"], lo, hi, lt, colors.fg);
+    const norm = (v, top) => v.map((x) => x / top);
+    plot(setup(els.motion), [norm(data.dist, data.length || 1), norm(data.speed, data.vmax)], [colors.curve, colors.key], 0, 1, p, colors.fg);
+    const elo = Math.min(0, ...data.ease), ehi = Math.max(1, ...data.ease);
+    plot(setup(els.ease), [data.ease], [colors.object], elo, ehi, p, colors.fg);
+  }
+}
