@@ -41,6 +41,18 @@ test("add, move and delete a key change the curve, and undo and redo walk back",
   const p = await fresh();
   const before = await scene(p);
   const bez0 = await exported(p);
+  /** The scene file the Export button offers. */
+  const download = async () => {
+    const [d] = await Promise.all([p.waitForEvent("download"), p.click("#export")]);
+    const chunks = [];
+    for await (const c of await d.createReadStream()) chunks.push(c);
+    await p.evaluate(() => window.scrollTo(0, 0)); // the button is below the fold
+    return JSON.parse(Buffer.concat(chunks).toString("utf8"));
+  };
+  const file0 = await download();
+  assert.equal(file0.format, "inbetween-scene");
+  assert.equal(file0.version, 1);
+  assert.equal(file0.animation.path.points.length, before.keys.length);
 
   // Click far from the curve: a new last key.
   const [ax, ay] = await screen(p, 900, 560);
@@ -49,6 +61,9 @@ test("add, move and delete a key change the curve, and undo and redo walk back",
   assert.equal(s.keys.length, before.keys.length + 1);
   assert.deepEqual([Math.round(s.keys.at(-1).x), Math.round(s.keys.at(-1).y)], [900, 560]);
   assert.notEqual(await exported(p), bez0);
+  const file1 = await download();
+  assert.equal(file1.animation.path.points.length, before.keys.length + 1);
+  assert.deepEqual(file1.animation.path.points.at(-1).map(Math.round), [900, 560]);
   await shot(p, "edit-add-key");
 
   // Click on the curve: inserted into that segment.
@@ -206,6 +221,7 @@ test("the scene survives a reload, imports a valid file, rejects a broken one, a
     const f = join(dir, name);
     writeFileSync(f, text);
     const beforeImport = await scene(p);
+    await p.evaluate(() => (document.getElementById("status").textContent = ""));
     await p.setInputFiles("#import", f);
     await p.waitForFunction(() => document.getElementById("status").textContent.includes("Import failed"));
     assert.match(await p.textContent("#status"), why, name);
