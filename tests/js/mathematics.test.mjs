@@ -125,3 +125,27 @@ test("joint badges explain the jumps on hover, and the plots draw with cursors",
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("every step of the guided tour loads its scene and overlays", async () => {
+  const p = await page(env, "");
+  await p.evaluate(() => localStorage.clear());
+  await p.click("#tour-start");
+  const steps = await p.evaluate(() => import("./js/tour.js").then((m) => m.STEPS.map((s) => ({ kind: s.scene.kind, overlays: s.overlays, title: s.title }))));
+  for (let i = 0; i < steps.length; i++) {
+    const got = await p.evaluate(() => ({
+      kind: window.inbetween.store.scene.kind,
+      on: Object.entries(window.inbetween.overlays.show.on).filter(([, v]) => v).map(([k]) => k),
+      title: document.getElementById("tour-title").textContent,
+    }));
+    assert.equal(got.kind, steps[i].kind, `step ${i + 1}`);
+    assert.deepEqual(got.on.sort(), [...steps[i].overlays].sort(), `step ${i + 1} overlays`);
+    assert.equal(got.title, steps[i].title);
+    await p.evaluate(() => new Promise((d) => requestAnimationFrame(() => requestAnimationFrame(d))));
+    await shot(p, `tour-${String(i + 1).padStart(2, "0")}`);
+    if (i + 1 < steps.length) await p.click("#tour-next");
+  }
+  // The person's own scene is one undo away from the tour's first step... and all the way back.
+  assert.equal(await p.isDisabled("#tour-next"), true);
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

@@ -11,6 +11,7 @@ import { Controls } from "./controls.js";
 import * as storage from "./storage.js";
 import { Overlays } from "./overlays.js";
 import { Plots } from "./plots.js";
+import { Tour } from "./tour.js";
 
 const $ = (id) => document.getElementById(id);
 const status = $("status");
@@ -61,7 +62,15 @@ async function boot() {
     readout: $("readout"),
   });
   new Editor(store, view, { onSelect: () => controls.render() });
-  bindMathematics(overlays, view, $);
+  const syncOverlays = bindMathematics(overlays, view, $);
+  app.tour = new Tour(store, overlays, {
+    title: $("tour-title"),
+    text: $("tour-text"),
+    step: $("tour-step"),
+    prev: $("tour-prev"),
+    next: $("tour-next"),
+    start: $("tour-start"),
+  }, syncOverlays);
   store.on("change", () => {
     plots.update();
     controls.render();
@@ -146,6 +155,8 @@ function bindMathematics(overlays, view, $) {
   const show = overlays.show;
   const sync = () => {
     for (const el of document.querySelectorAll("[data-when]")) el.hidden = !show.on[el.dataset.when];
+    for (const box of document.querySelectorAll("[data-overlay]")) box.checked = show.on[box.dataset.overlay];
+    $("ghost-kind").value = show.ghost;
   };
   for (const box of document.querySelectorAll("[data-overlay]")) {
     box.addEventListener("change", () => {
@@ -176,6 +187,7 @@ function bindMathematics(overlays, view, $) {
     tip.style.top = `${e.clientY + 14}px`;
   });
   view.canvas.addEventListener("pointerleave", () => (tip.hidden = true));
+  return sync;
 }
 
 /** One frame of the stage, from the state. */

@@ -1,0 +1,130 @@
+// A guided tour: short steps in order, each setting up the scene and overlays that show
+// one idea. Loading a step is an ordinary edit (undoable), so nothing of the person's is lost.
+import { defaultScene } from "./scene.js";
+
+const key = (x, y, angle = 0, scale = 1) => ({ x, y, angle, scale });
+const row = (ys, x0 = 140, dx = 170) => ys.map((y, i) => key(x0 + i * dx, y));
+
+/** Scene fields over the default scene. */
+const scene = (over) => ({ ...defaultScene(), closed: false, orient: "path", loop: "repeat", ...over });
+
+export const STEPS = [
+  {
+    title: "Linear in-betweens",
+    text: "Keys fix the important poses; the computer fills in the frames between. The simplest in-between moves in a straight line at constant speed between two keys. The faded arrows are the in-betweens at 12 frames per second; the red ones are the keys.",
+    scene: scene({ kind: "linear", keys: row([420, 180, 420, 180, 420]), orient: "fixed" }),
+    overlays: ["onion"],
+  },
+  {
+    title: "A Hermite segment",
+    text: "A Hermite segment is fixed by two end points and the tangent (velocity) at each. Drag the square handles: they set the tangents, and the curve leaves and enters each key along them.",
+    scene: scene({ kind: "hermite", keys: [key(200, 400), key(760, 400)], tangents: [[600, -900], [600, 900]] }),
+    overlays: ["frenet"],
+  },
+  {
+    title: "The same segment as a Bézier",
+    text: "The same cubic, written with four control points: the ends, and a third of each tangent along from them. The curve stays inside the polygon of its control points and touches only the ends.",
+    scene: scene({ kind: "bezier", keys: [key(200, 400), key(760, 400)], handles: [[[400, 100], [560, 100]]] }),
+    overlays: ["polygon"],
+  },
+  {
+    title: "Joining segments: C0, C1, C2",
+    text: "Segments that share an end point join with C0 continuity. If their tangents agree too, the joint is C1; with equal second derivatives, C2. The badges say which, and hovering one shows the jumps. Drag a handle at the middle key to break or mend the joint.",
+    scene: scene({ kind: "bezier", keys: [key(120, 400), key(480, 300), key(840, 400)], handles: [[[200, 150], [380, 150]], [[580, 450], [760, 150]]] }),
+    overlays: ["continuity", "polygon"],
+  },
+  {
+    title: "B-splines and local control",
+    text: "A uniform cubic B-spline does not pass through its points (de Boor points); it is pulled towards them and is C2 everywhere. The dashed A-frames show how each segment's Bézier points come from thirds and midpoints of the legs. Moving one point changes only the four segments near it.",
+    scene: scene({ kind: "bspline", keys: row([450, 150, 450, 150, 450, 150]), clamped: true }),
+    overlays: ["polygon", "continuity"],
+  },
+  {
+    title: "Catmull-Rom: through every key",
+    text: "Catmull-Rom splines pass through every key, with the tangent at each key parallel to the line joining its neighbours. They keep local control but are only C1. The dashed ghost is the B-spline on the same points, which does not interpolate.",
+    scene: scene({ kind: "catmull-rom", alpha: 0, keys: row([450, 150, 450, 150, 450, 150]) }),
+    overlays: ["ghost"],
+    ghost: "bspline",
+  },
+  {
+    title: "The natural C2 spline",
+    text: "The natural spline passes through every key and is C2, found by solving one linear system for all tangents at once. The price: moving one key moves every segment. Drag a key and watch the far end of the curve; the ghost is Catmull-Rom.",
+    scene: scene({ kind: "natural", keys: row([450, 150, 450, 150, 450, 150]) }),
+    overlays: ["ghost", "continuity"],
+    ghost: "catmull-rom",
+  },
+  {
+    title: "de Casteljau's algorithm",
+    text: "A point on a Bézier segment is found by repeated linear interpolation: lerp each leg of the control polygon at u, then the legs of the new polygon, until one point is left. Move the u slider.",
+    scene: scene({ kind: "bezier", keys: [key(160, 460), key(800, 460)], handles: [[[260, 80], [740, 120]]], orient: "fixed" }),
+    overlays: ["decasteljau", "polygon"],
+  },
+  {
+    title: "Subdivision for display",
+    text: "A canvas draws lines. Split a segment in half by de Casteljau until each piece's control polygon is barely longer than its chord: the colours show the depth of each piece. The black dots are the fewest chords within half a pixel.",
+    scene: scene({ kind: "catmull-rom", alpha: 0.5, keys: [key(120, 300), key(330, 100), key(520, 460), key(700, 120), key(860, 380)] }),
+    overlays: ["subdivision"],
+  },
+  {
+    title: "Closed loops and wrap",
+    text: "A closed curve joins its last key back to the first with the same continuity as everywhere else, and the animation wraps around it seamlessly.",
+    scene: { ...defaultScene(), orient: "path" },
+    overlays: ["continuity"],
+  },
+  {
+    title: "Constant speed",
+    text: "With keyed timing each segment takes the same time, however long it is, so the speed jumps (red plot). Constant speed re-times the path by its arc length: the distance plot becomes a straight line.",
+    scene: { ...defaultScene(), speed: "constant" },
+    overlays: ["onion"],
+  },
+  {
+    title: "Ease-in and ease-out",
+    text: "An ease maps time to the fraction of the way travelled: starting slowly and stopping slowly reads as weight. The distance plot is now an S-curve, and the in-betweens bunch up at the ends.",
+    scene: { ...defaultScene(), closed: false, loop: "pingpong", speed: "constant", ease: "cubic-in-out", keys: row([300, 200, 380, 220, 320]) },
+    overlays: ["onion"],
+  },
+  {
+    title: "Rotation",
+    text: "The object can turn with the path's tangent, and each key can add its own rotation: drag the small knob beside a key. Angles are interpolated along the shorter arc, with the path's own kind and timing.",
+    scene: { ...defaultScene(), orient: "path", keys: defaultScene().keys.map((k, i) => ({ ...k, angle: i % 2 ? 0.8 : 0 })) },
+    overlays: [],
+  },
+];
+
+export class Tour {
+  constructor(store, overlays, els, onOverlays) {
+    this.store = store;
+    this.overlays = overlays;
+    this.els = els; // { title, text, step, prev, next, start }
+    this.onOverlays = onOverlays;
+    this.index = -1;
+    els.prev.addEventListener("click", () => this.go(this.index - 1));
+    els.next.addEventListener("click", () => this.go(this.index + 1));
+    els.start.addEventListener("click", () => this.go(0));
+    this.render();
+  }
+
+  go(i) {
+    if (i < 0 || i >= STEPS.length) return;
+    const step = STEPS[i];
+    if (!this.store.commit(structuredClone(step.scene))) return;
+    this.index = i;
+    const show = this.overlays.show;
+    for (const o of Object.keys(show.on)) show.on[o] = step.overlays.includes(o);
+    if (step.ghost) show.ghost = step.ghost;
+    this.store.playing = true;
+    this.onOverlays();
+    this.render();
+  }
+
+  render() {
+    const { els, index } = this;
+    const step = STEPS[index];
+    els.title.textContent = step ? step.title : "A guided tour";
+    els.text.textContent = step ? step.text : `${STEPS.length} short steps through the ideas, each with its own scene.`;
+    els.step.textContent = step ? `step ${index + 1} of ${STEPS.length}` : "";
+    els.prev.disabled = index <= 0;
+    els.next.disabled = index < 0 || index >= STEPS.length - 1;
+    els.start.hidden = index >= 0;
+  }
+}
