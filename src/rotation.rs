@@ -143,6 +143,46 @@ impl QuatSpline {
     }
 }
 
+/// How to interpolate a chain of quaternion keys, for comparing them.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum QuatMode {
+    /// Slerp on the shorter arc between consistent keys: C0, constant angular speed.
+    Slerp,
+    /// Squad between consistent keys: C1.
+    Squad,
+    /// The naive way: lerp the four components of the keys as given, then normalize. Keys
+    /// from opposite hemispheres (`q` and `−q`, one rotation) send it the long way round,
+    /// through a sudden flip: the "painful twist".
+    Naive,
+}
+
+/// The rotation at `u ∈ [0, 1]` over the keys (one per joint, `m + 1` open, `m` closed).
+pub fn interpolate(keys: &[DQuat], closed: bool, mode: QuatMode, u: f64) -> DQuat {
+    let n = keys.len();
+    let m = if closed { n } else { n - 1 };
+    let u = if closed {
+        u - u.floor()
+    } else {
+        u.clamp(0.0, 1.0)
+    };
+    let x = u * m as f64;
+    let i = (x as usize).min(m - 1);
+    let t = x - i as f64;
+    match mode {
+        QuatMode::Naive => {
+            let (a, b) = (keys[i], keys[(i + 1) % n]);
+            let q = a + (b - a) * t;
+            let len = q.length();
+            if len > 1e-12 {
+                q / len
+            } else {
+                DQuat::IDENTITY // exactly opposite keys meet at the origin
+            }
+        }
+        _ => QuatSpline::new(keys, closed, mode == QuatMode::Squad).eval(i, t),
+    }
+}
+
 /// Slerp without the shorter-arc flip (squad's construction needs the path it is given).
 fn slerp_raw(a: DQuat, b: DQuat, t: f64) -> DQuat {
     let dot = a.dot(b).clamp(-1.0, 1.0);
@@ -250,6 +290,27 @@ mod tests {
                 assert!((q.length() - 1.0).abs() < 1e-12);
             }
         }
+    }
+
+    #[test]
+    fn naive_lerp_flips_where_slerp_does_not() {
+        // The same rotation given with opposite signs: naive lerp passes through the origin.
+        let a = DQuat::from_axis_angle(DVec3::Z, 0.2);
+        let b = -DQuat::from_axis_angle(DVec3::Z, 0.4);
+        let keys = [a, b];
+        let s = interpolate(&keys, false, QuatMode::Slerp, 0.5);
+        assert!(s.dot(DQuat::from_axis_angle(DVec3::Z, 0.3)).abs() > 1.0 - 1e-12);
+        let mut turned = 0.0f64;
+        let mut prev = interpolate(&keys, false, QuatMode::Naive, 0.0);
+        for k in 1..=100 {
+            let q = interpolate(&keys, false, QuatMode::Naive, k as f64 / 100.0);
+            turned = turned.max(prev.angle_between(q));
+            prev = q;
+        }
+        assert!(
+            turned > 0.5,
+            "naive interpolation jumps by {turned} in one step"
+        );
     }
 
     #[test]

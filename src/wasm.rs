@@ -8,6 +8,7 @@ use crate::basis::Basis;
 use crate::curve::Curve;
 use crate::ease::{parse_ease, Ease};
 use crate::error::{count, finite, SpecError};
+use crate::rotation::{interpolate, QuatMode};
 use crate::spec::{deserialize_named, CurveSpec, Kind};
 use glam::DVec3;
 use js_sys::{Array, Float64Array, Object, Reflect};
@@ -427,6 +428,70 @@ pub fn sample_ease(ease: JsValue, count_: f64) -> Result<Vec<f64>, JsError> {
     Ok((0..n)
         .map(|k| ease.eval(k as f64 / (n - 1) as f64))
         .collect())
+}
+
+/// The rotation at `u` over quaternion keys (`[x, y, z, w]` each, flattened), by `mode`:
+/// `"slerp"`, `"squad"` or `"naive"` (component-wise lerp of the keys as given).
+#[wasm_bindgen(js_name = interpolateQuaternions)]
+pub fn interpolate_quaternions(
+    keys: Vec<f64>,
+    closed: bool,
+    mode: &str,
+    u: f64,
+) -> Result<Vec<f64>, JsError> {
+    let mode = match mode {
+        "slerp" => QuatMode::Slerp,
+        "squad" => QuatMode::Squad,
+        "naive" => QuatMode::Naive,
+        _ => {
+            return Err(err(SpecError::new(
+                "mode",
+                format!("must be slerp, squad or naive, got {mode:?}"),
+            )))
+        }
+    };
+    let n = keys.len() / 4;
+    if keys.len() % 4 != 0 || n < if closed { 3 } else { 2 } {
+        let rule = format!(
+            "must be at least {} quaternions of 4 numbers, got {} numbers",
+            if closed { 3 } else { 2 },
+            keys.len()
+        );
+        return Err(err(SpecError::new("keys", rule)));
+    }
+    let mut qs = Vec::with_capacity(n);
+    for (i, c) in keys.chunks(4).enumerate() {
+        for (j, x) in c.iter().enumerate() {
+            arg(&format!("keys[{}]", 4 * i + j), *x)?;
+        }
+        let q = glam::DQuat::from_xyzw(c[0], c[1], c[2], c[3]);
+        if (q.length() - 1.0).abs() > crate::animation::UNIT_TOLERANCE {
+            return Err(err(SpecError::new(
+                format!("keys[{i}]"),
+                "must be a unit quaternion",
+            )));
+        }
+        qs.push(q);
+    }
+    let q = interpolate(&qs, closed, mode, arg("u", u)?);
+    Ok(vec![q.x, q.y, q.z, q.w])
+}
+
+/// The rotation matrix of a unit quaternion `[x, y, z, w]`: its columns, the images of the
+/// x, y and z axes (9 numbers).
+#[wasm_bindgen(js_name = rotationAxes)]
+pub fn rotation_axes(q: Vec<f64>) -> Result<Vec<f64>, JsError> {
+    if q.len() != 4 {
+        return Err(err(SpecError::new(
+            "q",
+            format!("must have 4 numbers, got {}", q.len()),
+        )));
+    }
+    for (i, x) in q.iter().enumerate() {
+        arg(&format!("q[{i}]"), *x)?;
+    }
+    let m = glam::DMat3::from_quat(glam::DQuat::from_xyzw(q[0], q[1], q[2], q[3]).normalize());
+    Ok(m.to_cols_array().to_vec())
 }
 
 /// Every ease name, for menus.

@@ -149,3 +149,43 @@ test("every step of the guided tour loads its scene and overlays", async () => {
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("the 3D view orbits, and the naive interpolation twists where slerp and squad do not", async () => {
+  const p = await page(env, "");
+  const box = await p.locator("#view3d").boundingBox();
+  await p.locator("#view3d").scrollIntoViewIfNeeded();
+  const box2 = await p.locator("#view3d").boundingBox();
+  const yaw0 = await p.evaluate(() => window.inbetween.view3d.yaw);
+  await p.mouse.move(box2.x + box2.width / 2, box2.y + box2.height / 2);
+  await p.mouse.down();
+  await p.mouse.move(box2.x + box2.width / 2 + 80, box2.y + box2.height / 2 + 20, { steps: 4 });
+  await p.mouse.up();
+  assert.ok(Math.abs((await p.evaluate(() => window.inbetween.view3d.yaw)) - yaw0) > 0.5, "dragging orbits");
+  void box;
+  const steps = await p.evaluate(() => {
+    const { core, view3d } = window.inbetween;
+    const { keys, closed } = view3d.built;
+    const worst = {};
+    for (const mode of ["slerp", "squad", "naive"]) {
+      let prev = null, max = 0, norm = 0;
+      for (let k = 0; k <= 2000; k++) {
+        const q = core.interpolateQuaternions(keys, closed, mode, k / 2000);
+        norm = Math.max(norm, Math.abs(Math.hypot(...q) - 1));
+        if (prev) {
+          const dot = Math.abs(q[0] * prev[0] + q[1] * prev[1] + q[2] * prev[2] + q[3] * prev[3]);
+          max = Math.max(max, 2 * Math.acos(Math.min(1, dot)));
+        }
+        prev = q;
+      }
+      worst[mode] = { max, norm };
+    }
+    return worst;
+  });
+  console.log(`largest rotation per 1/2000 of the path: slerp ${steps.slerp.max.toFixed(4)}, squad ${steps.squad.max.toFixed(4)}, naive ${steps.naive.max.toFixed(4)} rad`);
+  assert.ok(steps.slerp.max < 0.05 && steps.squad.max < 0.05, "slerp and squad turn smoothly");
+  assert.ok(steps.naive.max > 5 * steps.slerp.max, "the naive interpolation jumps");
+  for (const m of Object.values(steps)) assert.ok(m.norm < 1e-12);
+  await shot(p, "view3d");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

@@ -12,6 +12,7 @@ import * as storage from "./storage.js";
 import { Overlays } from "./overlays.js";
 import { Plots } from "./plots.js";
 import { Tour } from "./tour.js";
+import { View3D } from "./view3d.js";
 
 const $ = (id) => document.getElementById(id);
 const status = $("status");
@@ -50,7 +51,8 @@ async function boot() {
   const clock = window.inbetweenClock ?? { now: () => performance.now() };
   const overlays = new Overlays(store);
   const plots = new Plots(store, { blend: $("plot-blend"), motion: $("plot-motion"), ease: $("plot-ease") });
-  const app = { core, store, view, frames: 0, object: null, frameMs: [], clock, overlays, plots };
+  const view3d = new View3D(store, $("view3d"));
+  const app = { core, store, view, frames: 0, object: null, frameMs: [], clock, overlays, plots, view3d };
   window.inbetween = app; // for the console and the end-to-end tests
 
   const controls = new Controls(store, $);
@@ -73,6 +75,7 @@ async function boot() {
   }, syncOverlays);
   store.on("change", () => {
     plots.update();
+    view3d.update();
     controls.render();
     if (status.classList.contains("error")) report("", false);
   });
@@ -138,7 +141,9 @@ async function boot() {
     const t0 = performance.now();
     draw(app);
     timeline.render();
-    plots.draw(palette());
+    const colors = palette();
+    plots.draw(colors);
+    view3d.draw(colors);
     $("flatten-count").textContent = String(overlays.stats.flatten);
     $("tolerance-count").textContent = String(overlays.stats.tolerance);
     app.frameMs.push(performance.now() - t0 + store.pendingMs);

@@ -85,7 +85,7 @@ export const STEPS = [
   },
   {
     title: "Rotation",
-    text: "The object can turn with the path's tangent, and each key can add its own rotation: drag the small knob beside a key. Angles are interpolated along the shorter arc, with the path's own kind and timing.",
+    text: "The object can turn with the path's tangent, and each key can add its own rotation: drag the small knob beside a key. Angles are interpolated along the shorter arc, with the path's own kind and timing. In 3D (the view below the plots) rotations are quaternions: slerp turns at constant speed but kinks at the keys, the quaternion spline is smooth, and naive interpolation of the components flips the object where a key comes in the other hemisphere.",
     scene: { ...defaultScene(), orient: "path", keys: defaultScene().keys.map((k, i) => ({ ...k, angle: i % 2 ? 0.8 : 0 })) },
     overlays: [],
   },

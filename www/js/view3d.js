@@ -1,0 +1,133 @@
+// The 3D view: the scene's keys lifted into 3D (each given a z), drawn in perspective on a
+// 2D canvas, orbited by dragging. Three copies side by side carry the same quaternion keys,
+// interpolated by slerp, by the smooth quaternion spline (squad), and naively (lerp of the
+// components as given, which flips where a key comes in the other hemisphere).
+const MODES = [
+  ["slerp", "slerp (C0)"],
+  ["squad", "quaternion spline (C1)"],
+  ["naive", "naive lerp: the twist"],
+];
+
+export class View3D {
+  constructor(store, canvas) {
+    this.store = store;
+    this.canvas = canvas;
+    this.yaw = 0.6;
+    this.pitch = 0.45;
+    this.built = null;
+    let drag = null;
+    canvas.addEventListener("pointerdown", (e) => {
+      drag = { x: e.clientX, y: e.clientY, yaw: this.yaw, pitch: this.pitch };
+      canvas.setPointerCapture?.(e.pointerId);
+    });
+    canvas.addEventListener("pointermove", (e) => {
+      if (!drag) return;
+      this.yaw = drag.yaw + (e.clientX - drag.x) * 0.01;
+      this.pitch = Math.max(-1.4, Math.min(1.4, drag.pitch + (e.clientY - drag.y) * 0.01));
+    });
+    const up = () => (drag = null);
+    canvas.addEventListener("pointerup", up);
+    canvas.addEventListener("pointercancel", up);
+  }
+
+  /** The 3D path, its animation and its quaternion keys, from the scene (after a change). */
+  update() {
+    const { store } = this;
+    const core = store.core;
+    this.free();
+    const s = store.scene;
+    const points = s.keys.map((k, i) => [k.x - 480, k.y - 300, 140 * Math.sin(1.7 * i)]);
+    const path = { kind: "catmull-rom", alpha: 0.5, points, closed: s.closed };
+    const animation = new core.Animation({ path, duration: s.duration, loop: "repeat", speed: s.speed, ease: s.ease });
+    const curve = new core.Curve(path);
+    // One rotation per key: about a turning axis, by the key's angle plus a steady spin.
+    // Every other key is given as −q, the same rotation from the other hemisphere.
+    const keys = new Float64Array(4 * s.keys.length);
+    s.keys.forEach((k, i) => {
+      const ax = [Math.cos(i), Math.sin(i), 1];
+      const n = Math.hypot(...ax);
+      const a = (k.angle + 1.1 * i) / 2;
+      const sign = i % 2 ? -1 : 1;
+      keys.set([(ax[0] / n) * Math.sin(a) * sign, (ax[1] / n) * Math.sin(a) * sign, (ax[2] / n) * Math.sin(a) * sign, Math.cos(a) * sign], 4 * i);
+    });
+    this.built = { animation, curve, keys, samples: curve.sample(200), points, closed: s.closed };
+  }
+
+  free() {
+    if (this.built) {
+      this.built.animation.free();
+      this.built.curve.free();
+      this.built = null;
+    }
+  }
+
+  /** Perspective projection of a world point for the panel centred at (cx, cy). */
+  project([x, y, z], cx, cy, f) {
+    const cy_ = Math.cos(this.yaw), sy = Math.sin(this.yaw);
+    const cp = Math.cos(this.pitch), sp = Math.sin(this.pitch);
+    const x1 = cy_ * x + sy * z, z1 = -sy * x + cy_ * z;
+    const y1 = cp * y - sp * z1, z2 = sp * y + cp * z1;
+    const d = 900;
+    const k = f * (d / (d + z2));
+    return [cx + k * x1, cy + k * y1];
+  }
+
+  draw(colors) {
+    if (!this.built) this.update();
+    const { canvas, store } = this;
+    const { animation, keys, samples, points, closed } = this.built;
+    const core = store.core;
+    const dpr = window.devicePixelRatio || 1;
+    const w = canvas.clientWidth, h = canvas.clientHeight;
+    if (canvas.width !== Math.round(w * dpr)) canvas.width = Math.round(w * dpr);
+    if (canvas.height !== Math.round(h * dpr)) canvas.height = Math.round(h * dpr);
+    const ctx = canvas.getContext("2d");
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.clearRect(0, 0, w, h);
+    const pw = w / 3;
+    const f = Math.min(pw / 1000, h / 720);
+    const t = store.time;
+    const pos = [...animation.positionAt(t)];
+    const u = animation.uAt(t);
+    this.rotations = {};
+    MODES.forEach(([mode, label], k) => {
+      const cx = pw * (k + 0.5), cy = h * 0.55;
+      const P = (p) => this.project(p, cx, cy, f);
+      ctx.save();
+      ctx.beginPath();
+      ctx.rect(pw * k, 0, pw, h);
+      ctx.clip();
+      ctx.beginPath();
+      for (let i = 0; i < samples.length; i += 3) {
+        const [x, y] = P([samples[i], samples[i + 1], samples[i + 2]]);
+        i ? ctx.lineTo(x, y) : ctx.moveTo(x, y);
+      }
+      ctx.strokeStyle = colors.curve;
+      ctx.lineWidth = 1.5;
+      ctx.stroke();
+      ctx.fillStyle = colors.key;
+      for (const p of points) {
+        const [x, y] = P(p);
+        ctx.fillRect(x - 2.5, y - 2.5, 5, 5);
+      }
+      const q = core.interpolateQuaternions(keys, closed, mode, u);
+      this.rotations[mode] = [...q];
+      const m = core.rotationAxes(q);
+      const o = P(pos);
+      ["#d23b2b", "#1f8a4c", "#2458d6"].forEach((c, j) => {
+        const tip = P([pos[0] + 90 * m[3 * j], pos[1] + 90 * m[3 * j + 1], pos[2] + 90 * m[3 * j + 2]]);
+        ctx.beginPath();
+        ctx.moveTo(o[0], o[1]);
+        ctx.lineTo(tip[0], tip[1]);
+        ctx.strokeStyle = c;
+        ctx.lineWidth = 3;
+        ctx.stroke();
+      });
+      ctx.fillStyle = colors.fg;
+      ctx.font = "12px system-ui, sans-serif";
+      ctx.textAlign = "center";
+      ctx.fillText(label, cx, 16);
+      ctx.restore();
+    });
+  }
+}
