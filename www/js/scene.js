@@ -8,8 +8,6 @@
 export const FORMAT = "inbetween-scene";
 export const VERSION = 1;
 
-export const KINDS = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
-
 export const DEFAULT_SCENE = Object.freeze({
   kind: "catmull-rom",
   closed: true,
