@@ -373,6 +373,27 @@ impl Curve {
         out
     }
 
+    /// The SVG path data of the curve as exact cubic Béziers: `M x y C x1 y1 x2 y2 x y …`,
+    /// closed curves ending in `Z`. 2D curves only (`None` in 3D). Numbers are written in
+    /// the shortest form that reads back to the same f64.
+    pub fn to_svg_path(&self) -> Option<String> {
+        if self.dim != 2 {
+            return None;
+        }
+        let v = self.to_bezier();
+        let mut d = format!("M{} {}", v[0].x, v[0].y);
+        for c in v[1..].chunks(3) {
+            d += &format!(
+                " C{} {} {} {} {} {}",
+                c[0].x, c[0].y, c[1].x, c[1].y, c[2].x, c[2].y
+            );
+        }
+        if self.closed {
+            d += " Z";
+        }
+        Some(d)
+    }
+
     /// The segment holding `u` as a Bézier cubic, and the local `t`.
     pub fn bezier_at(&self, u: f64) -> (CubicBez, f64) {
         let (i, t) = self.locate(u);

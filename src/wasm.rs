@@ -189,6 +189,14 @@ impl JsCurve {
         flat(&self.inner.to_bezier(), self.inner.dim())
     }
 
+    /// The SVG path data (`d`) of the curve as exact cubic Béziers (2D curves).
+    #[wasm_bindgen(js_name = toSvgPath)]
+    pub fn to_svg_path(&self) -> Result<String, JsError> {
+        self.inner
+            .to_svg_path()
+            .ok_or_else(|| err(SpecError::new("toSvgPath", "needs a 2D curve")))
+    }
+
     /// `[{ joint, position, first, second, class }]` for every joint.
     pub fn continuity(&self) -> Array {
         self.inner
@@ -411,6 +419,12 @@ impl JsAnimation {
     #[wasm_bindgen(js_name = uAt)]
     pub fn u_at(&self, t: f64) -> Result<f64, JsError> {
         Ok(self.inner.place(arg("t", t)?).u)
+    }
+
+    /// The ease as CSS: `cubic-bezier()`/`steps()` where exact, else `linear()` within 0.5 %.
+    #[wasm_bindgen(js_name = easeCss)]
+    pub fn ease_css(&self) -> String {
+        self.inner.ease().to_css()
     }
 
     /// The ease at normalized time `tau ∈ [0, 1]`.

@@ -463,3 +463,34 @@ fn curvature_matches_the_parabolas_closed_form() {
     );
     assert!(cw.curvature_at(0.5) < 0.0, "turning clockwise is negative");
 }
+
+#[test]
+fn svg_path_reads_back_as_the_bezier_points() {
+    for closed in [false, true] {
+        let c = curve(Kind::CatmullRom, &KEYS, closed);
+        let d = c.to_svg_path().unwrap();
+        // A small parser: commands M, C and Z with numbers separated by spaces.
+        let mut nums = Vec::new();
+        let mut cmds = String::new();
+        for tok in d.split(' ') {
+            let (cmd, rest) = tok.split_at(if tok.starts_with(['M', 'C', 'Z']) {
+                1
+            } else {
+                0
+            });
+            cmds += cmd;
+            if !rest.is_empty() {
+                nums.push(rest.parse::<f64>().unwrap());
+            }
+        }
+        let v: Vec<f64> = c.to_bezier().iter().flat_map(|p| [p.x, p.y]).collect();
+        assert_eq!(nums, v, "the numbers read back exactly");
+        let m = c.segment_count();
+        assert_eq!(
+            cmds,
+            format!("M{}{}", "C".repeat(m), if closed { "Z" } else { "" })
+        );
+    }
+    let s = CurveSpec::new(Kind::Linear, pts3(&[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]));
+    assert!(Curve::new(&s).unwrap().to_svg_path().is_none());
+}

@@ -84,3 +84,14 @@ test("eases sample from names and objects", () => {
   assert.deepEqual([...sampleEase({ steps: 2 }, 5)], [0, 0, 0.5, 0.5, 1]);
   assert.throws(() => sampleEase("wobble", 5), /ease: unknown ease "wobble"/);
 });
+
+test("toSvgPath and easeCss", () => {
+  const c = new Curve({ kind: "bezier", points: [[0, 0], [10, 20], [30, 20], [40, 0]] });
+  assert.equal(c.toSvgPath(), "M0 0 C10 20 30 20 40 0");
+  assert.throws(() => new Curve({ kind: "linear", points: [[0, 0, 0], [1, 1, 1]] }).toSvgPath(), /toSvgPath: needs a 2D curve/);
+  const a = (ease) => new Animation({ path: PATH, duration: 1, ease }).easeCss();
+  assert.equal(a("linear"), "linear");
+  assert.equal(a("smoothstep"), "cubic-bezier(0.3333333333333333, 0, 0.6666666666666666, 1)");
+  assert.equal(a({ steps: 3 }), "steps(3, jump-end)");
+  assert.match(a("elastic-out"), /^linear\(0 0%, .*1 100%\)$/);
+});

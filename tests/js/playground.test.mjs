@@ -64,6 +64,17 @@ test("add, move and delete a key change the curve, and undo and redo walk back",
   const file1 = await download();
   assert.equal(file1.animation.path.points.length, before.keys.length + 1);
   assert.deepEqual(file1.animation.path.points.at(-1).map(Math.round), [900, 560]);
+  // The SVG file's path, parsed back, is the curve's Bézier points.
+  const [svgDownload] = await Promise.all([p.waitForEvent("download"), p.click("#export-svg")]);
+  const svgChunks = [];
+  for await (const c of await svgDownload.createReadStream()) svgChunks.push(c);
+  await p.evaluate(() => window.scrollTo(0, 0));
+  const svg = Buffer.concat(svgChunks).toString("utf8");
+  const d = svg.match(/ d="([^"]+)"/)[1];
+  const nums = d.split(/[ MCZ]+/).filter(Boolean).map(Number);
+  const bez = await p.evaluate(() => [...window.inbetween.store.curve.toBezier()]);
+  assert.deepEqual(nums, bez);
+  assert.match(d, /^M\S+ \S+( C(\S+ ){5}\S+)+ Z$/, "closed: ends in Z");
   await shot(p, "edit-add-key");
 
   // Click on the curve: inserted into that segment.
@@ -179,6 +190,10 @@ test("scrubbing puts the object where Animation.positionAt says; retiming a key 
   assert.equal(await p.evaluate(() => window.inbetween.store.playing), true);
   // Speed, ease, loop and orient controls reach the animation.
   await p.selectOption("#speed", "constant");
+  await p.selectOption("#ease", JSON.stringify("cubic-in-out"));
+  assert.match(await p.inputValue("#ease-css"), /^linear\(0 0%, .* 1 100%\)$/);
+  await p.selectOption("#ease", JSON.stringify({ cubicBezier: [0.25, 0.1, 0.25, 1] }));
+  assert.equal(await p.inputValue("#ease-css"), "cubic-bezier(0.25, 0.1, 0.25, 1)");
   await p.selectOption("#ease", JSON.stringify("cubic-in-out"));
   await p.selectOption("#loop", "pingpong");
   const spec = await p.evaluate(() => window.inbetween.store.scene);

@@ -123,6 +123,7 @@ export class Controls {
     for (const b of $("ease-gallery").children) b.setAttribute("aria-pressed", String(b.dataset.ease === ease));
     const color = getComputedStyle(document.documentElement).getPropertyValue("--curve").trim();
     drawEase($("ease-preview"), store.core, s.ease, color);
+    $("ease-css").value = store.animation.easeCss();
     $("loop").value = s.loop;
     $("orient").checked = s.orient === "path";
     const i = store.selected;

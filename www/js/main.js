@@ -88,6 +88,13 @@ async function boot() {
     report("Reset to the default scene (Undo brings yours back).", false);
   });
   $("export").addEventListener("click", () => storage.download("scene.json", storage.sceneText(store.scene)));
+  $("export-svg").addEventListener("click", () => {
+    // The path data comes from the core: letters, spaces and numbers only.
+    const d = store.curve.toSvgPath();
+    const svg = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 960 600">\n` +
+      `  <path d="${d}" fill="none" stroke="#2458d6" stroke-width="3"/>\n</svg>\n`;
+    storage.download("curve.svg", svg, "image/svg+xml");
+  });
   $("import").addEventListener("change", async (e) => {
     const file = e.target.files[0];
     e.target.value = "";
