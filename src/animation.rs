@@ -151,6 +151,9 @@ pub const MAX_DURATION: f64 = 1e9;
 /// The smallest gap between key times, as a fraction of the duration.
 pub const MIN_KEY_GAP: f64 = 1e-9;
 
+/// How far CSS keyframes may stray from the animation, relative to the path's size.
+pub const CSS_POSITION_TOLERANCE: f64 = 0.005;
+
 /// The most frames `inbetweens` returns.
 pub const MAX_FRAMES: usize = 1 << 20;
 
@@ -643,6 +646,85 @@ impl Animation {
             return Err(SpecError::new("fps", rule));
         }
         Ok((0..count as usize).map(|k| k as f64 / fps).collect())
+    }
+
+    /// CSS `@keyframes` named `name` that move an element along one cycle: `translate`
+    /// (and `rotate`) keyframes, linear between them, placed by halving the cycle until the
+    /// straight moves between keyframes stay within [`CSS_POSITION_TOLERANCE`] of the
+    /// path's size of the animation (checked at 8 points of every piece). A comment gives
+    /// the `animation` declaration that plays it with this loop mode.
+    pub fn to_css_keyframes(&self, name: &str) -> Result<String, SpecError> {
+        let ident = name.len() <= 100
+            && name
+                .chars()
+                .next()
+                .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
+            && name
+                .chars()
+                .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
+        if !ident {
+            let rule =
+                "must be a CSS name: a letter or _, then letters, digits, - or _ (at most 100)";
+            return Err(SpecError::new("name", rule));
+        }
+        let d = self.duration;
+        let tol = CSS_POSITION_TOLERANCE * self.path.size().max(f64::MIN_POSITIVE);
+        let mut times = vec![0.0];
+        self.keyframe_times(0.0, d * (1.0 - 1e-12), tol, 0, &mut times);
+        let count = match self.looping {
+            LoopMode::Once => "1 forwards",
+            LoopMode::Repeat => "infinite",
+            LoopMode::Pingpong => "infinite alternate",
+        };
+        let mut css =
+            format!("/* animation: {name} {d}s linear {count}; */\n@keyframes {name} {{\n");
+        let mut state = Vec::with_capacity(7);
+        for &t in &times {
+            state.clear();
+            self.state_into(t, &mut state);
+            let pct = (100.0 * t / d * 1e4).round() / 1e4;
+            let r = |x: f64| (x * 1e4).round() / 1e4;
+            let transform = if self.path.dim() == 2 {
+                format!(
+                    "translate({}px, {}px) rotate({}rad)",
+                    r(state[0]),
+                    r(state[1]),
+                    r(state[2])
+                )
+            } else {
+                let q = DQuat::from_xyzw(state[3], state[4], state[5], state[6]);
+                let (axis, angle) = q.to_axis_angle();
+                format!(
+                    "translate3d({}px, {}px, {}px) rotate3d({}, {}, {}, {}rad)",
+                    r(state[0]),
+                    r(state[1]),
+                    r(state[2]),
+                    r(axis.x),
+                    r(axis.y),
+                    r(axis.z),
+                    r(angle)
+                )
+            };
+            css += &format!("  {pct}% {{ transform: {transform}; }}\n");
+        }
+        css += "}\n";
+        Ok(css)
+    }
+
+    /// Append keyframe times after `a` up to `b`, halving while the straight move strays.
+    fn keyframe_times(&self, a: f64, b: f64, tol: f64, depth: u32, out: &mut Vec<f64>) {
+        let (pa, pb) = (self.position_at(a), self.position_at(b));
+        let strays = (1..8).any(|k| {
+            let s = k as f64 / 8.0;
+            self.position_at(a + (b - a) * s).distance(pa.lerp(pb, s)) > 0.9 * tol
+        });
+        if strays && depth < 16 {
+            let m = 0.5 * (a + b);
+            self.keyframe_times(a, m, tol, depth + 1, out);
+            self.keyframe_times(m, b, tol, depth + 1, out);
+        } else {
+            out.push(b);
+        }
     }
 
     /// The channels at time `t`: name, whether a scalar, and the value's components.

@@ -15,6 +15,54 @@ use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 use wasm_bindgen::JsCast;
 
+#[wasm_bindgen(typescript_custom_section)]
+const SPEC_TYPES: &'static str = r#"
+/** The interpolation kinds. */
+export type Kind = "linear" | "hermite" | "bezier" | "bspline" | "catmull-rom" | "natural";
+/** A point: [x, y] or [x, y, z]. */
+export type Point = [number, number] | [number, number, number];
+/** A curve: keys or control points of one dimension, and the kind's options. */
+export interface CurveSpec {
+  kind: Kind;
+  points: Point[];
+  /** Loop back to the first point (default false). */
+  closed?: boolean;
+  /** Hermite: one tangent per point. */
+  tangents?: Point[];
+  /** Catmull-Rom knots: 0 uniform (default), 0.5 centripetal, 1 chordal. */
+  alpha?: number;
+  /** Catmull-Rom tension in [-1, 1] (default 0). */
+  tension?: number;
+  /** B-spline: repeat the end points (default true). */
+  clamped?: boolean;
+}
+type PennerFamily = "quad" | "cubic" | "quart" | "quint" | "sine" | "expo" | "circ" | "back" | "elastic" | "bounce";
+/** An ease: a name or one of the object forms. */
+export type Ease =
+  | "linear" | "sine" | "smoothstep"
+  | `${PennerFamily}-${"in" | "out" | "in-out"}`
+  | { accelerate: number; decelerate?: number }
+  | { sineCruise: [number, number] }
+  | { cubicBezier: [number, number, number, number] }
+  | { steps: number };
+/** A keyframed animation along a path. */
+export interface AnimationSpec {
+  path: CurveSpec;
+  /** Seconds in [1e-6, 1e9]. */
+  duration: number;
+  /** The time at each joint: strictly increasing from 0 to duration. */
+  keyTimes?: number[];
+  speed?: "keyed" | "constant";
+  ease?: Ease;
+  loop?: "once" | "repeat" | "pingpong";
+  orient?: "fixed" | "path";
+  /** One per point: angles in radians (2D) or unit quaternions [x, y, z, w] (3D). */
+  rotations?: (number | [number, number, number, number])[];
+  /** Other keyed values, one per point: numbers or vectors of 1 to 3 numbers. */
+  channels?: Record<string, (number | number[])[]>;
+}
+"#;
+
 /// The most points `sample` returns: 2^24, 128 MiB of 3D output.
 pub const MAX_SAMPLES: usize = 1 << 24;
 
@@ -100,7 +148,9 @@ impl JsCurve {
 #[wasm_bindgen(js_class = Curve)]
 impl JsCurve {
     #[wasm_bindgen(constructor)]
-    pub fn new(spec: JsValue) -> Result<JsCurve, JsError> {
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "CurveSpec")] spec: JsValue,
+    ) -> Result<JsCurve, JsError> {
         let spec = curve_spec(spec)?;
         Ok(JsCurve {
             inner: Curve::new(&spec).map_err(err)?,
@@ -322,7 +372,9 @@ pub struct JsAnimation {
 #[wasm_bindgen(js_class = Animation)]
 impl JsAnimation {
     #[wasm_bindgen(constructor)]
-    pub fn new(spec: JsValue) -> Result<JsAnimation, JsError> {
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "AnimationSpec")] spec: JsValue,
+    ) -> Result<JsAnimation, JsError> {
         check_keys(&spec, AnimationSpec::FIELDS, "spec")?;
         if spec.is_object() {
             let path =
@@ -421,6 +473,13 @@ impl JsAnimation {
         Ok(self.inner.place(arg("t", t)?).u)
     }
 
+    /// CSS `@keyframes name { … }` moving an element along the animation (within 0.5 % of
+    /// the path's size), with a comment giving the `animation` declaration.
+    #[wasm_bindgen(js_name = toCssKeyframes)]
+    pub fn to_css_keyframes(&self, name: &str) -> Result<String, JsError> {
+        self.inner.to_css_keyframes(name).map_err(err)
+    }
+
     /// The ease as CSS: `cubic-bezier()`/`steps()` where exact, else `linear()` within 0.5 %.
     #[wasm_bindgen(js_name = easeCss)]
     pub fn ease_css(&self) -> String {
@@ -436,7 +495,10 @@ impl JsAnimation {
 
 /// `count` values of an ease (a name or an ease object) at `τ = k / (count − 1)`.
 #[wasm_bindgen(js_name = sampleEase)]
-pub fn sample_ease(ease: JsValue, count_: f64) -> Result<Vec<f64>, JsError> {
+pub fn sample_ease(
+    #[wasm_bindgen(unchecked_param_type = "Ease")] ease: JsValue,
+    count_: f64,
+) -> Result<Vec<f64>, JsError> {
     let n = count("count", count_, 2, MAX_SAMPLES).map_err(err)?;
     let ease = parse_ease(serde_wasm_bindgen::Deserializer::from(ease)).map_err(err)?;
     Ok((0..n)

@@ -466,3 +466,42 @@ fn inbetweens_are_the_frame_times_of_one_cycle() {
     assert_eq!(a.frame_times(0.0).unwrap_err().field, "fps");
     assert_eq!(a.frame_times(1e9).unwrap_err().field, "fps");
 }
+
+#[test]
+fn css_keyframes_follow_the_animation_within_half_a_percent() {
+    let a = anim(&format!(
+        r#"{{"path":{LOOP},"duration":4,"loop":"repeat","ease":"sine","orient":"path"}}"#
+    ))
+    .unwrap();
+    let css = a.to_css_keyframes("orbit").unwrap();
+    assert!(css.starts_with("/* animation: orbit 4s linear infinite; */\n@keyframes orbit {"));
+    // Read the keyframes back and play them as a browser would: linear between them.
+    let frames: Vec<(f64, f64, f64)> = css
+        .lines()
+        .filter_map(|l| {
+            let (pct, rest) = l.trim().split_once("% { transform: translate(")?;
+            let (x, rest) = rest.split_once("px, ")?;
+            let (y, _) = rest.split_once("px)")?;
+            Some((
+                pct.parse::<f64>().ok()? / 100.0 * 4.0,
+                x.parse().ok()?,
+                y.parse().ok()?,
+            ))
+        })
+        .collect();
+    assert!(frames.len() > 10);
+    let size = a.path().size();
+    for k in 0..=4000 {
+        let t = 4.0 * k as f64 / 4000.0 * (1.0 - 1e-9);
+        let i = frames
+            .partition_point(|f| f.0 <= t)
+            .clamp(1, frames.len() - 1);
+        let (f0, f1) = (frames[i - 1], frames[i]);
+        let s = (t - f0.0) / (f1.0 - f0.0);
+        let css_p = v2(f0.1 + s * (f1.1 - f0.1), f0.2 + s * (f1.2 - f0.2));
+        let d = css_p.distance(a.position_at(t));
+        assert!(d <= 0.005 * size, "{d} at {t}");
+    }
+    assert_eq!(a.to_css_keyframes("9lives").unwrap_err().field, "name");
+    assert_eq!(a.to_css_keyframes("a b").unwrap_err().field, "name");
+}

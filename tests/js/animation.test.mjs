@@ -95,3 +95,17 @@ test("toSvgPath and easeCss", () => {
   assert.equal(a({ steps: 3 }), "steps(3, jump-end)");
   assert.match(a("elastic-out"), /^linear\(0 0%, .*1 100%\)$/);
 });
+
+test("toCssKeyframes, and the .d.ts types the spec objects", async () => {
+  const a = new Animation({ path: PATH, duration: 3, loop: "pingpong" });
+  const css = a.toCssKeyframes("glide");
+  assert.match(css, /^\/\* animation: glide 3s linear infinite alternate; \*\/\n@keyframes glide \{\n  0% \{ transform: translate\(0px, 0px\) rotate\(0rad\); \}/);
+  assert.match(css, /\n\}\n$/);
+  assert.throws(() => a.toCssKeyframes("</style>"), /^Error: name: must be a CSS name/);
+  const { readFileSync } = await import("node:fs");
+  const dts = readFileSync(new URL("../../www/pkg/inbetween.d.ts", import.meta.url), "utf8");
+  assert.match(dts, /constructor\(spec: CurveSpec\);/);
+  assert.match(dts, /constructor\(spec: AnimationSpec\);/);
+  assert.match(dts, /export interface AnimationSpec \{/);
+  assert.match(dts, /export type Ease =/);
+});
