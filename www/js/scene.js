@@ -8,6 +8,9 @@
 export const FORMAT = "inbetween-scene";
 export const VERSION = 1;
 
+/** The kinds, as the core names them. */
+export const KIND_NAMES = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
+
 export const DEFAULT_SCENE = Object.freeze({
   kind: "catmull-rom",
   closed: true,

@@ -1,0 +1,18 @@
+// embed.html#scene=…?controls=…: one scene for an <iframe>, sized to it, with the controls
+// its author allows (`?controls=play,scrub,kind`; default play,scrub).
+import "./player.js";
+import { sceneFromHash } from "./storage.js";
+import { toDocument } from "./scene.js";
+import { loadCore } from "./core.js";
+
+const player = document.getElementById("player");
+const params = new URLSearchParams(location.search);
+if (params.has("controls")) player.setAttribute("controls", params.get("controls"));
+const core = await loadCore();
+try {
+  const scene = sceneFromHash(location.hash, (spec) => new core.Animation(spec).free());
+  if (scene) player.load(toDocument(scene));
+  else player.setAttribute("scene", params.get("scene") ?? "scenes/loop.json");
+} catch (e) {
+  player.fail(e.message);
+}

@@ -1,0 +1,152 @@
+// <inbetween-player scene="scene.json" controls="play,scrub,kind">: one scene, animated, with
+// only the controls its author allows. Drop it into any page with one module script tag;
+// every player on a page shares the one wasm module that core.js loads.
+import { loadCore } from "./core.js";
+import { View } from "./view.js";
+import { strokeCurve, drawKeys, drawObject } from "./draw.js";
+import { fromDocument, animationSpec, pathSpec, withKind, KIND_NAMES } from "./scene.js";
+import { phase } from "./timeline.js";
+
+export const CONTROLS = ["play", "scrub", "kind"];
+
+const STYLE = `
+  :host { display: block; position: relative; min-height: 160px; aspect-ratio: 8 / 5; font: 14px system-ui, sans-serif; }
+  .wrap { position: absolute; inset: 0; display: flex; flex-direction: column; }
+  canvas { flex: 1; min-height: 0; width: 100%; display: block; }
+  .bar { display: flex; gap: 0.5rem; align-items: center; padding: 0.3rem; }
+  .bar[hidden], [hidden] { display: none; }
+  input[type=range] { flex: 1; }
+  .error { color: #c93a24; padding: 0.5rem; }
+`;
+
+export class InbetweenPlayer extends HTMLElement {
+  static observedAttributes = ["scene", "controls"];
+
+  constructor() {
+    super();
+    const root = this.attachShadow({ mode: "open" });
+    // A constructed stylesheet: the page's CSP allows no inline styles.
+    const sheet = new CSSStyleSheet();
+    sheet.replaceSync(STYLE);
+    root.adoptedStyleSheets = [sheet];
+    const el = (tag, attrs = {}, ...children) => {
+      const e = document.createElement(tag);
+      for (const [k, v] of Object.entries(attrs)) e.setAttribute(k, v);
+      e.append(...children);
+      return e;
+    };
+    root.append(
+      el("div", { class: "wrap" },
+        el("canvas", { part: "stage" }),
+        el("div", { class: "bar", part: "controls" },
+          el("button", { type: "button", "data-control": "play" }, "Pause"),
+          el("input", { type: "range", "data-control": "scrub", min: "0", max: "1", step: "0.001", "aria-label": "time" }),
+          el("select", { "data-control": "kind", "aria-label": "kind" })),
+        el("p", { class: "error", hidden: "" })),
+    );
+    this.$ = (sel) => root.querySelector(sel);
+    for (const k of KIND_NAMES) {
+      const o = document.createElement("option");
+      o.value = o.textContent = k;
+      this.$("select").append(o);
+    }
+    this.playing = true;
+    this.time = 0;
+    this.$("[data-control=play]").addEventListener("click", () => (this.playing = !this.playing));
+    this.$("[data-control=scrub]").addEventListener("input", (e) => {
+      this.playing = false;
+      this.time = Number(e.target.value) * (this.scene?.duration ?? 1);
+    });
+    this.$("select").addEventListener("change", (e) => this.setScene(withKind(this.scene, e.target.value, this.core)));
+  }
+
+  async connectedCallback() {
+    this.core = await loadCore();
+    this.view = new View(this.$("canvas"));
+    this.applyControls();
+    if (!this.scene && this.getAttribute("scene")) await this.loadUrl(this.getAttribute("scene"));
+    let last = performance.now();
+    const frame = (now) => {
+      if (!this.isConnected) return;
+      if (this.playing) this.time += (now - last) / 1000;
+      last = now;
+      this.draw();
+      requestAnimationFrame(frame);
+    };
+    requestAnimationFrame(frame);
+  }
+
+  attributeChangedCallback(name, old, value) {
+    if (!this.core || old === value) return;
+    if (name === "controls") this.applyControls();
+    if (name === "scene" && value) this.loadUrl(value);
+  }
+
+  /** Show an error inside the player (as text) instead of the stage. */
+  fail(message) {
+    const p = this.$(".error");
+    p.textContent = message;
+    p.hidden = false;
+  }
+
+  /** The `controls` attribute: a comma-separated subset of CONTROLS (default: play,scrub). */
+  applyControls() {
+    const raw = this.getAttribute("controls") ?? "play,scrub";
+    const wanted = raw.split(",").map((s) => s.trim()).filter(Boolean);
+    const unknown = wanted.filter((c) => !CONTROLS.includes(c));
+    if (unknown.length) this.fail(`controls: unknown ${unknown.join(", ")}; expected some of ${CONTROLS.join(", ")}`);
+    for (const el of this.shadowRoot.querySelectorAll("[data-control]")) el.hidden = !wanted.includes(el.dataset.control);
+    this.$(".bar").hidden = !wanted.some((c) => CONTROLS.includes(c));
+  }
+
+  async loadUrl(url) {
+    try {
+      const res = await fetch(new URL(url, document.baseURI));
+      if (!res.ok) throw new Error(`scene: ${url} answered ${res.status}`);
+      this.load(await res.json());
+    } catch (e) {
+      this.fail(e.message);
+    }
+  }
+
+  /** Show a scene document ({ format, version, animation }). */
+  load(doc) {
+    const validate = (spec) => new this.core.Animation(spec).free();
+    try {
+      this.setScene(fromDocument(doc, validate));
+    } catch (e) {
+      this.fail(e.message);
+    }
+  }
+
+  setScene(scene) {
+    const animation = new this.core.Animation(animationSpec(scene));
+    const curve = new this.core.Curve(pathSpec(scene));
+    this.animation?.free();
+    this.curve?.free();
+    Object.assign(this, { scene, animation, curve });
+    this.$("select").value = scene.kind;
+    this.$(".error").hidden = true;
+  }
+
+  draw() {
+    const { view, scene } = this;
+    if (!view || !scene) return;
+    const css = getComputedStyle(this);
+    const color = (name, fallback) => css.getPropertyValue(name).trim() || fallback;
+    const colors = { curve: color("--curve", "#2458d6"), key: color("--key", "#c93a24"), select: "#d98a00" };
+    view.resize();
+    view.begin();
+    strokeCurve(view.ctx, this.curve, view, { style: colors.curve });
+    drawKeys(view.ctx, scene, view, -1, colors);
+    const [x, y, angle] = this.animation.stateAt(this.time);
+    const scale = this.animation.channelsAt(this.time).scale ?? 1;
+    drawObject(view.ctx, x, y, angle, scale, view, color("--object", "#0b7f57"));
+    this.state = { x, y, time: this.time };
+    const scrub = this.$("[data-control=scrub]");
+    if (this.playing) scrub.value = String(phase(scene, this.time) / scene.duration);
+    this.$("[data-control=play]").textContent = this.playing ? "Pause" : "Play";
+  }
+}
+
+if (!customElements.get("inbetween-player")) customElements.define("inbetween-player", InbetweenPlayer);
