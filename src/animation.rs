@@ -480,6 +480,11 @@ impl Animation {
         self.ease
     }
 
+    /// Whether segment `i` is traversed by its own `t` over `[keyTimes[i], keyTimes[i+1]]`.
+    pub fn is_keyed(&self) -> bool {
+        self.speed == Speed::Keyed
+    }
+
     /// The normalized time within the cycle, the direction, and whether the object moves
     /// (false when `loop: "once"` holds it before the start or after the end).
     fn cycle(&self, t: f64) -> (f64, f64, bool) {

@@ -17,6 +17,7 @@ pub mod cubic;
 pub mod curve;
 pub mod ease;
 pub mod error;
+pub mod gltf;
 pub mod kinds;
 pub mod rotation;
 pub mod segment;

@@ -480,6 +480,12 @@ impl JsAnimation {
         self.inner.to_css_keyframes(name).map_err(err)
     }
 
+    /// A glTF 2.0 document (JSON, buffer embedded) animating one node along the path.
+    #[wasm_bindgen(js_name = toGltf)]
+    pub fn to_gltf(&self) -> String {
+        self.inner.to_gltf()
+    }
+
     /// The ease as CSS: `cubic-bezier()`/`steps()` where exact, else `linear()` within 0.5 %.
     #[wasm_bindgen(js_name = easeCss)]
     pub fn ease_css(&self) -> String {

@@ -1,0 +1,263 @@
+//! Export of an [`Animation`] as a glTF 2.0 document (JSON, buffer embedded as base64):
+//! one node, `"object"`, animated in translation and, where the animation turns the object,
+//! in rotation.
+//!
+//! Keyed timing with the linear ease is exported exactly as a `CUBICSPLINE` sampler: each
+//! segment is a cubic in time, with glTF's tangents the segment's derivatives per second
+//! (`Q′(0)/Δ` out of a key, `Q′(1)/Δ` into the next). Everything else is sampled for a
+//! `LINEAR` sampler at times placed by halving until the straight moves stay within
+//! [`GLTF_TOLERANCE`] of the path's size. Rotations are always sampled, 32 per segment
+//! (glTF slerps between them). Numbers are f32, as glTF requires: about 6e-8 relative.
+
+use crate::animation::Animation;
+use crate::ease::Ease;
+use glam::{DQuat, DVec3};
+
+/// The largest distance, relative to the path's size, of a sampled (`LINEAR`) translation.
+pub const GLTF_TOLERANCE: f64 = 1e-4;
+
+/// RFC 4648 base64 of `bytes`.
+fn base64(bytes: &[u8]) -> String {
+    const A: &[u8; 64] = b"ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+    let mut out = String::with_capacity(bytes.len().div_ceil(3) * 4);
+    for c in bytes.chunks(3) {
+        let n = (c[0] as u32) << 16
+            | (*c.get(1).unwrap_or(&0) as u32) << 8
+            | *c.get(2).unwrap_or(&0) as u32;
+        for k in 0..4 {
+            if k <= c.len() {
+                out.push(A[(n >> (18 - 6 * k) & 63) as usize] as char);
+            } else {
+                out.push('=');
+            }
+        }
+    }
+    out
+}
+
+/// One accessor's worth of f32 data in the buffer.
+struct Block {
+    offset: usize,
+    count: usize,
+    kind: &'static str,
+    min_max: Option<(f32, f32)>,
+}
+
+struct Buffer {
+    bytes: Vec<u8>,
+    blocks: Vec<Block>,
+}
+
+impl Buffer {
+    fn push(
+        &mut self,
+        values: &[f32],
+        kind: &'static str,
+        per: usize,
+        scalar_range: bool,
+    ) -> usize {
+        let offset = self.bytes.len();
+        for v in values {
+            self.bytes.extend_from_slice(&v.to_le_bytes());
+        }
+        let min_max = scalar_range.then(|| {
+            let lo = values.iter().copied().fold(f32::INFINITY, f32::min);
+            let hi = values.iter().copied().fold(f32::NEG_INFINITY, f32::max);
+            (lo, hi)
+        });
+        self.blocks.push(Block {
+            offset,
+            count: values.len() / per,
+            kind,
+            min_max,
+        });
+        self.blocks.len() - 1
+    }
+}
+
+impl Animation {
+    /// Times over one cycle, halving until the straight moves stay within `tol`.
+    fn sample_times(&self, tol: f64) -> Vec<f64> {
+        let d = self.duration();
+        let mut out = vec![0.0];
+        self.halve(0.0, d, tol, 0, &mut out);
+        out
+    }
+
+    fn halve(&self, a: f64, b: f64, tol: f64, depth: u32, out: &mut Vec<f64>) {
+        let (pa, pb) = (self.position_at(a), self.position_at(b));
+        let strays = (1..8).any(|k| {
+            let s = k as f64 / 8.0;
+            self.position_at(a + (b - a) * s).distance(pa.lerp(pb, s)) > 0.9 * tol
+        });
+        if strays && depth < 18 {
+            let m = 0.5 * (a + b);
+            self.halve(a, m, tol, depth + 1, out);
+            self.halve(m, b, tol, depth + 1, out);
+        } else {
+            out.push(b);
+        }
+    }
+
+    /// Whether the object turns: along the path, or by key rotations.
+    fn turns(&self, times: &[f64]) -> bool {
+        let mut s = Vec::new();
+        times.iter().any(|&t| {
+            s.clear();
+            self.state_into(t, &mut s);
+            if s.len() == 3 {
+                s[2] != 0.0
+            } else {
+                s[6] != 1.0
+            }
+        })
+    }
+
+    /// The animation as a glTF 2.0 JSON document.
+    pub fn to_gltf(&self) -> String {
+        let path = self.path();
+        let m = path.segment_count();
+        let kt = self.key_times();
+        let mut buf = Buffer {
+            bytes: Vec::new(),
+            blocks: Vec::new(),
+        };
+        let v3 = |p: DVec3| [p.x as f32, p.y as f32, p.z as f32];
+        let exact = self.is_keyed() && self.ease() == Ease::Linear;
+        let (t_acc, v_acc, interpolation) = if exact {
+            // CUBICSPLINE: per key, in-tangent, value, out-tangent (per second).
+            let mut out = Vec::with_capacity((m + 1) * 9);
+            for k in 0..=m {
+                let seg_in = (k > 0).then(|| &path.segments()[k - 1]);
+                let seg_out = (k < m).then(|| &path.segments()[k]);
+                let a = seg_in.map_or(DVec3::ZERO, |s| s.deriv(1.0) / (kt[k] - kt[k - 1]));
+                let b = seg_out.map_or(DVec3::ZERO, |s| s.deriv(0.0) / (kt[k + 1] - kt[k]));
+                let v = seg_out.map_or_else(|| path.segments()[m - 1].bez.p3, |s| s.bez.p0);
+                out.extend(v3(a).into_iter().chain(v3(v)).chain(v3(b)));
+            }
+            let times: Vec<f32> = kt.iter().map(|&t| t as f32).collect();
+            (
+                buf.push(&times, "SCALAR", 1, true),
+                buf.push(&out, "VEC3", 3, false),
+                "CUBICSPLINE",
+            )
+        } else {
+            let times = self.sample_times(GLTF_TOLERANCE * path.size().max(f64::MIN_POSITIVE));
+            let values: Vec<f32> = times
+                .iter()
+                .flat_map(|&t| v3(self.position_at(t)))
+                .collect();
+            let t32: Vec<f32> = times.iter().map(|&t| t as f32).collect();
+            (
+                buf.push(&t32, "SCALAR", 1, true),
+                buf.push(&values, "VEC3", 3, false),
+                "LINEAR",
+            )
+        };
+        let rot_times: Vec<f64> = (0..=32 * m)
+            .map(|k| self.duration() * k as f64 / (32 * m) as f64)
+            .collect();
+        let rotation = self.turns(&rot_times).then(|| {
+            let mut s = Vec::new();
+            let mut prev = DQuat::IDENTITY;
+            let q: Vec<f32> = rot_times
+                .iter()
+                .flat_map(|&t| {
+                    s.clear();
+                    self.state_into(t, &mut s);
+                    let mut q = if s.len() == 3 {
+                        DQuat::from_rotation_z(s[2])
+                    } else {
+                        DQuat::from_xyzw(s[3], s[4], s[5], s[6])
+                    };
+                    if q.dot(prev) < 0.0 {
+                        q = -q; // keep consecutive samples in one hemisphere
+                    }
+                    prev = q;
+                    [q.x as f32, q.y as f32, q.z as f32, q.w as f32]
+                })
+                .collect();
+            let t32: Vec<f32> = rot_times.iter().map(|&t| t as f32).collect();
+            (
+                buf.push(&t32, "SCALAR", 1, true),
+                buf.push(&q, "VEC4", 4, false),
+            )
+        });
+
+        let views: Vec<String> = buf
+            .blocks
+            .iter()
+            .map(|b| {
+                let len = b.count
+                    * 4
+                    * match b.kind {
+                        "SCALAR" => 1,
+                        "VEC3" => 3,
+                        _ => 4,
+                    };
+                format!(
+                    r#"{{"buffer":0,"byteOffset":{},"byteLength":{len}}}"#,
+                    b.offset
+                )
+            })
+            .collect();
+        let accessors: Vec<String> = buf
+            .blocks
+            .iter()
+            .enumerate()
+            .map(|(i, b)| {
+                let range = b.min_max.map_or(String::new(), |(lo, hi)| {
+                    format!(r#","min":[{lo}],"max":[{hi}]"#)
+                });
+                format!(
+                    r#"{{"bufferView":{i},"componentType":5126,"count":{},"type":"{}"{range}}}"#,
+                    b.count, b.kind
+                )
+            })
+            .collect();
+        let mut samplers = vec![format!(
+            r#"{{"input":{t_acc},"output":{v_acc},"interpolation":"{interpolation}"}}"#
+        )];
+        let mut channels =
+            vec![r#"{"sampler":0,"target":{"node":0,"path":"translation"}}"#.to_string()];
+        if let Some((rt, rv)) = rotation {
+            samplers.push(format!(
+                r#"{{"input":{rt},"output":{rv},"interpolation":"LINEAR"}}"#
+            ));
+            channels.push(r#"{"sampler":1,"target":{"node":0,"path":"rotation"}}"#.to_string());
+        }
+        format!(
+            concat!(
+                r#"{{"asset":{{"version":"2.0","generator":"inbetween"}},"scene":0,"scenes":[{{"nodes":[0]}}],"#,
+                r#""nodes":[{{"name":"object"}}],"buffers":[{{"byteLength":{},"uri":"data:application/octet-stream;base64,{}"}}],"#,
+                r#""bufferViews":[{}],"accessors":[{}],"animations":[{{"name":"inbetween","samplers":[{}],"channels":[{}]}}]}}"#
+            ),
+            buf.bytes.len(),
+            base64(&buf.bytes),
+            views.join(","),
+            accessors.join(","),
+            samplers.join(","),
+            channels.join(",")
+        )
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn base64_matches_rfc_4648_vectors() {
+        for (raw, enc) in [
+            ("", ""),
+            ("f", "Zg=="),
+            ("fo", "Zm8="),
+            ("foo", "Zm9v"),
+            ("foob", "Zm9vYg=="),
+            ("fooba", "Zm9vYmE="),
+            ("foobar", "Zm9vYmFy"),
+        ] {
+            assert_eq!(base64(raw.as_bytes()), enc);
+        }
+    }
+}
