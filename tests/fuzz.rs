@@ -2,9 +2,9 @@
 //! ±∞, 1e308, subnormals, duplicate points, zero tangents, huge counts. Nothing panics;
 //! every spec is either an error naming a field or a curve whose every output is finite.
 //!
-//! The test command runs proptest's default case count (256 per property, seeded by
-//! proptest's own persistence); the long run is
-//! `PROPTEST_CASES=1000000 cargo test --release --test fuzz`.
+//! The test command runs 256 cases per property from a fixed seed, the same every run; the
+//! long run is `PROPTEST_CASES=1000000 PROPTEST_RNG_SEED=$RANDOM cargo test --release --test fuzz`
+//! (any seed; the environment overrides the fixed one).
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec3;
@@ -136,7 +136,18 @@ fn exercise(c: &Curve, u: f64, count: usize, p: DVec3) -> Result<(), TestCaseErr
     Ok(())
 }
 
+/// 256 cases (or `PROPTEST_CASES`) from a fixed seed (or `PROPTEST_RNG_SEED`).
+fn config() -> ProptestConfig {
+    let mut c = ProptestConfig::default();
+    if std::env::var("PROPTEST_RNG_SEED").is_err() {
+        c.rng_seed = proptest::test_runner::RngSeed::Fixed(0x1b_e7_3e_e4);
+    }
+    c
+}
+
 proptest! {
+    #![proptest_config(config())]
+
     #[test]
     fn curves_build_or_say_why_and_then_answer_finitely(
         spec in curve_spec(),

@@ -64,6 +64,16 @@ test("add, move and delete a key change the curve, and undo and redo walk back",
   const file1 = await download();
   assert.equal(file1.animation.path.points.length, before.keys.length + 1);
   assert.deepEqual(file1.animation.path.points.at(-1).map(Math.round), [900, 560]);
+  // Export then import gives an equal scene.
+  const edited = await scene(p);
+  const dir0 = mkdtempSync(join(tmpdir(), "inbetween-"));
+  writeFileSync(join(dir0, "round.json"), JSON.stringify(file1));
+  await p.evaluate(() => window.inbetween.store.commit({ ...window.inbetween.store.scene, kind: "linear" }));
+  await p.setInputFiles("#import", join(dir0, "round.json"));
+  await p.waitForFunction(() => window.inbetween.store.scene.kind === "catmull-rom");
+  assert.deepEqual(await scene(p), edited, "export then import gives an equal scene");
+  await p.keyboard.press(process.platform === "darwin" ? "Meta+z" : "Control+z"); // undo the import
+  await p.keyboard.press(process.platform === "darwin" ? "Meta+z" : "Control+z"); // and the kind switch
   // The SVG file's path, parsed back, is the curve's Bézier points.
   const [svgDownload] = await Promise.all([p.waitForEvent("download"), p.click("#export-svg")]);
   const svgChunks = [];
