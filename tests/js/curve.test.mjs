@@ -112,3 +112,19 @@ test("building and freeing 100,000 Curves keeps wasm memory bounded", async () =
   console.log(`wasm memory: ${before} bytes before, ${after} after 100,000 Curves`);
   assert.ok(after <= before + 64 * 1024, `memory grew from ${before} to ${after}`);
 });
+
+test("curvature: signed value, vector and comb", () => {
+  // (t, t²) as a Hermite segment: κ(t) = 2 / (1 + 4t²)^{3/2}, turning counter-clockwise.
+  const c = new Curve({ kind: "hermite", points: [[0, 0], [1, 1]], tangents: [[1, 0], [1, 2]] });
+  for (const t of [0, 0.25, 0.5, 1]) {
+    const exact = 2 / (1 + 4 * t * t) ** 1.5;
+    assert.ok(Math.abs(c.curvatureAt(t) - exact) < 1e-12);
+    const [kx, ky] = c.curvatureVectorAt(t);
+    assert.ok(Math.abs(Math.hypot(kx, ky) - exact) < 1e-12 && ky > 0);
+  }
+  const comb = c.curvatureComb(5);
+  assert.equal(comb.length, 5 * 4);
+  assert.deepEqual([...comb.slice(0, 2)], [0, 0]);
+  assert.ok(Math.abs(comb[3] - 2) < 1e-12, "at t = 0 the curvature vector is (0, 2)");
+  assert.throws(() => c.curvatureComb(1), /^Error: count: must be an integer/);
+});

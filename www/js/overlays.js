@@ -190,7 +190,6 @@ export class Overlays {
     arrow(c.derivativeAt(u, 1), 0.25 / m, "#1f8a4c");
     arrow(c.derivativeAt(u, 2), 0.05 / (m * m), "#d08a00");
     // The osculating circle: its centre is p + κN / κ², from the core's curvature vector.
-    const kappa = c.curvatureAt(u);
     const [kx, ky] = c.curvatureVectorAt(u);
     const k2 = kx * kx + ky * ky;
     if (k2 > 1e-12) {
@@ -207,7 +206,6 @@ export class Overlays {
         ctx.globalAlpha = 1;
       }
     }
-    this.frenetInfo = { u, kappa };
   }
 
   ghost(ctx, px, colors) {
@@ -248,6 +246,5 @@ export class Overlays {
     for (let k = 0; k < keys.length; k += 3) {
       drawObject(ctx, keys[k], keys[k + 1], keys[k + 2], scale * 0.9, view, colors.key, 0.9);
     }
-    this.onionCount = n;
   }
 }
