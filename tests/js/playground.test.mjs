@@ -272,19 +272,19 @@ test("the scene survives a reload, imports a valid file, rejects a broken one, a
   await p.context().close();
 });
 
-test("dragging a key on a 200-key curve keeps the page's work per frame small", async () => {
-  const p = await fresh();
-  await p.evaluate(() => {
+/** The page's work per frame (median, p95) while a key of an n-key curve is dragged. */
+async function dragCost(p, n) {
+  await p.evaluate((n) => {
     const { store } = window.inbetween;
-    const keys = Array.from({ length: 200 }, (_, i) => ({
-      x: 40 + (880 * i) / 199,
+    const keys = Array.from({ length: n }, (_, i) => ({
+      x: 40 + (880 * i) / (n - 1),
       y: 300 + 200 * Math.sin(i * 0.35),
       angle: 0,
       scale: 1,
     }));
     store.commit({ ...store.scene, keys, closed: false, keyTimes: null });
-  });
-  const k = (await scene(p)).keys[100];
+  }, n);
+  const k = (await scene(p)).keys[n >> 1];
   const [kx, ky] = await screen(p, k.x, k.y);
   await p.mouse.move(kx, ky);
   await p.mouse.down();
@@ -295,10 +295,20 @@ test("dragging a key on a 200-key curve keeps the page's work per frame small", 
   }
   await p.mouse.up();
   const ms = await p.evaluate(() => [...window.inbetween.frameMs].sort((a, b) => a - b));
-  const p95 = ms[Math.floor(ms.length * 0.95)];
-  console.log(`200-key drag: ${ms.length} frames, median ${ms[ms.length >> 1].toFixed(2)} ms, p95 ${p95.toFixed(2)} ms per frame`);
-  assert.ok(p95 <= 8 * 2, `p95 ${p95} ms (goal 8 ms, asserted with 2× slack)`);
-  await shot(p, "drag-200-keys");
+  return { median: ms[ms.length >> 1], p95: ms[Math.floor(ms.length * 0.95)], frames: ms.length };
+}
+
+test("dragging a key keeps the page's work per frame small (10, 100, 200 and 1,000 keys)", async () => {
+  const p = await fresh();
+  const first = await p.evaluate(() => performance.getEntriesByName("first-contentful-paint")[0]?.startTime ?? null);
+  const drawn = await p.evaluate(() => window.inbetween.firstFrameMs);
+  console.log(`navigation to first drawn frame: ${drawn?.toFixed(1)} ms (first contentful paint ${first?.toFixed(1)} ms)`);
+  for (const n of [10, 100, 200, 1000]) {
+    const c = await dragCost(p, n);
+    console.log(`${n}-key drag: ${c.frames} frames, median ${c.median.toFixed(2)} ms, p95 ${c.p95.toFixed(2)} ms per frame`);
+    if (n === 200) assert.ok(c.p95 <= 8 * 2, `p95 ${c.p95} ms (goal 8 ms, asserted with 2× slack)`);
+  }
+  await shot(p, "drag-1000-keys");
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });

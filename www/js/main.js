@@ -157,6 +157,7 @@ async function boot() {
     store.pendingMs = 0;
     if (app.frameMs.length > 600) app.frameMs.shift();
     app.frames++;
+    app.firstFrameMs ??= performance.now(); // since navigation: the first drawn frame
     requestAnimationFrame(frame);
   }
   requestAnimationFrame(frame);

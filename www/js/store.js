@@ -14,7 +14,7 @@ export class Store {
     this.selected = -1;
     this.dragStart = null;
     this.built = null;
-    /** Milliseconds spent rebuilding since the last frame: part of that frame's work. */
+    /** Milliseconds spent applying edits since the last frame: part of that frame's work. */
     this.pendingMs = 0;
     const built = this.build(scene);
     this.scene = scene;
@@ -53,15 +53,15 @@ export class Store {
       built = this.build(next);
     } catch (e) {
       this.emit("error", e);
-      return false;
-    } finally {
       this.pendingMs += performance.now() - t0;
+      return false;
     }
     if (record) this.history.record(this.scene);
     this.scene = next;
     this.apply(built);
     if (persist) save(next);
-    this.emit("change");
+    this.emit("change"); // the views' own updates count as this edit's work too
+    this.pendingMs += performance.now() - t0;
     return true;
   }
 
