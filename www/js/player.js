@@ -61,13 +61,18 @@ export class InbetweenPlayer extends HTMLElement {
   }
 
   async connectedCallback() {
-    this.core = await loadCore();
+    this.core ??= await loadCore();
     this.view = new View(this.$("canvas"));
     this.applyControls();
     if (!this.scene && this.getAttribute("scene")) await this.loadUrl(this.getAttribute("scene"));
+    if (this.frameLoop) return; // moved in the document: one loop is enough
+    this.frameLoop = true;
     let last = performance.now();
     const frame = (now) => {
-      if (!this.isConnected) return;
+      if (!this.isConnected) {
+        this.frameLoop = false;
+        return;
+      }
       if (this.playing) this.time += (now - last) / 1000;
       last = now;
       this.draw();
@@ -103,14 +108,15 @@ export class InbetweenPlayer extends HTMLElement {
     try {
       const res = await fetch(new URL(url, document.baseURI));
       if (!res.ok) throw new Error(`scene: ${url} answered ${res.status}`);
-      this.load(await res.json());
+      await this.load(await res.json());
     } catch (e) {
       this.fail(e.message);
     }
   }
 
-  /** Show a scene document ({ format, version, animation }). */
-  load(doc) {
+  /** Show a scene document ({ format, version, animation }); callable before the wasm is in. */
+  async load(doc) {
+    this.core ??= await loadCore();
     const validate = (spec) => new this.core.Animation(spec).free();
     try {
       this.setScene(fromDocument(doc, validate));
