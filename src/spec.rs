@@ -61,7 +61,9 @@ impl Kind {
 )]
 pub struct CurveSpec {
     pub kind: Kind,
-    /// Keys or control points, `[x, y]` or `[x, y, z]`, all of one dimension.
+    /// Keys or control points, `[x, y]` or `[x, y, z]`, all of one dimension. Missing
+    /// points are no points (and building says how many the kind needs).
+    #[serde(default)]
     pub points: Vec<Vec<f64>>,
     /// Loop back to the first point (default false).
     #[serde(default)]
@@ -158,6 +160,10 @@ mod tests {
         assert!(e.rule.contains("unknown field `colour`"), "{e}");
         let e = parse(r#"{"points":[]}"#).unwrap_err();
         assert!(e.rule.contains("missing field `kind`"), "{e}");
+        assert_eq!(
+            parse(r#"{"kind":"linear"}"#).unwrap().points,
+            Vec::<Vec<f64>>::new()
+        );
         let e = parse("5").unwrap_err();
         assert_eq!(e.field, "spec");
         assert!(e.rule.contains("invalid type"), "{e}");

@@ -79,10 +79,11 @@ fn coords(p: DVec3, dim: usize) -> Float64Array {
 }
 
 fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
-    points
-        .iter()
-        .flat_map(|p| p.to_array()[..dim].to_vec())
-        .collect()
+    let mut out = Vec::with_capacity(points.len() * dim);
+    for p in points {
+        out.extend_from_slice(&p.to_array()[..dim]);
+    }
+    out
 }
 
 /// serde-wasm-bindgen reads only the fields a struct names, so unknown keys of a JS
@@ -111,9 +112,67 @@ fn check_keys(value: &JsValue, fields: &[&str], at: &str) -> Result<(), JsError>
     Ok(())
 }
 
+#[wasm_bindgen(inline_js = r#"
+// Points as one Float64Array, read in plain JS: serde-wasm-bindgen would cross the boundary
+// for every coordinate. Anything irregular returns null, and serde then reports it exactly.
+export function flat_points(points) {
+  if (!Array.isArray(points) || points.length === 0 || !Array.isArray(points[0])) return null;
+  const n = points.length, dim = points[0].length;
+  if (dim !== 2 && dim !== 3) return null;
+  const out = new Float64Array(n * dim + 1);
+  out[n * dim] = dim;
+  for (let i = 0; i < n; i++) {
+    const p = points[i];
+    if (!Array.isArray(p) || p.length !== dim) return null;
+    for (let j = 0; j < dim; j++) {
+      const x = p[j];
+      if (typeof x !== "number") return null;
+      out[i * dim + j] = x;
+    }
+  }
+  return out;
+}
+export function without_points(spec) {
+  const copy = Object.assign({}, spec);
+  delete copy.points;
+  return copy;
+}
+"#)]
+extern "C" {
+    fn flat_points(points: &JsValue) -> Option<Float64Array>;
+    fn without_points(spec: &JsValue) -> JsValue;
+}
+
+/// The points of a spec object read in one go, and the object without them; `None` when
+/// they are irregular (serde then reads them and names what is wrong).
+fn take_points(spec: &JsValue) -> Option<(JsValue, Vec<Vec<f64>>)> {
+    if !spec.is_object() {
+        return None;
+    }
+    let points = Reflect::get(spec, &JsValue::from_str("points")).ok()?;
+    let flat = flat_points(&points)?.to_vec();
+    let (coords, dim) = flat.split_at(flat.len() - 1);
+    let points = coords
+        .chunks(dim[0] as usize)
+        .map(<[f64]>::to_vec)
+        .collect();
+    Some((without_points(spec), points))
+}
+
 fn curve_spec(value: JsValue) -> Result<CurveSpec, JsError> {
     check_keys(&value, CurveSpec::FIELDS, "spec")?;
-    CurveSpec::from_deserializer(serde_wasm_bindgen::Deserializer::from(value)).map_err(err)
+    match take_points(&value) {
+        Some((rest, points)) => {
+            let mut spec =
+                CurveSpec::from_deserializer(serde_wasm_bindgen::Deserializer::from(rest))
+                    .map_err(err)?;
+            spec.points = points;
+            Ok(spec)
+        }
+        None => {
+            CurveSpec::from_deserializer(serde_wasm_bindgen::Deserializer::from(value)).map_err(err)
+        }
+    }
 }
 
 fn set(obj: &Object, key: &str, value: impl Into<JsValue>) {
@@ -381,8 +440,27 @@ impl JsAnimation {
                 Reflect::get(&spec, &JsValue::from_str("path")).unwrap_or(JsValue::UNDEFINED);
             check_keys(&path, CurveSpec::FIELDS, "path")?;
         }
-        let spec: AnimationSpec =
-            deserialize_named(serde_wasm_bindgen::Deserializer::from(spec)).map_err(err)?;
+        // The path's points in one go where they are regular, as for a Curve.
+        let taken = if spec.is_object() {
+            let path =
+                Reflect::get(&spec, &JsValue::from_str("path")).unwrap_or(JsValue::UNDEFINED);
+            take_points(&path).map(|(rest, points)| {
+                let copy = Object::assign(&Object::new(), spec.unchecked_ref::<Object>());
+                set(&copy, "path", rest);
+                (JsValue::from(copy), points)
+            })
+        } else {
+            None
+        };
+        let spec: AnimationSpec = match taken {
+            Some((copy, points)) => {
+                let mut s: AnimationSpec =
+                    deserialize_named(serde_wasm_bindgen::Deserializer::from(copy)).map_err(err)?;
+                s.path.points = points;
+                s
+            }
+            None => deserialize_named(serde_wasm_bindgen::Deserializer::from(spec)).map_err(err)?,
+        };
         Ok(JsAnimation {
             inner: Animation::new(&spec).map_err(err)?,
         })
