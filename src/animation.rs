@@ -674,8 +674,7 @@ impl Animation {
         }
         let d = self.duration;
         let tol = CSS_POSITION_TOLERANCE * self.path.size().max(f64::MIN_POSITIVE);
-        let mut times = vec![0.0];
-        self.keyframe_times(0.0, d * (1.0 - 1e-12), tol, 0, &mut times);
+        let times = self.sample_times(d * (1.0 - 1e-12), tol);
         let count = match self.looping {
             LoopMode::Once => "1 forwards",
             LoopMode::Repeat => "infinite",
@@ -716,17 +715,25 @@ impl Animation {
         Ok(css)
     }
 
-    /// Append keyframe times after `a` up to `b`, halving while the straight move strays.
-    fn keyframe_times(&self, a: f64, b: f64, tol: f64, depth: u32, out: &mut Vec<f64>) {
+    /// Times from 0 to `end`, halving until the straight moves between consecutive times stay
+    /// within `tol` of the animation (checked at 8 points of every piece): the keyframes of
+    /// the CSS and glTF exports.
+    pub(crate) fn sample_times(&self, end: f64, tol: f64) -> Vec<f64> {
+        let mut out = vec![0.0];
+        self.halve(0.0, end, tol, 0, &mut out);
+        out
+    }
+
+    fn halve(&self, a: f64, b: f64, tol: f64, depth: u32, out: &mut Vec<f64>) {
         let (pa, pb) = (self.position_at(a), self.position_at(b));
         let strays = (1..8).any(|k| {
             let s = k as f64 / 8.0;
             self.position_at(a + (b - a) * s).distance(pa.lerp(pb, s)) > 0.9 * tol
         });
-        if strays && depth < 16 {
+        if strays && depth < 18 {
             let m = 0.5 * (a + b);
-            self.keyframe_times(a, m, tol, depth + 1, out);
-            self.keyframe_times(m, b, tol, depth + 1, out);
+            self.halve(a, m, tol, depth + 1, out);
+            self.halve(m, b, tol, depth + 1, out);
         } else {
             out.push(b);
         }

@@ -76,29 +76,6 @@ impl Buffer {
 }
 
 impl Animation {
-    /// Times over one cycle, halving until the straight moves stay within `tol`.
-    fn sample_times(&self, tol: f64) -> Vec<f64> {
-        let d = self.duration();
-        let mut out = vec![0.0];
-        self.halve(0.0, d, tol, 0, &mut out);
-        out
-    }
-
-    fn halve(&self, a: f64, b: f64, tol: f64, depth: u32, out: &mut Vec<f64>) {
-        let (pa, pb) = (self.position_at(a), self.position_at(b));
-        let strays = (1..8).any(|k| {
-            let s = k as f64 / 8.0;
-            self.position_at(a + (b - a) * s).distance(pa.lerp(pb, s)) > 0.9 * tol
-        });
-        if strays && depth < 18 {
-            let m = 0.5 * (a + b);
-            self.halve(a, m, tol, depth + 1, out);
-            self.halve(m, b, tol, depth + 1, out);
-        } else {
-            out.push(b);
-        }
-    }
-
     /// Whether the object turns: along the path, or by key rotations.
     fn turns(&self, times: &[f64]) -> bool {
         let mut s = Vec::new();
@@ -142,7 +119,8 @@ impl Animation {
                 "CUBICSPLINE",
             )
         } else {
-            let times = self.sample_times(GLTF_TOLERANCE * path.size().max(f64::MIN_POSITIVE));
+            let tol = GLTF_TOLERANCE * path.size().max(f64::MIN_POSITIVE);
+            let times = self.sample_times(self.duration(), tol);
             let values: Vec<f32> = times
                 .iter()
                 .flat_map(|&t| v3(self.position_at(t)))

@@ -146,9 +146,9 @@ async function boot() {
       anchor = now;
     }
     const t0 = performance.now();
-    draw(app);
-    timeline.render();
     const colors = palette();
+    draw(app, colors);
+    timeline.render();
     plots.draw(colors);
     view3d.draw(colors);
     $("flatten-count").textContent = String(overlays.stats.flatten);
@@ -204,9 +204,8 @@ function bindMathematics(overlays, view, $) {
 }
 
 /** One frame of the stage, from the state. */
-function draw(app) {
+function draw(app, colors) {
   const { store, view } = app;
-  const colors = palette();
   view.resize();
   view.begin();
   const ctx = view.ctx;

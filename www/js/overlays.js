@@ -3,7 +3,7 @@
 // joints, tangent/acceleration/curvature and the curvature comb, a ghost of another kind,
 // and an onion skin of the in-betweens.
 import { pathSpec, withKind } from "./scene.js";
-import { drawObject } from "./draw.js";
+import { drawObject, strokeCurve } from "./draw.js";
 
 export const OVERLAYS = ["polygon", "decasteljau", "subdivision", "continuity", "frenet", "ghost", "onion"];
 
@@ -56,7 +56,7 @@ export class Overlays {
     const { store, show } = this;
     const px = 1 / view.scale;
     if (layer === "under") {
-      if (show.on.ghost) this.ghost(ctx, px, colors);
+      if (show.on.ghost) this.ghost(ctx, view, colors);
       if (show.on.onion) this.onion(ctx, view, colors);
       if (show.on.subdivision) this.subdivision(ctx, px, colors);
       return;
@@ -208,7 +208,7 @@ export class Overlays {
     }
   }
 
-  ghost(ctx, px, colors) {
+  ghost(ctx, view, colors) {
     const { store, show } = this;
     let g;
     try {
@@ -218,16 +218,11 @@ export class Overlays {
     } catch {
       return; // the other kind may need more keys than there are
     }
-    const v = g.toBezier();
-    g.free();
-    ctx.beginPath();
-    ctx.moveTo(v[0], v[1]);
-    for (let i = 2; i + 6 <= v.length; i += 6) ctx.bezierCurveTo(v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4], v[i + 5]);
+    const px = 1 / view.scale;
     ctx.setLineDash([6 * px, 4 * px]);
-    ctx.lineWidth = 2 * px;
-    ctx.strokeStyle = colors.fg;
     ctx.globalAlpha = 0.45;
-    ctx.stroke();
+    strokeCurve(ctx, g, view, { width: 2, style: colors.fg });
+    g.free();
     ctx.setLineDash([]);
     ctx.globalAlpha = 1;
   }

@@ -72,7 +72,14 @@ export class Plots {
       speed.push(a.speedAt(t));
     }
     const ease = [...core.sampleEase(store.scene.ease, N + 1)];
-    this.data = { blend, dist, speed, ease, length: a.pathLength, vmax: Math.max(1e-9, ...speed) };
+    this.data = {
+      blend, dist, speed, ease,
+      length: a.pathLength,
+      vmax: Math.max(1e-9, ...speed),
+      // The plots' vertical ranges: [0, 1] widened to whatever the curves overshoot.
+      blendRange: [Math.min(0, ...blend.flat()), Math.max(1, ...blend.flat())],
+      easeRange: [Math.min(0, ...ease), Math.max(1, ...ease)],
+    };
   }
 
   draw(colors) {
@@ -84,11 +91,9 @@ export class Plots {
     const u = store.animation.uAt(store.time);
     const m = store.curve.segmentCount;
     const lt = Math.min(u * m - Math.min(Math.floor(u * m), m - 1), 1);
-    const lo = Math.min(0, ...data.blend.flat()), hi = Math.max(1, ...data.blend.flat());
-    plot(setup(els.blend), data.blend, ["#2458d6", "#c93a24", "#1f8a4c", "#d08a00"], lo, hi, lt, colors.fg);
+    plot(setup(els.blend), data.blend, ["#2458d6", "#c93a24", "#1f8a4c", "#d08a00"], ...data.blendRange, lt, colors.fg);
     const norm = (v, top) => v.map((x) => x / top);
     plot(setup(els.motion), [norm(data.dist, data.length || 1), norm(data.speed, data.vmax)], [colors.curve, colors.key], 0, 1, p, colors.fg);
-    const elo = Math.min(0, ...data.ease), ehi = Math.max(1, ...data.ease);
-    plot(setup(els.ease), [data.ease], [colors.object], elo, ehi, p, colors.fg);
+    plot(setup(els.ease), [data.ease], [colors.object], ...data.easeRange, p, colors.fg);
   }
 }
