@@ -13,19 +13,16 @@
 //! same segment and local `t` as the position, so they share the path's kind and timing.
 
 use crate::curve::{coordinate, Curve};
+use crate::data::{self, Data, Fields};
 use crate::ease::Ease;
 use crate::error::{finite, SpecError};
+use crate::number::Num;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
 use crate::spec::{CurveSpec, Kind};
 use glam::{DQuat, DVec3};
-use serde::de::{self, Deserializer, SeqAccess, Visitor};
-use serde::Deserialize;
-use std::collections::BTreeMap;
-use std::fmt;
 
 /// How the object's progress maps onto the path.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Speed {
     #[default]
     Keyed,
@@ -33,8 +30,7 @@ pub enum Speed {
 }
 
 /// What happens after one cycle.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum LoopMode {
     /// Hold the last state.
     #[default]
@@ -46,8 +42,7 @@ pub enum LoopMode {
 }
 
 /// How the object is turned.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Deserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Orient {
     /// Only the key rotations.
     #[default]
@@ -73,59 +68,49 @@ impl Value {
     }
 }
 
-impl<'de> Deserialize<'de> for Value {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl<'de> Visitor<'de> for V {
-            type Value = Value;
-            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("a number or an array of numbers")
-            }
-            fn visit_f64<E: de::Error>(self, x: f64) -> Result<Value, E> {
-                Ok(Value::Scalar(x))
-            }
-            fn visit_i64<E: de::Error>(self, x: i64) -> Result<Value, E> {
-                Ok(Value::Scalar(x as f64))
-            }
-            fn visit_u64<E: de::Error>(self, x: u64) -> Result<Value, E> {
-                Ok(Value::Scalar(x as f64))
-            }
-            fn visit_seq<A: SeqAccess<'de>>(self, mut seq: A) -> Result<Value, A::Error> {
-                let mut v = Vec::new();
-                while let Some(x) = seq.next_element::<f64>()? {
-                    v.push(x);
+impl Value {
+    /// Per-point values at `field`: numbers, or arrays of numbers; `None` for null.
+    fn read_all(field: &str, d: Data) -> Result<Option<Vec<Value>>, SpecError> {
+        match d {
+            Data::Null => Ok(None),
+            Data::Numbers(v) => Ok(Some(v.into_iter().map(Value::Scalar).collect())),
+            Data::Array(items) => {
+                let mut out = Vec::with_capacity(items.len());
+                for (i, item) in items.into_iter().enumerate() {
+                    out.push(match item {
+                        Data::Number(x) => Value::Scalar(x),
+                        Data::Numbers(v) => Value::Vector(v),
+                        d => {
+                            let field = format!("{field}[{i}]");
+                            return Err(data::invalid(
+                                &field,
+                                &d,
+                                "a number or an array of numbers",
+                            ));
+                        }
+                    });
                 }
-                Ok(Value::Vector(v))
+                Ok(Some(out))
             }
+            d => Err(data::invalid(field, &d, "an array, one value per point")),
         }
-        d.deserialize_any(V)
     }
 }
 
 /// An animation: `{ path, duration, keyTimes?, speed?, ease?, loop?, orient?, rotations?, channels? }`.
-#[derive(Clone, Debug, PartialEq, Deserialize)]
-#[serde(
-    deny_unknown_fields,
-    rename_all = "camelCase",
-    expecting = "an animation spec object { path, duration, … }"
-)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct AnimationSpec {
     pub path: CurveSpec,
     pub duration: f64,
-    #[serde(default)]
     pub key_times: Option<Vec<f64>>,
-    #[serde(default)]
     pub speed: Speed,
-    #[serde(default)]
     pub ease: Option<Ease>,
-    #[serde(default, rename = "loop")]
+    /// `loop` in specs.
     pub looping: LoopMode,
-    #[serde(default)]
     pub orient: Orient,
-    #[serde(default)]
     pub rotations: Option<Vec<Value>>,
-    #[serde(default)]
-    pub channels: Option<BTreeMap<String, Vec<Value>>>,
+    /// Named channels, in the order given.
+    pub channels: Option<Vec<(String, Vec<Value>)>>,
 }
 
 impl AnimationSpec {
@@ -141,6 +126,54 @@ impl AnimationSpec {
         "rotations",
         "channels",
     ];
+
+    /// Read a spec, naming the bad field (`path.points[1]`, `keyTimes`), or `spec` for the
+    /// object itself.
+    pub fn from_data(d: Data) -> Result<Self, SpecError> {
+        Self::read(d).map_err(|e| e.or_whole("spec"))
+    }
+
+    fn read(d: Data) -> Result<Self, SpecError> {
+        let what = "an animation spec object { path, duration, … }";
+        let mut f = Fields::new(d, Self::FIELDS, what)?;
+        let path = CurveSpec::read(f.require("path")?).map_err(|e| e.within("path"))?;
+        let duration = data::number("duration", f.require("duration")?)?.unwrap_or(f64::NAN);
+        let speeds = [("keyed", Speed::Keyed), ("constant", Speed::Constant)];
+        let loops = [
+            ("once", LoopMode::Once),
+            ("repeat", LoopMode::Repeat),
+            ("pingpong", LoopMode::Pingpong),
+        ];
+        let orients = [("fixed", Orient::Fixed), ("path", Orient::Path)];
+        let ease = match f.take("ease") {
+            Data::Null => None,
+            d => Some(Ease::from_data(d)?),
+        };
+        let channels = match f.take("channels") {
+            Data::Null => None,
+            Data::Object(fields) => {
+                let mut out = Vec::with_capacity(fields.len());
+                for (name, values) in fields {
+                    let field = format!("channels.{name}");
+                    let values = Value::read_all(&field, values)?;
+                    out.push((name, values.unwrap_or_default()));
+                }
+                Some(out)
+            }
+            d => return Err(data::invalid("channels", &d, "an object { name: values }")),
+        };
+        Ok(AnimationSpec {
+            path,
+            duration,
+            key_times: data::numbers("keyTimes", f.take("keyTimes"))?,
+            speed: data::choice("speed", f.take("speed"), &speeds)?.unwrap_or_default(),
+            ease,
+            looping: data::choice("loop", f.take("loop"), &loops)?.unwrap_or_default(),
+            orient: data::choice("orient", f.take("orient"), &orients)?.unwrap_or_default(),
+            rotations: Value::read_all("rotations", f.take("rotations"))?,
+            channels,
+        })
+    }
 }
 
 /// The shortest and longest durations accepted, in seconds: beyond them speeds and key
@@ -221,26 +254,28 @@ fn increasing(field: &str, v: &[f64], first: f64, last: f64) -> Result<(), SpecE
     if v[0] != first {
         return Err(SpecError::new(
             format!("{field}[0]"),
-            format!("must be 0, got {}", v[0]),
+            format!("must be 0, got {}", Num(v[0])),
         ));
     }
     let n = v.len();
     if v[n - 1] != last {
-        let rule = format!("must equal duration ({last}), got {}", v[n - 1]);
+        let rule = format!("must equal duration ({}), got {}", Num(last), Num(v[n - 1]));
         return Err(SpecError::new(format!("{field}[{}]", n - 1), rule));
     }
     for i in 1..n {
         if v[i] <= v[i - 1] {
             let rule = format!(
                 "must be strictly increasing, got {} after {}",
-                v[i],
-                v[i - 1]
+                Num(v[i]),
+                Num(v[i - 1])
             );
             return Err(SpecError::new(format!("{field}[{i}]"), rule));
         }
         if v[i] - v[i - 1] < MIN_KEY_GAP * last {
-            let rule =
-                format!("must be at least {MIN_KEY_GAP:e} of the duration after the one before");
+            let rule = format!(
+                "must be at least {} of the duration after the one before",
+                Num(MIN_KEY_GAP)
+            );
             return Err(SpecError::new(format!("{field}[{i}]"), rule));
         }
     }
@@ -254,12 +289,15 @@ impl Animation {
         if duration <= 0.0 {
             return Err(SpecError::new(
                 "duration",
-                format!("must be > 0, got {duration}"),
+                format!("must be > 0, got {}", Num(duration)),
             ));
         }
         if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
             let rule = format!(
-                "must be in [{MIN_DURATION:e}, {MAX_DURATION:e}] seconds, got {duration:e}"
+                "must be in [{}, {}] seconds, got {}",
+                Num(MIN_DURATION),
+                Num(MAX_DURATION),
+                Num(duration)
             );
             return Err(SpecError::new("duration", rule));
         }
@@ -383,8 +421,9 @@ impl Animation {
             let q = DQuat::from_xyzw(v[0], v[1], v[2], v[3]);
             if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
                 let rule = format!(
-                    "must be a unit quaternion (|q| = 1 ± {UNIT_TOLERANCE:e}), got |q| = {}",
-                    q.length()
+                    "must be a unit quaternion (|q| = 1 ± {}), got |q| = {}",
+                    Num(UNIT_TOLERANCE),
+                    Num(q.length())
                 );
                 return Err(SpecError::new(field, rule));
             }
@@ -642,7 +681,7 @@ impl Animation {
         if !(fps.is_finite() && fps > 0.0) {
             return Err(SpecError::new(
                 "fps",
-                format!("must be a finite number > 0, got {fps}"),
+                format!("must be a finite number > 0, got {}", Num(fps)),
             ));
         }
         let count = (self.duration * fps).ceil();
@@ -680,14 +719,16 @@ impl Animation {
             LoopMode::Repeat => "infinite",
             LoopMode::Pingpong => "infinite alternate",
         };
-        let mut css =
-            format!("/* animation: {name} {d}s linear {count}; */\n@keyframes {name} {{\n");
+        let mut css = format!(
+            "/* animation: {name} {}s linear {count}; */\n@keyframes {name} {{\n",
+            Num(d)
+        );
         let mut state = Vec::with_capacity(7);
         for &t in &times {
             state.clear();
             self.state_into(t, &mut state);
-            let pct = (100.0 * t / d * 1e4).round() / 1e4;
-            let r = |x: f64| (x * 1e4).round() / 1e4;
+            let pct = Num((100.0 * t / d * 1e4).round() / 1e4);
+            let r = |x: f64| Num((x * 1e4).round() / 1e4);
             let transform = if self.path.dim() == 2 {
                 format!(
                     "translate({}px, {}px) rotate({}rad)",

@@ -17,7 +17,7 @@
 //! cusps included). Queries cost `O(log m + log pieces)`.
 
 use crate::curve::Curve;
-use crate::segment::Segment;
+use crate::segment::{sort_breaks, Segment};
 use glam::DVec3;
 
 /// The accuracy of each piece of the quadrature, relative to its segment's polygon length.
@@ -83,7 +83,7 @@ impl ArcTable {
             {
                 *b = r;
             }
-            breaks.sort_by(f64::total_cmp);
+            sort_breaks(&mut breaks);
             let mut q = Quadrature {
                 seg,
                 accuracy: ARC_ACCURACY * seg.bez.polygon_length(),
@@ -233,7 +233,7 @@ impl Curve {
         if self.is_closed() && len > 0.0 {
             s.rem_euclid(len)
         } else {
-            s.clamp(0.0, len)
+            s.max(0.0).min(len) // not clamp: its NaN check formats f64s into the wasm
         }
     }
 

@@ -13,6 +13,7 @@ use crate::arclen::ArcTable;
 use crate::cubic::CubicBez;
 use crate::error::{finite, SpecError};
 use crate::kinds::{self, check_count};
+use crate::number::Num;
 use crate::segment::Segment;
 use crate::spec::{CurveSpec, Kind};
 use glam::DVec3;
@@ -82,7 +83,7 @@ pub fn coordinate(field: &str, x: f64) -> Result<f64, SpecError> {
     if x.abs() > MAX_COORDINATE {
         return Err(SpecError::new(
             field,
-            format!("must be within ±{MAX_COORDINATE:e}, got {x:e}"),
+            format!("must be within ±{}, got {}", Num(MAX_COORDINATE), Num(x)),
         ));
     }
     Ok(x)
@@ -194,14 +195,14 @@ impl Curve {
                 if !(0.0..=1.0).contains(&alpha) {
                     return Err(SpecError::new(
                         "alpha",
-                        format!("must be in [0, 1], got {alpha}"),
+                        format!("must be in [0, 1], got {}", Num(alpha)),
                     ));
                 }
                 let tension = finite("tension", spec.tension.unwrap_or(0.0))?;
                 if !(-1.0..=1.0).contains(&tension) {
                     return Err(SpecError::new(
                         "tension",
-                        format!("must be in [-1, 1], got {tension}"),
+                        format!("must be in [-1, 1], got {}", Num(tension)),
                     ));
                 }
                 kinds::catmull_rom::segments(points, closed, alpha, tension)
@@ -381,12 +382,13 @@ impl Curve {
             return None;
         }
         let v = self.to_bezier();
-        let mut d = format!("M{} {}", v[0].x, v[0].y);
+        let mut d = format!("M{} {}", Num(v[0].x), Num(v[0].y));
         for c in v[1..].chunks(3) {
-            d += &format!(
-                " C{} {} {} {} {} {}",
-                c[0].x, c[0].y, c[1].x, c[1].y, c[2].x, c[2].y
-            );
+            d += " C";
+            for (k, p) in c.iter().enumerate() {
+                let sep = if k == 0 { "" } else { " " };
+                d += &format!("{sep}{} {}", Num(p.x), Num(p.y));
+            }
         }
         if self.closed {
             d += " Z";

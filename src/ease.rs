@@ -4,11 +4,10 @@
 //! Every ease is written once, over [`Dual`] numbers, so its derivative (the speed
 //! profile) comes with its value and cannot disagree with it.
 
+use crate::data::{self, Data};
 use crate::error::SpecError;
-use serde::de::{self, Deserializer, MapAccess, SeqAccess, Visitor};
-use serde::Deserialize;
+use crate::number::Num;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
-use std::fmt;
 
 /// A value and its derivative with respect to `τ`: forward-mode differentiation.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -373,7 +372,7 @@ impl Ease {
             if (0.0..=1.0).contains(&v) {
                 Ok(v)
             } else {
-                Err(format!("{name}: must be in [0, 1], got {v}"))
+                Err(format!("{name}: must be in [0, 1], got {}", Num(v)))
             }
         };
         match key {
@@ -381,7 +380,7 @@ impl Ease {
                 let [a, d] = [values[0], values[1]];
                 let (a, d) = (unit("accelerate", a)?, unit("decelerate", d)?);
                 if a + d > 1.0 {
-                    return Err(format!("accelerate + decelerate must be at most 1, got {}", a + d));
+                    return Err(format!("accelerate + decelerate must be at most 1, got {}", Num(a + d)));
                 }
                 Ok(Ease::Accelerate { a, d })
             }
@@ -389,7 +388,7 @@ impl Ease {
                 want(2)?;
                 let (k1, k2) = (unit("sineCruise[0]", values[0])?, unit("sineCruise[1]", values[1])?);
                 if k1 > k2 {
-                    return Err(format!("sineCruise: k1 must not exceed k2, got [{k1}, {k2}]"));
+                    return Err(format!("sineCruise: k1 must not exceed k2, got [{}, {}]", Num(k1), Num(k2)));
                 }
                 Ok(Ease::SineCruise { k1, k2 })
             }
@@ -403,7 +402,7 @@ impl Ease {
                 want(1)?;
                 let n = values[0];
                 if n.fract() != 0.0 || !(1.0..=MAX_STEPS as f64).contains(&n) {
-                    return Err(format!("steps: must be an integer in [1, {MAX_STEPS}], got {n}"));
+                    return Err(format!("steps: must be an integer in [1, {MAX_STEPS}], got {}", Num(n)));
                 }
                 Ok(Ease::Steps(n as u32))
             }
@@ -414,62 +413,66 @@ impl Ease {
     }
 }
 
-/// `"name"` or `{ accelerate, decelerate }`, `{ sineCruise: [k1, k2] }`,
-/// `{ cubicBezier: [x1, y1, x2, y2] }`, `{ steps: n }`.
-impl<'de> Deserialize<'de> for Ease {
-    fn deserialize<D: Deserializer<'de>>(d: D) -> Result<Self, D::Error> {
-        struct V;
-        impl<'de> Visitor<'de> for V {
-            type Value = Ease;
-            fn expecting(&self, f: &mut fmt::Formatter) -> fmt::Result {
-                f.write_str("an ease name or an ease object")
-            }
-            fn visit_str<E: de::Error>(self, s: &str) -> Result<Ease, E> {
-                Ease::try_from_name(s).ok_or_else(|| {
-                    E::custom(format!(
-                        "unknown ease {s:?}, expected one of {}",
-                        Ease::names().join(", ")
-                    ))
+impl Ease {
+    /// Read an ease: `"name"` or `{ accelerate, decelerate }`, `{ sineCruise: [k1, k2] }`,
+    /// `{ cubicBezier: [x1, y1, x2, y2] }`, `{ steps: n }`. Errors are at `ease`, with the
+    /// part that is wrong in the rule (`ease: steps: must be …`).
+    pub fn from_data(d: Data) -> Result<Ease, SpecError> {
+        Self::read(d).map_err(|rule| SpecError::new("ease", rule))
+    }
+
+    fn read(d: Data) -> Result<Ease, String> {
+        let fields = match d {
+            Data::String(s) => {
+                return Ease::try_from_name(&s).ok_or_else(|| {
+                    let names = Ease::names().join(", ");
+                    format!("unknown ease \"{s}\", expected one of {names}")
                 })
             }
-            fn visit_map<A: MapAccess<'de>>(self, mut map: A) -> Result<Ease, A::Error> {
-                let mut key = None;
-                let (mut acc, mut dec) = (None, None);
-                let mut values = Vec::new();
-                while let Some(k) = map.next_key::<String>()? {
-                    match k.as_str() {
-                        "accelerate" => acc = Some(map.next_value::<f64>()?),
-                        "decelerate" => dec = Some(map.next_value::<f64>()?),
-                        "sineCruise" | "cubicBezier" => values = map.next_value::<Vec<f64>>()?,
-                        "steps" => values = vec![map.next_value::<f64>()?],
-                        _ => {
-                            return Err(de::Error::custom(format!(
-                                "unknown ease object key `{k}`, expected accelerate/decelerate, sineCruise, cubicBezier or steps"
-                            )))
-                        }
-                    }
-                    if key.is_some() && !(k == "decelerate" || k == "accelerate") {
-                        return Err(de::Error::custom("an ease object has one form"));
-                    }
-                    if k != "decelerate" {
-                        key = Some(k);
-                    } else if key.is_none() {
-                        key = Some("accelerate".into());
-                    }
-                }
-                let key = key.ok_or_else(|| de::Error::custom("an empty ease object"))?;
-                if key == "accelerate" {
-                    values = vec![acc.unwrap_or(0.0), dec.unwrap_or(0.0)];
-                }
-                Ease::from_object(&key, &values).map_err(de::Error::custom)
+            Data::Object(fields) => fields,
+            Data::Numbers(_) | Data::Array(_) => {
+                return Err("an ease is a name or an object, not an array".into())
             }
-            fn visit_seq<A: SeqAccess<'de>>(self, _: A) -> Result<Ease, A::Error> {
-                Err(de::Error::custom(
-                    "an ease is a name or an object, not an array",
-                ))
+            d => {
+                let got = d.describe();
+                return Err(format!(
+                    "invalid type: {got}, expected an ease name or an ease object"
+                ));
+            }
+        };
+        const KEYS: [&str; 5] = [
+            "accelerate",
+            "decelerate",
+            "sineCruise",
+            "cubicBezier",
+            "steps",
+        ];
+        if let Some((k, _)) = fields.iter().find(|(k, _)| !KEYS.contains(&k.as_str())) {
+            return Err(format!(
+                "unknown ease object key `{k}`, expected accelerate/decelerate, sineCruise, cubicBezier or steps"
+            ));
+        }
+        // accelerate and decelerate are one form.
+        let form = |k: &str| if k == "decelerate" { "accelerate" } else { k }.to_string();
+        let key = form(&fields.first().ok_or("an empty ease object")?.0);
+        if fields.iter().any(|(k, _)| form(k) != key) {
+            return Err("an ease object has one form".into());
+        }
+        let mut values = if key == "accelerate" {
+            vec![0.0; 2]
+        } else {
+            Vec::new()
+        };
+        for (k, v) in fields {
+            let bad = |e: SpecError| e.to_string();
+            match k.as_str() {
+                "accelerate" => values[0] = data::number(&k, v).map_err(bad)?.unwrap_or(0.0),
+                "decelerate" => values[1] = data::number(&k, v).map_err(bad)?.unwrap_or(0.0),
+                "steps" => values = data::number(&k, v).map_err(bad)?.into_iter().collect(),
+                _ => values = data::numbers(&k, v).map_err(bad)?.unwrap_or_default(),
             }
         }
-        d.deserialize_any(V)
+        Ease::from_object(&key, &values)
     }
 }
 
@@ -497,13 +500,14 @@ impl Ease {
             _ => None,
         };
         if let Some((x1, y1, x2, y2)) = exact {
+            let [x1, y1, x2, y2] = [x1, y1, x2, y2].map(Num);
             return format!("cubic-bezier({x1}, {y1}, {x2}, {y2})");
         }
         let mut stops = vec![(0.0, 0.0)];
         self.css_stops(0.0, 1.0, 0, &mut stops);
         let body: Vec<String> = stops
             .iter()
-            .map(|(t, v)| format!("{} {}%", round6(*v), round6(100.0 * t)))
+            .map(|(t, v)| format!("{} {}%", Num(round6(*v)), Num(round6(100.0 * t))))
             .collect();
         format!("linear({})", body.join(", "))
     }
@@ -529,11 +533,6 @@ impl Ease {
 /// `x` to 6 decimals, without trailing zeros (CSS numbers need no more).
 fn round6(x: f64) -> f64 {
     (x * 1e6).round() / 1e6
-}
-
-/// Parse an ease on its own (the binding's `sampleEase`).
-pub fn parse_ease<'de, D: Deserializer<'de>>(d: D) -> Result<Ease, SpecError> {
-    crate::spec::deserialize_named::<Ease, D>(d).map_err(|e| SpecError::new("ease", e.rule))
 }
 
 #[cfg(test)]

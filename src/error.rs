@@ -1,5 +1,6 @@
 //! The one error type: a specification that breaks a rule, naming the field.
 
+use crate::number::Num;
 use std::fmt;
 
 /// A rejected specification or argument: `field` names what was wrong (`points[3][1]`,
@@ -27,6 +28,15 @@ impl SpecError {
         };
         SpecError { field, ..self }
     }
+
+    /// An error about a whole object (an empty `field`) named `name`; others unchanged.
+    pub fn or_whole(self, name: &str) -> Self {
+        if self.field.is_empty() {
+            SpecError::new(name, self.rule)
+        } else {
+            self
+        }
+    }
 }
 
 impl fmt::Display for SpecError {
@@ -48,7 +58,7 @@ pub fn finite(field: &str, x: f64) -> Result<f64, SpecError> {
     } else {
         Err(SpecError::new(
             field,
-            format!("must be a finite number, got {x}"),
+            format!("must be a finite number, got {}", Num(x)),
         ))
     }
 }
@@ -58,7 +68,7 @@ pub fn count(field: &str, x: f64, lo: usize, hi: usize) -> Result<usize, SpecErr
     if x.fract() != 0.0 || !(lo as f64..=hi as f64).contains(&x) {
         return Err(SpecError::new(
             field,
-            format!("must be an integer in [{lo}, {hi}], got {x}"),
+            format!("must be an integer in [{lo}, {hi}], got {}", Num(x)),
         ));
     }
     Ok(x as usize)

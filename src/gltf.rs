@@ -11,6 +11,7 @@
 
 use crate::animation::Animation;
 use crate::ease::Ease;
+use crate::number::Num;
 use glam::{DQuat, DVec3};
 
 /// The largest distance, relative to the path's size, of a sampled (`LINEAR`) translation.
@@ -185,6 +186,8 @@ impl Animation {
             .enumerate()
             .map(|(i, b)| {
                 let range = b.min_max.map_or(String::new(), |(lo, hi)| {
+                    // An f32 widened exactly: its shortest f64 digits read back as the same f32.
+                    let (lo, hi) = (Num(f64::from(lo)), Num(f64::from(hi)));
                     format!(r#","min":[{lo}],"max":[{hi}]"#)
                 });
                 format!(

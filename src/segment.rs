@@ -112,6 +112,19 @@ impl Segment {
     }
 }
 
+/// Sort the few break points of a segment (its density intervals and speed minima) in
+/// place: insertion sort, which for a handful of numbers is as fast as any and adds far
+/// less to the wasm than `sort_by`.
+pub(crate) fn sort_breaks(v: &mut [f64]) {
+    for i in 1..v.len() {
+        let mut j = i;
+        while j > 0 && v[j - 1].total_cmp(&v[j]).is_gt() {
+            v.swap(j - 1, j);
+            j -= 1;
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -1,20 +1,18 @@
 //! Specifications: the plain data a curve or an animation is built from.
 //!
-//! They deserialize with serde (from JS objects in the binding, from JSON in tests);
-//! unknown fields are rejected. Building a [`crate::Curve`] from a spec validates it.
+//! They are read from [`Data`] (a JS object in the binding, JSON elsewhere), naming the
+//! path of a field of the wrong type; unknown fields are rejected. Building a
+//! [`crate::Curve`] from a spec checks the rest.
 
+use crate::data::{self, Data, Fields};
 use crate::error::SpecError;
-use serde::de::{Deserialize, Deserializer};
-use serde::Deserialize as DeriveDeserialize;
 
 /// The interpolation kinds.
-#[derive(Clone, Copy, Debug, PartialEq, Eq, DeriveDeserialize)]
-#[serde(rename_all = "kebab-case")]
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
     Linear,
     Hermite,
     Bezier,
-    #[serde(rename = "bspline")]
     BSpline,
     CatmullRom,
     Natural,
@@ -54,37 +52,26 @@ impl Kind {
 }
 
 /// A curve: `{ kind, points, closed?, tangents?, alpha?, tension?, clamped? }`.
-#[derive(Clone, Debug, PartialEq, DeriveDeserialize)]
-#[serde(
-    deny_unknown_fields,
-    expecting = "a curve spec object { kind, points, … }"
-)]
+#[derive(Clone, Debug, PartialEq)]
 pub struct CurveSpec {
     pub kind: Kind,
     /// Keys or control points, `[x, y]` or `[x, y, z]`, all of one dimension. Missing
     /// points are no points (and building says how many the kind needs).
-    #[serde(default)]
     pub points: Vec<Vec<f64>>,
     /// Loop back to the first point (default false).
-    #[serde(default)]
     pub closed: bool,
     /// Hermite: one tangent per point, of the points' dimension.
-    #[serde(default)]
     pub tangents: Option<Vec<Vec<f64>>>,
     /// Catmull-Rom knot exponent: 0 uniform (default), 0.5 centripetal, 1 chordal.
-    #[serde(default)]
     pub alpha: Option<f64>,
     /// Catmull-Rom (cardinal) tension: tangents scaled by `1 − tension` (default 0).
-    #[serde(default)]
     pub tension: Option<f64>,
     /// B-spline: repeat each end point three times so the curve meets it (default true).
-    #[serde(default)]
     pub clamped: Option<bool>,
 }
 
 impl CurveSpec {
-    /// The fields a curve spec may have. serde-wasm-bindgen reads only the fields it is
-    /// asked for, so the binding checks a JS object's keys against this list.
+    /// The fields a curve spec may have.
     pub const FIELDS: &'static [&'static str] = &[
         "kind", "points", "closed", "tangents", "alpha", "tension", "clamped",
     ];
@@ -102,35 +89,29 @@ impl CurveSpec {
         }
     }
 
-    /// Deserialize, naming the path of a bad field (`points[2][0]: invalid type …`).
-    pub fn from_deserializer<'de, D: Deserializer<'de>>(d: D) -> Result<Self, SpecError> {
-        deserialize_named(d)
+    /// Read a spec, naming the bad field: `points[2][0]: invalid type: …`, or `spec: …`
+    /// for the object itself.
+    pub fn from_data(d: Data) -> Result<Self, SpecError> {
+        Self::read(d).map_err(|e| e.or_whole("spec"))
     }
-}
 
-/// Deserialize any spec type with the failing field's path in the error.
-pub fn deserialize_named<'de, T: Deserialize<'de>, D: Deserializer<'de>>(
-    d: D,
-) -> Result<T, SpecError> {
-    serde_path_to_error::deserialize(d).map_err(|e| {
-        let path = e.path().to_string();
-        let field = if path == "." {
-            "spec".to_string()
-        } else {
-            path
-        };
-        // serde-wasm-bindgen's messages carry the JS "Error: " prefix; the caller adds its own.
-        let rule = e.into_inner().to_string();
-        let rule = rule.strip_prefix("Error: ").unwrap_or(&rule).to_string();
-        // A JS string is iterable, so serde-wasm-bindgen walks it as a sequence and JS
-        // itself throws: say what was expected instead.
-        let rule = if rule.starts_with("TypeError") {
-            "invalid type: expected an array".to_string()
-        } else {
-            rule
-        };
-        SpecError::new(field, rule)
-    })
+    /// [`CurveSpec::from_data`] with errors about the object itself unnamed, for specs
+    /// that hold a curve spec.
+    pub(crate) fn read(d: Data) -> Result<Self, SpecError> {
+        let mut f = Fields::new(d, Self::FIELDS, "a curve spec object { kind, points, … }")?;
+        let kinds = Kind::ALL.map(|k| (k.name(), k));
+        let kind = data::choice("kind", f.require("kind")?, &kinds)?.unwrap_or(Kind::Linear);
+        Ok(CurveSpec {
+            kind,
+            // Missing points are no points (and building says how many the kind needs).
+            points: data::vectors("points", f.take("points"))?.unwrap_or_default(),
+            closed: data::boolean("closed", f.take("closed"))?.unwrap_or(false),
+            tangents: data::vectors("tangents", f.take("tangents"))?,
+            alpha: data::number("alpha", f.take("alpha"))?,
+            tension: data::number("tension", f.take("tension"))?,
+            clamped: data::boolean("clamped", f.take("clamped"))?,
+        })
+    }
 }
 
 #[cfg(test)]
@@ -138,7 +119,7 @@ mod tests {
     use super::*;
 
     fn parse(json: &str) -> Result<CurveSpec, SpecError> {
-        CurveSpec::from_deserializer(&mut serde_json::Deserializer::from_str(json))
+        CurveSpec::from_data(Data::from_json(json).unwrap())
     }
 
     #[test]

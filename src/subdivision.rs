@@ -28,7 +28,8 @@
 
 use crate::curve::Curve;
 use crate::error::SpecError;
-use crate::segment::Segment;
+use crate::number::Num;
+use crate::segment::{sort_breaks, Segment};
 use glam::DVec3;
 
 /// The deepest [`Curve::flatten`] splits a segment: pieces of `2⁻²⁴` of a segment.
@@ -74,7 +75,7 @@ fn positive(field: &str, x: f64) -> Result<f64, SpecError> {
     } else {
         Err(SpecError::new(
             field,
-            format!("must be a finite number > 0, got {x}"),
+            format!("must be a finite number > 0, got {}", Num(x)),
         ))
     }
 }
@@ -132,8 +133,10 @@ impl Curve {
         let tol = positive("tolerance", tolerance)?;
         if tol < MIN_RELATIVE_TOLERANCE * self.size() {
             let rule = format!(
-                "must be at least {MIN_RELATIVE_TOLERANCE:e} of the curve's size ({:e}), got {tol:e}",
-                self.size()
+                "must be at least {} of the curve's size ({}), got {}",
+                Num(MIN_RELATIVE_TOLERANCE),
+                Num(self.size()),
+                Num(tol)
             );
             return Err(SpecError::new("tolerance", rule));
         }
@@ -213,7 +216,7 @@ fn density_table(seg: &Segment, tol: f64, table: &mut Vec<Node>) {
     breaks[nb] = 1.0;
     nb += 1;
     let breaks = &mut breaks[..nb];
-    breaks.sort_by(f64::total_cmp);
+    sort_breaks(breaks);
     let mut left = Node {
         t: 0.0,
         g: density(seg, 0.0),
@@ -291,7 +294,7 @@ fn placement(table: &[Node], n: usize, ts: &mut Vec<f64>) {
         let disc = (a.g * a.g + 4.0 * k * delta).max(0.0);
         let s = 2.0 * delta / (a.g + disc.sqrt());
         let s = if s.is_finite() {
-            s.clamp(0.0, h)
+            s.max(0.0).min(h)
         } else {
             h * delta / (b.cum - a.cum)
         };

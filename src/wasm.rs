@@ -6,14 +6,14 @@
 use crate::animation::{Animation, AnimationSpec};
 use crate::basis::Basis;
 use crate::curve::Curve;
-use crate::ease::{parse_ease, Ease};
+use crate::data::Data;
+use crate::ease::Ease;
 use crate::error::{count, finite, SpecError};
 use crate::rotation::{interpolate, QuatMode};
-use crate::spec::{deserialize_named, CurveSpec, Kind};
+use crate::spec::{CurveSpec, Kind};
 use glam::DVec3;
 use js_sys::{Array, Float64Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
-use wasm_bindgen::JsCast;
 
 #[wasm_bindgen(typescript_custom_section)]
 const SPEC_TYPES: &'static str = r#"
@@ -86,91 +86,116 @@ fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
     out
 }
 
-/// serde-wasm-bindgen reads only the fields a struct names, so unknown keys of a JS
-/// spec object are caught here, with serde's wording.
-fn check_keys(value: &JsValue, fields: &[&str], at: &str) -> Result<(), JsError> {
-    if Array::is_array(value) {
-        return Err(err(SpecError::new(
-            at,
-            "invalid type: an array, expected an object",
-        )));
-    }
-    if !value.is_object() {
-        return Ok(()); // the deserializer reports the wrong type
-    }
-    for key in Object::keys(value.unchecked_ref::<Object>()).iter() {
-        let key = key.as_string().unwrap_or_default();
-        if !fields.contains(&key.as_str()) {
-            let expected: Vec<String> = fields.iter().map(|f| format!("`{f}`")).collect();
-            let rule = format!(
-                "unknown field `{key}`, expected one of {}",
-                expected.join(", ")
-            );
-            return Err(err(SpecError::new(at, rule)));
-        }
-    }
-    Ok(())
-}
-
 #[wasm_bindgen(inline_js = r#"
-// Points as one Float64Array, read in plain JS: serde-wasm-bindgen would cross the boundary
-// for every coordinate. Anything irregular returns null, and serde then reports it exactly.
-export function flat_points(points) {
-  if (!Array.isArray(points) || points.length === 0 || !Array.isArray(points[0])) return null;
-  const n = points.length, dim = points[0].length;
-  if (dim !== 2 && dim !== 3) return null;
-  const out = new Float64Array(n * dim + 1);
-  out[n * dim] = dim;
-  for (let i = 0; i < n; i++) {
-    const p = points[i];
-    if (!Array.isArray(p) || p.length !== dim) return null;
-    for (let j = 0; j < dim; j++) {
-      const x = p[j];
-      if (typeof x !== "number") return null;
-      out[i * dim + j] = x;
+// A JS value as plain data for the core, in one crossing: a Float64Array "tape" of tags and
+// numbers, with the strings (keys, names) pushed onto `strings`:
+//   0 null or undefined · 1 false · 2 true · 3 number, x · 4 string, its index ·
+//   5 array of numbers, n, x₁ … xₙ · 6 other array, n, items · 7 object, n, (key, value)s ·
+//   8 anything else, the index of its typeof.
+export function encode(value, strings) {
+  let tape = new Float64Array(256), n = 0;
+  const put = (x) => {
+    if (n === tape.length) {
+      const grown = new Float64Array(2 * n);
+      grown.set(tape);
+      tape = grown;
     }
-  }
-  return out;
-}
-export function without_points(spec) {
-  const copy = Object.assign({}, spec);
-  delete copy.points;
-  return copy;
+    tape[n++] = x;
+  };
+  const str = (s) => put(strings.push(s) - 1);
+  const walk = (v, depth) => {
+    if (v === null || v === undefined) put(0);
+    else if (typeof v === "boolean") put(v ? 2 : 1);
+    else if (typeof v === "number") { put(3); put(v); }
+    else if (typeof v === "string") { put(4); str(v); }
+    else if (depth > 64) { put(8); str("a value nested too deeply"); }
+    else if (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) {
+      const len = v.length;
+      let numbers = true;
+      for (let i = 0; i < len && numbers; i++) numbers = typeof v[i] === "number";
+      put(numbers ? 5 : 6);
+      put(len);
+      for (let i = 0; i < len; i++) numbers ? put(v[i]) : walk(v[i], depth + 1);
+    } else if (typeof v === "object") {
+      const keys = Object.keys(v);
+      put(7);
+      put(keys.length);
+      for (const k of keys) { str(k); walk(v[k], depth + 1); }
+    } else { put(8); str(typeof v); }
+  };
+  walk(value, 0);
+  return tape.subarray(0, n);
 }
 "#)]
 extern "C" {
-    fn flat_points(points: &JsValue) -> Option<Float64Array>;
-    fn without_points(spec: &JsValue) -> JsValue;
+    #[wasm_bindgen(catch)]
+    fn encode(value: &JsValue, strings: &Array) -> Result<Float64Array, JsValue>;
 }
 
-/// The points of a spec object read in one go, and the object without them; `None` when
-/// they are irregular (serde then reads them and names what is wrong).
-fn take_points(spec: &JsValue) -> Option<(JsValue, Vec<Vec<f64>>)> {
-    if !spec.is_object() {
-        return None;
-    }
-    let points = Reflect::get(spec, &JsValue::from_str("points")).ok()?;
-    let flat = flat_points(&points)?.to_vec();
-    let (coords, dim) = flat.split_at(flat.len() - 1);
-    let points = coords
-        .chunks(dim[0] as usize)
-        .map(<[f64]>::to_vec)
+/// A JS value as the core's plain data: encoded in JS in one go, decoded here.
+fn data(value: &JsValue) -> Result<Data, JsError> {
+    let strings = Array::new();
+    let tape = encode(value, &strings)
+        .map_err(|_| err(SpecError::new("spec", "could not be read: a getter threw")))?
+        .to_vec();
+    let strings: Vec<String> = strings
+        .iter()
+        .map(|s| s.as_string().unwrap_or_default())
         .collect();
-    Some((without_points(spec), points))
+    Ok(Tape {
+        nums: &tape,
+        strings: &strings,
+        at: 0,
+    }
+    .read())
 }
 
-fn curve_spec(value: JsValue) -> Result<CurveSpec, JsError> {
-    check_keys(&value, CurveSpec::FIELDS, "spec")?;
-    match take_points(&value) {
-        Some((rest, points)) => {
-            let mut spec =
-                CurveSpec::from_deserializer(serde_wasm_bindgen::Deserializer::from(rest))
-                    .map_err(err)?;
-            spec.points = points;
-            Ok(spec)
-        }
-        None => {
-            CurveSpec::from_deserializer(serde_wasm_bindgen::Deserializer::from(value)).map_err(err)
+/// The decoder of `encode`'s tape. It cannot fail: a short tape reads as nulls.
+struct Tape<'a> {
+    nums: &'a [f64],
+    strings: &'a [String],
+    at: usize,
+}
+
+impl Tape<'_> {
+    fn next(&mut self) -> f64 {
+        let x = self.nums.get(self.at).copied().unwrap_or(f64::NAN);
+        self.at += 1;
+        x
+    }
+
+    /// A count, at most what is left of the tape.
+    fn len(&mut self) -> usize {
+        (self.next() as usize).min(self.nums.len().saturating_sub(self.at))
+    }
+
+    fn string(&mut self) -> String {
+        let i = self.next() as usize;
+        self.strings.get(i).cloned().unwrap_or_default()
+    }
+
+    fn read(&mut self) -> Data {
+        match self.next() as u8 {
+            1 => Data::Bool(false),
+            2 => Data::Bool(true),
+            3 => Data::Number(self.next()),
+            4 => Data::String(self.string()),
+            5 => {
+                let n = self.len();
+                let v = self.nums[self.at..self.at + n].to_vec();
+                self.at += n;
+                Data::Numbers(v)
+            }
+            6 => {
+                let n = self.len();
+                Data::Array((0..n).map(|_| self.read()).collect())
+            }
+            7 => {
+                let n = self.len();
+                Data::Object((0..n).map(|_| (self.string(), self.read())).collect())
+            }
+            8 => Data::Other(self.string()),
+            _ => Data::Null,
         }
     }
 }
@@ -210,7 +235,7 @@ impl JsCurve {
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "CurveSpec")] spec: JsValue,
     ) -> Result<JsCurve, JsError> {
-        let spec = curve_spec(spec)?;
+        let spec = CurveSpec::from_data(data(&spec)?).map_err(err)?;
         Ok(JsCurve {
             inner: Curve::new(&spec).map_err(err)?,
         })
@@ -434,33 +459,7 @@ impl JsAnimation {
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "AnimationSpec")] spec: JsValue,
     ) -> Result<JsAnimation, JsError> {
-        check_keys(&spec, AnimationSpec::FIELDS, "spec")?;
-        if spec.is_object() {
-            let path =
-                Reflect::get(&spec, &JsValue::from_str("path")).unwrap_or(JsValue::UNDEFINED);
-            check_keys(&path, CurveSpec::FIELDS, "path")?;
-        }
-        // The path's points in one go where they are regular, as for a Curve.
-        let taken = if spec.is_object() {
-            let path =
-                Reflect::get(&spec, &JsValue::from_str("path")).unwrap_or(JsValue::UNDEFINED);
-            take_points(&path).map(|(rest, points)| {
-                let copy = Object::assign(&Object::new(), spec.unchecked_ref::<Object>());
-                set(&copy, "path", rest);
-                (JsValue::from(copy), points)
-            })
-        } else {
-            None
-        };
-        let spec: AnimationSpec = match taken {
-            Some((copy, points)) => {
-                let mut s: AnimationSpec =
-                    deserialize_named(serde_wasm_bindgen::Deserializer::from(copy)).map_err(err)?;
-                s.path.points = points;
-                s
-            }
-            None => deserialize_named(serde_wasm_bindgen::Deserializer::from(spec)).map_err(err)?,
-        };
+        let spec = AnimationSpec::from_data(data(&spec)?).map_err(err)?;
         Ok(JsAnimation {
             inner: Animation::new(&spec).map_err(err)?,
         })
@@ -584,7 +583,7 @@ pub fn sample_ease(
     count_: f64,
 ) -> Result<Vec<f64>, JsError> {
     let n = count("count", count_, 2, MAX_SAMPLES).map_err(err)?;
-    let ease = parse_ease(serde_wasm_bindgen::Deserializer::from(ease)).map_err(err)?;
+    let ease = Ease::from_data(data(&ease)?).map_err(err)?;
     Ok((0..n)
         .map(|k| ease.eval(k as f64 / (n - 1) as f64))
         .collect())
@@ -606,7 +605,7 @@ pub fn interpolate_quaternions(
         _ => {
             return Err(err(SpecError::new(
                 "mode",
-                format!("must be slerp, squad or naive, got {mode:?}"),
+                format!("must be slerp, squad or naive, got \"{mode}\""),
             )))
         }
     };
@@ -662,10 +661,10 @@ pub fn ease_names() -> Vec<String> {
 
 fn basis_of(kind: &str) -> Result<Basis, JsError> {
     let kind = Kind::try_from_name(kind).ok_or_else(|| {
-        let names: Vec<_> = Kind::ALL.iter().map(|k| k.name()).collect();
+        let names: Vec<String> = Kind::ALL.iter().map(|k| k.name().to_string()).collect();
         err(SpecError::new(
             "kind",
-            format!("must be one of {}, got {kind:?}", names.join(", ")),
+            format!("must be one of {}, got \"{kind}\"", names.join(", ")),
         ))
     })?;
     Ok(match kind {

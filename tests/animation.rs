@@ -5,19 +5,19 @@ mod common;
 use common::*;
 use glam::{DQuat, DVec3};
 use inbetween::animation::{Animation, AnimationSpec};
+use inbetween::data::Data;
 use inbetween::ease::Ease;
-use inbetween::spec::deserialize_named;
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 fn anim(json: &str) -> Result<Animation, inbetween::SpecError> {
-    let spec: AnimationSpec = deserialize_named(&mut serde_json::Deserializer::from_str(json))?;
+    let spec = AnimationSpec::from_data(Data::from_json(json)?)?;
     Animation::new(&spec)
 }
 
 fn ease(json: &str) -> Ease {
-    deserialize_named(&mut serde_json::Deserializer::from_str(json)).unwrap()
+    Ease::from_data(Data::from_json(json).unwrap()).unwrap()
 }
 
 const PATH: &str =

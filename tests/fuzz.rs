@@ -9,12 +9,11 @@
 
 use glam::DVec3;
 use inbetween::animation::{Animation, AnimationSpec, LoopMode, Orient, Speed, Value};
+use inbetween::data::Data;
 use inbetween::ease::Ease;
-use inbetween::spec::deserialize_named;
 use inbetween::{Curve, CurveSpec, Kind};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
-use std::collections::BTreeMap;
 
 /// Numbers a careless or hostile caller sends: mostly ordinary, some at the edges of
 /// f64, a few invalid (so that most specs build and the queries get exercised).
@@ -181,13 +180,14 @@ proptest! {
             Ease::try_from_name(&names[ease_pick])
         } else {
             let [a, b, c, d] = [ease_args[0], ease_args[1], ease_args[2], ease_args[3]];
-            let json = match ease_pick % 4 {
-                0 => serde_json::json!({ "accelerate": a, "decelerate": b }),
-                1 => serde_json::json!({ "cubicBezier": [a, b, c, d] }),
-                2 => serde_json::json!({ "sineCruise": [a, b] }),
-                _ => serde_json::json!({ "steps": a }),
+            let field = |k: &str, d: Data| (k.to_string(), d);
+            let fields = match ease_pick % 4 {
+                0 => vec![field("accelerate", Data::Number(a)), field("decelerate", Data::Number(b))],
+                1 => vec![field("cubicBezier", Data::Numbers(vec![a, b, c, d]))],
+                2 => vec![field("sineCruise", Data::Numbers(vec![a, b]))],
+                _ => vec![field("steps", Data::Number(a))],
             };
-            deserialize_named::<Ease, _>(json).ok()
+            Ease::from_data(Data::Object(fields)).ok()
         };
         let n = path.points.len();
         let rotations = (!rot.is_empty()).then(|| {
@@ -196,8 +196,8 @@ proptest! {
                 if quat { Value::Vector(vec![0.0, 0.0, x.sin(), x.cos()]) } else { Value::Scalar(x) }
             }).collect()
         });
-        let mut channels = BTreeMap::new();
-        channels.insert("scale".to_string(), (0..n).map(|i| Value::Scalar(rot.get(i).copied().unwrap_or(1.0))).collect());
+        let scale = (0..n).map(|i| Value::Scalar(rot.get(i).copied().unwrap_or(1.0))).collect();
+        let channels = vec![("scale".to_string(), scale)];
         let spec = AnimationSpec {
             path, duration, key_times, speed, ease, looping, orient, rotations, channels: Some(channels),
         };

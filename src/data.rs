@@ -1,0 +1,463 @@
+//! Plain data: what specs are read from, as a JS object or a JSON text gives it.
+//!
+//! The binding turns a JS value into [`Data`]; [`Data::from_json`] reads JSON. The spec
+//! readers ([`crate::CurveSpec::from_data`], [`crate::animation::AnimationSpec::from_data`],
+//! [`crate::ease::Ease::from_data`]) then take fields one by one with the helpers here, so
+//! every error names the field's path (`points[2][0]`) and the rule it breaks.
+
+use crate::error::SpecError;
+
+/// A JSON-like value.
+#[derive(Clone, Debug, PartialEq)]
+pub enum Data {
+    /// `null`, `undefined`, or a field that is not there.
+    Null,
+    Bool(bool),
+    Number(f64),
+    String(String),
+    /// An array whose items are all numbers, the empty array included.
+    Numbers(Vec<f64>),
+    /// Any other array.
+    Array(Vec<Data>),
+    /// An object's fields, in order.
+    Object(Vec<(String, Data)>),
+    /// Anything else a JS value can be (a function, a symbol, a bigint), by its `typeof`.
+    Other(String),
+}
+
+/// The deepest nesting read: specs are three levels deep.
+pub const MAX_DEPTH: usize = 64;
+
+impl Data {
+    /// An array: [`Data::Numbers`] when every item is a number.
+    pub fn array(items: Vec<Data>) -> Data {
+        if items.iter().all(|d| matches!(d, Data::Number(_))) {
+            let numbers = items
+                .into_iter()
+                .map(|d| match d {
+                    Data::Number(x) => x,
+                    _ => f64::NAN, // unreachable: every item is a number
+                })
+                .collect();
+            Data::Numbers(numbers)
+        } else {
+            Data::Array(items)
+        }
+    }
+
+    /// What the value is, for "invalid type" errors: `number 5`, `string "a"`, `an array`.
+    pub fn describe(&self) -> String {
+        match self {
+            Data::Null => "null".into(),
+            Data::Bool(b) => format!("boolean `{b}`"),
+            Data::Number(x) => format!("number {}", crate::number::Num(*x)),
+            Data::String(s) => format!("string \"{s}\""),
+            Data::Numbers(_) | Data::Array(_) => "an array".into(),
+            Data::Object(_) => "an object".into(),
+            Data::Other(t) => t.clone(),
+        }
+    }
+
+    /// Read a JSON text (RFC 8259), nested at most [`MAX_DEPTH`] deep.
+    pub fn from_json(text: &str) -> Result<Data, SpecError> {
+        let mut p = Json {
+            s: text.as_bytes(),
+            at: 0,
+        };
+        let data = p.value(0)?;
+        p.space();
+        if p.at < p.s.len() {
+            return Err(p.error("unexpected text after the value"));
+        }
+        Ok(data)
+    }
+}
+
+/// "invalid type: …, expected …" at `field`.
+pub fn invalid(field: &str, got: &Data, expected: &str) -> SpecError {
+    SpecError::new(
+        field,
+        format!("invalid type: {}, expected {expected}", got.describe()),
+    )
+}
+
+/// A number, or `None` for null.
+pub fn number(field: &str, d: Data) -> Result<Option<f64>, SpecError> {
+    match d {
+        Data::Null => Ok(None),
+        Data::Number(x) => Ok(Some(x)),
+        d => Err(invalid(field, &d, "a number")),
+    }
+}
+
+/// A boolean, or `None` for null.
+pub fn boolean(field: &str, d: Data) -> Result<Option<bool>, SpecError> {
+    match d {
+        Data::Null => Ok(None),
+        Data::Bool(b) => Ok(Some(b)),
+        d => Err(invalid(field, &d, "a boolean")),
+    }
+}
+
+/// An array of numbers, or `None` for null.
+pub fn numbers(field: &str, d: Data) -> Result<Option<Vec<f64>>, SpecError> {
+    match d {
+        Data::Null => Ok(None),
+        Data::Numbers(v) => Ok(Some(v)),
+        Data::Array(items) => {
+            let i = items
+                .iter()
+                .position(|d| !matches!(d, Data::Number(_)))
+                .unwrap_or(0);
+            Err(invalid(&format!("{field}[{i}]"), &items[i], "a number"))
+        }
+        d => Err(invalid(field, &d, "an array of numbers")),
+    }
+}
+
+/// An array of arrays of numbers (points, tangents), or `None` for null.
+pub fn vectors(field: &str, d: Data) -> Result<Option<Vec<Vec<f64>>>, SpecError> {
+    let items = match d {
+        Data::Null => return Ok(None),
+        Data::Numbers(v) if v.is_empty() => return Ok(Some(Vec::new())),
+        Data::Numbers(v) => {
+            return Err(invalid(
+                &format!("{field}[0]"),
+                &Data::Number(v[0]),
+                "an array",
+            ))
+        }
+        Data::Array(items) => items,
+        d => return Err(invalid(field, &d, "an array of points")),
+    };
+    let mut out = Vec::with_capacity(items.len());
+    for (i, item) in items.into_iter().enumerate() {
+        let field = format!("{field}[{i}]");
+        match numbers(&field, item)? {
+            Some(v) => out.push(v),
+            None => return Err(invalid(&field, &Data::Null, "an array")),
+        }
+    }
+    Ok(Some(out))
+}
+
+/// One of the named `choices`, or `None` for null.
+pub fn choice<T: Copy>(
+    field: &str,
+    d: Data,
+    choices: &[(&str, T)],
+) -> Result<Option<T>, SpecError> {
+    let name = match d {
+        Data::Null => return Ok(None),
+        Data::String(s) => s,
+        d => return Err(invalid(field, &d, "a string")),
+    };
+    match choices.iter().find(|(n, _)| *n == name) {
+        Some((_, v)) => Ok(Some(*v)),
+        None => {
+            let names: Vec<String> = choices.iter().map(|(n, _)| format!("`{n}`")).collect();
+            let rule = format!(
+                "unknown variant `{name}`, expected one of {}",
+                names.join(", ")
+            );
+            Err(SpecError::new(field, rule))
+        }
+    }
+}
+
+/// An object's fields, taken one at a time. Errors about the object itself (a wrong type,
+/// an unknown or a missing field) have an empty `field`: the caller names the object.
+pub struct Fields(Vec<(String, Data)>);
+
+impl Fields {
+    /// The fields of `d`, which must be an object whose keys are all in `names`.
+    pub fn new(d: Data, names: &[&str], what: &str) -> Result<Fields, SpecError> {
+        let fields = match d {
+            Data::Object(f) => f,
+            d => return Err(invalid("", &d, what)),
+        };
+        if let Some((key, _)) = fields.iter().find(|(k, _)| !names.contains(&k.as_str())) {
+            let names: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
+            let rule = format!(
+                "unknown field `{key}`, expected one of {}",
+                names.join(", ")
+            );
+            return Err(SpecError::new("", rule));
+        }
+        Ok(Fields(fields))
+    }
+
+    /// The field `name`, [`Data::Null`] when it is not there.
+    pub fn take(&mut self, name: &str) -> Data {
+        match self.0.iter().position(|(k, _)| k == name) {
+            Some(i) => self.0.swap_remove(i).1,
+            None => Data::Null,
+        }
+    }
+
+    /// The field `name`, which must be there and not null.
+    pub fn require(&mut self, name: &str) -> Result<Data, SpecError> {
+        match self.take(name) {
+            Data::Null => Err(SpecError::new("", format!("missing field `{name}`"))),
+            d => Ok(d),
+        }
+    }
+}
+
+/// A recursive-descent JSON reader over bytes.
+struct Json<'a> {
+    s: &'a [u8],
+    at: usize,
+}
+
+impl Json<'_> {
+    fn error(&self, what: &str) -> SpecError {
+        SpecError::new("json", format!("{what} at byte {}", self.at))
+    }
+
+    fn space(&mut self) {
+        while matches!(self.s.get(self.at), Some(b' ' | b'\t' | b'\n' | b'\r')) {
+            self.at += 1;
+        }
+    }
+
+    fn eat(&mut self, b: u8) -> bool {
+        self.space();
+        let hit = self.s.get(self.at) == Some(&b);
+        self.at += usize::from(hit);
+        hit
+    }
+
+    fn literal(&mut self, word: &str, d: Data) -> Result<Data, SpecError> {
+        if self.s[self.at..].starts_with(word.as_bytes()) {
+            self.at += word.len();
+            Ok(d)
+        } else {
+            Err(self.error("expected a value"))
+        }
+    }
+
+    fn value(&mut self, depth: usize) -> Result<Data, SpecError> {
+        if depth > MAX_DEPTH {
+            return Err(self.error("nested too deeply"));
+        }
+        self.space();
+        match self.s.get(self.at) {
+            Some(b'{') => {
+                self.at += 1;
+                let mut fields = Vec::new();
+                if !self.eat(b'}') {
+                    loop {
+                        self.space();
+                        let key = self.string()?;
+                        if !self.eat(b':') {
+                            return Err(self.error("expected `:`"));
+                        }
+                        fields.push((key, self.value(depth + 1)?));
+                        if self.eat(b'}') {
+                            break;
+                        }
+                        if !self.eat(b',') {
+                            return Err(self.error("expected `,` or `}`"));
+                        }
+                    }
+                }
+                Ok(Data::Object(fields))
+            }
+            Some(b'[') => {
+                self.at += 1;
+                let mut items = Vec::new();
+                if !self.eat(b']') {
+                    loop {
+                        items.push(self.value(depth + 1)?);
+                        if self.eat(b']') {
+                            break;
+                        }
+                        if !self.eat(b',') {
+                            return Err(self.error("expected `,` or `]`"));
+                        }
+                    }
+                }
+                Ok(Data::array(items))
+            }
+            Some(b'"') => Ok(Data::String(self.string()?)),
+            Some(b't') => self.literal("true", Data::Bool(true)),
+            Some(b'f') => self.literal("false", Data::Bool(false)),
+            Some(b'n') => self.literal("null", Data::Null),
+            Some(b'-' | b'0'..=b'9') => self.number(),
+            _ => Err(self.error("expected a value")),
+        }
+    }
+
+    fn number(&mut self) -> Result<Data, SpecError> {
+        let start = self.at;
+        let digits = |p: &mut Self| {
+            let from = p.at;
+            while p.s.get(p.at).is_some_and(u8::is_ascii_digit) {
+                p.at += 1;
+            }
+            p.at > from
+        };
+        self.at += usize::from(self.s[self.at] == b'-');
+        let mut ok = digits(self);
+        if self.s.get(self.at) == Some(&b'.') {
+            self.at += 1;
+            ok &= digits(self);
+        }
+        if matches!(self.s.get(self.at), Some(b'e' | b'E')) {
+            self.at += 1;
+            if matches!(self.s.get(self.at), Some(b'+' | b'-')) {
+                self.at += 1;
+            }
+            ok &= digits(self);
+        }
+        let text = std::str::from_utf8(&self.s[start..self.at]).unwrap_or("");
+        match text.parse::<f64>() {
+            Ok(x) if ok => Ok(Data::Number(x)),
+            _ => Err(self.error("malformed number")),
+        }
+    }
+
+    fn string(&mut self) -> Result<String, SpecError> {
+        if self.s.get(self.at) != Some(&b'"') {
+            return Err(self.error("expected a string"));
+        }
+        self.at += 1;
+        let mut out = Vec::new();
+        loop {
+            let Some(&b) = self.s.get(self.at) else {
+                return Err(self.error("unterminated string"));
+            };
+            self.at += 1;
+            match b {
+                b'"' => break,
+                b'\\' => {
+                    let Some(&e) = self.s.get(self.at) else {
+                        return Err(self.error("unterminated string"));
+                    };
+                    self.at += 1;
+                    let c = match e {
+                        b'"' | b'\\' | b'/' => e as char,
+                        b'b' => '\u{8}',
+                        b'f' => '\u{c}',
+                        b'n' => '\n',
+                        b'r' => '\r',
+                        b't' => '\t',
+                        b'u' => self.unicode()?,
+                        _ => return Err(self.error("unknown escape")),
+                    };
+                    out.extend_from_slice(c.encode_utf8(&mut [0; 4]).as_bytes());
+                }
+                _ => out.push(b),
+            }
+        }
+        String::from_utf8(out).map_err(|_| self.error("invalid UTF-8"))
+    }
+
+    /// The character of a `\uXXXX` escape (a surrogate pair takes two).
+    fn unicode(&mut self) -> Result<char, SpecError> {
+        let hex = |p: &mut Self| -> Result<u32, SpecError> {
+            let h =
+                p.s.get(p.at..p.at + 4)
+                    .and_then(|h| std::str::from_utf8(h).ok())
+                    .and_then(|h| u32::from_str_radix(h, 16).ok())
+                    .ok_or_else(|| p.error("malformed \\u escape"))?;
+            p.at += 4;
+            Ok(h)
+        };
+        let hi = hex(self)?;
+        let code = if (0xD800..0xDC00).contains(&hi) && self.s[self.at..].starts_with(b"\\u") {
+            self.at += 2;
+            let lo = hex(self)?;
+            0x10000 + ((hi - 0xD800) << 10) + lo.wrapping_sub(0xDC00)
+        } else {
+            hi
+        };
+        char::from_u32(code).ok_or_else(|| self.error("malformed \\u escape"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn json(s: &str) -> Data {
+        Data::from_json(s).unwrap()
+    }
+
+    #[test]
+    fn reads_json() {
+        assert_eq!(json("null"), Data::Null);
+        assert_eq!(json(" true "), Data::Bool(true));
+        assert_eq!(json("-1.5e2"), Data::Number(-150.0));
+        assert_eq!(json("[]"), Data::Numbers(vec![]));
+        assert_eq!(json("[1, 2]"), Data::Numbers(vec![1.0, 2.0]));
+        assert_eq!(
+            json(r#"[1, "a"]"#),
+            Data::Array(vec![Data::Number(1.0), Data::String("a".into())])
+        );
+        assert_eq!(
+            json(r#"{"k": "a\"\\\n\u00e9\ud83d\ude00", "n": {}}"#),
+            Data::Object(vec![
+                ("k".into(), Data::String("a\"\\\né😀".into())),
+                ("n".into(), Data::Object(vec![])),
+            ])
+        );
+        for bad in [
+            "",
+            "[1,]",
+            "{\"a\" 1}",
+            "01x",
+            "-",
+            "1.",
+            "\"abc",
+            "tru",
+            "[1] 2",
+            "\"\\q\"",
+        ] {
+            let e = Data::from_json(bad).unwrap_err();
+            assert_eq!(e.field, "json", "{bad}");
+        }
+        let deep = "[".repeat(MAX_DEPTH + 2) + &"]".repeat(MAX_DEPTH + 2);
+        assert!(Data::from_json(&deep)
+            .unwrap_err()
+            .rule
+            .contains("nested too deeply"));
+    }
+
+    #[test]
+    fn readers_name_the_field_and_the_rule() {
+        assert_eq!(number("a", Data::Null), Ok(None));
+        assert_eq!(
+            number("a", json("\"x\"")).unwrap_err().to_string(),
+            "a: invalid type: string \"x\", expected a number"
+        );
+        assert_eq!(numbers("v", json("[1, true]")).unwrap_err().field, "v[1]");
+        assert_eq!(
+            vectors("p", json("[[1, 2], [3, \"a\"]]"))
+                .unwrap_err()
+                .field,
+            "p[1][1]"
+        );
+        assert_eq!(vectors("p", json("[5]")).unwrap_err().field, "p[0]");
+        assert_eq!(vectors("p", json("[]")), Ok(Some(vec![])));
+        let e = choice("k", json("\"c\""), &[("a", 1), ("b", 2)]).unwrap_err();
+        assert_eq!(e.rule, "unknown variant `c`, expected one of `a`, `b`");
+        assert_eq!(boolean("b", json("false")), Ok(Some(false)));
+    }
+
+    #[test]
+    fn fields_check_their_names() {
+        let e = Fields::new(json(r#"{"a": 1, "z": 2}"#), &["a", "b"], "an object")
+            .err()
+            .unwrap();
+        assert_eq!(e.field, "");
+        assert_eq!(e.rule, "unknown field `z`, expected one of `a`, `b`");
+        let e = Fields::new(json("[1]"), &["a"], "an object").err().unwrap();
+        assert_eq!(e.rule, "invalid type: an array, expected an object");
+        let mut f = Fields::new(json(r#"{"a": 1}"#), &["a", "b"], "").unwrap();
+        assert_eq!(f.take("b"), Data::Null);
+        assert_eq!(f.require("a"), Ok(Data::Number(1.0)));
+        assert_eq!(f.require("a").unwrap_err().rule, "missing field `a`");
+    }
+}
