@@ -132,10 +132,14 @@ pub fn vectors(field: &str, d: Data) -> Result<Option<Vec<Vec<f64>>>, SpecError>
     };
     let mut out = Vec::with_capacity(items.len());
     for (i, item) in items.into_iter().enumerate() {
-        let field = format!("{field}[{i}]");
-        match numbers(&field, item)? {
-            Some(v) => out.push(v),
-            None => return Err(invalid(&field, &Data::Null, "an array")),
+        match item {
+            Data::Numbers(v) => out.push(v),
+            // Named only on failure: building the name for every point is slow.
+            d => {
+                let field = format!("{field}[{i}]");
+                let e = numbers(&field, d).err();
+                return Err(e.unwrap_or_else(|| invalid(&field, &Data::Null, "an array")));
+            }
         }
     }
     Ok(Some(out))

@@ -93,35 +93,39 @@ fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
 //   5 array of numbers, n, x₁ … xₙ · 6 other array, n, items · 7 object, n, (key, value)s ·
 //   8 anything else, the index of its typeof.
 export function encode(value, strings) {
-  let tape = new Float64Array(256), n = 0;
-  const put = (x) => {
-    if (n === tape.length) {
-      const grown = new Float64Array(2 * n);
+  let tape = new Float64Array(1024), n = 0;
+  const room = (k) => {
+    if (n + k > tape.length) {
+      const grown = new Float64Array(Math.max(2 * tape.length, n + k));
       grown.set(tape);
       tape = grown;
     }
-    tape[n++] = x;
   };
-  const str = (s) => put(strings.push(s) - 1);
   const walk = (v, depth) => {
-    if (v === null || v === undefined) put(0);
-    else if (typeof v === "boolean") put(v ? 2 : 1);
-    else if (typeof v === "number") { put(3); put(v); }
-    else if (typeof v === "string") { put(4); str(v); }
-    else if (depth > 64) { put(8); str("a value nested too deeply"); }
+    room(2);
+    const type = typeof v;
+    if (type === "number") { tape[n++] = 3; tape[n++] = v; }
+    else if (v === null || v === undefined) tape[n++] = 0;
+    else if (type === "boolean") tape[n++] = v ? 2 : 1;
+    else if (type === "string") { tape[n++] = 4; tape[n++] = strings.push(v) - 1; }
+    else if (depth > 64) { tape[n++] = 8; tape[n++] = strings.push("a value nested too deeply") - 1; }
     else if (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) {
       const len = v.length;
-      let numbers = true;
-      for (let i = 0; i < len && numbers; i++) numbers = typeof v[i] === "number";
-      put(numbers ? 5 : 6);
-      put(len);
-      for (let i = 0; i < len; i++) numbers ? put(v[i]) : walk(v[i], depth + 1);
-    } else if (typeof v === "object") {
+      let i = 0;
+      while (i < len && typeof v[i] === "number") i++;
+      if (i === len) {
+        room(len);
+        tape[n++] = 5; tape[n++] = len;
+        for (i = 0; i < len; i++) tape[n++] = v[i];
+      } else {
+        tape[n++] = 6; tape[n++] = len;
+        for (i = 0; i < len; i++) walk(v[i], depth + 1);
+      }
+    } else if (type === "object") {
       const keys = Object.keys(v);
-      put(7);
-      put(keys.length);
-      for (const k of keys) { str(k); walk(v[k], depth + 1); }
-    } else { put(8); str(typeof v); }
+      tape[n++] = 7; tape[n++] = keys.length;
+      for (const k of keys) { room(1); tape[n++] = strings.push(k) - 1; walk(v[k], depth + 1); }
+    } else { tape[n++] = 8; tape[n++] = strings.push(type) - 1; }
   };
   walk(value, 0);
   return tape.subarray(0, n);
