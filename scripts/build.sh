@@ -1,8 +1,16 @@
 #!/usr/bin/env bash
-# Build the wasm package into www/pkg: release build, wasm-bindgen --target web.
+# Build the wasm package into www/pkg: release build, wasm-bindgen --target web, then
+# wasm-opt from the binaryen npm package (see README, "Download size", for why -O1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --target wasm32-unknown-unknown --lib
 wasm-bindgen --target web --out-dir www/pkg --out-name inbetween \
   --remove-name-section --remove-producers-section \
   target/wasm32-unknown-unknown/release/inbetween.wasm
+# -O1 measured the smallest gzipped: -Oz and -Os make the file 9 % smaller but its gzip
+# 4 % larger, as they undo the repetition gzip thrives on.
+# The features are those rustc emits for wasm32-unknown-unknown, no more.
+node node_modules/binaryen/bin/wasm-opt -O1 \
+  --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
+  --enable-mutable-globals --enable-reference-types --enable-multivalue \
+  www/pkg/inbetween_bg.wasm -o www/pkg/inbetween_bg.wasm

@@ -1,0 +1,32 @@
+// The download: www/pkg's .wasm plus its JS glue (the module and its snippets), gzipped at
+// level 9 as a static server would send them. The README states the figure.
+//
+// GOAL is issue 9's target (GSAP with MotionPathPlugin and CustomEase weigh 41.8 KB
+// gzipped). It is not met yet; BUDGET is the size measured now with a little room, so
+// that nothing grows the download unnoticed while the work towards GOAL goes on.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync, readdirSync } from "node:fs";
+import { gzipSync } from "node:zlib";
+
+const GOAL = 40 * 1024;
+const BUDGET = 90 * 1024;
+
+const pkg = new URL("../../www/pkg/", import.meta.url);
+const files = readdirSync(pkg, { recursive: true })
+  .map(String)
+  .filter((f) => f.endsWith(".wasm") || (f.endsWith(".js") && !f.endsWith(".d.ts")));
+
+export function gzipped(file) {
+  return gzipSync(readFileSync(new URL(file, pkg)), { level: 9 }).length;
+}
+
+test("the wasm and its JS glue stay within the size budget", () => {
+  assert.ok(files.includes("inbetween_bg.wasm") && files.includes("inbetween.js"), `${files}`);
+  assert.ok(files.some((f) => f.startsWith("snippets")), "the inline JS snippets are counted");
+  const sizes = Object.fromEntries(files.map((f) => [f, gzipped(f)]));
+  const total = Object.values(sizes).reduce((a, b) => a + b, 0);
+  const kb = (n) => `${(n / 1024).toFixed(1)} KB`;
+  console.log(`download: ${kb(total)} gzipped (${Object.entries(sizes).map(([f, n]) => `${f} ${kb(n)}`).join(", ")}); goal ${kb(GOAL)}`);
+  assert.ok(total <= BUDGET, `${kb(total)} gzipped exceeds the budget of ${kb(BUDGET)}`);
+});
