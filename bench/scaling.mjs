@@ -1,4 +1,4 @@
-// inbetween against three.js, d3-shape and bezier-easing at sizes from 10 to 100,000 keys, in
+// inbetween against three.js, d3-shape, bezier-easing and GSAP at sizes from 10 to 100,000 keys, in
 // one Node process: `node bench/scaling.mjs` after ./scripts/build.sh. Prints the ratios
 // (peer time / ours), writes bench/scaling.json and draws bench/scaling.svg (time
 // against keys, log-log).
@@ -6,6 +6,8 @@ import { writeFileSync } from "node:fs";
 import * as THREE from "three";
 import { line, curveCatmullRom } from "d3-shape";
 import BezierEasing from "bezier-easing";
+import { gsap } from "gsap";
+import { CustomEase } from "gsap/CustomEase";
 import { core, median } from "./util.mjs";
 
 const keysOf = (n) => Array.from({ length: n }, (_, i) => [10 * i, 150 * Math.sin(0.3 * i) + 40 * Math.sin(1.1 * i)]);
@@ -43,13 +45,21 @@ for (const n of sizes) {
   results.push(row);
 }
 
-// Cubic-bezier easing: 1,000,000 evaluations.
+// Cubic-bezier easing: 1,000,000 evaluations of CSS's `ease`, cubic-bezier(0.25, 0.1, 0.25, 1),
+// and each library's largest error against ours (which solves x(s) = τ to 1e-15).
+gsap.registerPlugin(CustomEase);
 const N = 1_000_000;
 const ease = BezierEasing(0.25, 0.1, 0.25, 1);
+const gsapEase = CustomEase.create("css-ease", "M0,0 C0.25,0.1 0.25,1 1,1");
 let sink = 0;
+const exact = core.sampleEase({ cubicBezier: [0.25, 0.1, 0.25, 1] }, N);
+const worst = (f) => exact.reduce((m, y, k) => Math.max(m, Math.abs(f(k / (N - 1)) - y)), 0);
 const easing = {
   ours: median(() => (sink += core.sampleEase({ cubicBezier: [0.25, 0.1, 0.25, 1] }, N)[N >> 1]), 9, 2),
   bezierEasing: median(() => { for (let k = 0; k < N; k++) sink += ease(k / (N - 1)); }, 9, 2),
+  gsap: median(() => { for (let k = 0; k < N; k++) sink += gsapEase(k / (N - 1)); }, 9, 2),
+  bezierEasingError: worst(ease),
+  gsapError: worst(gsapEase),
 };
 
 console.log("| keys | sample 10/key: three / ours | path: d3-shape / ours | evenly 10/key: three / ours |");
@@ -58,7 +68,9 @@ for (const r of results) {
   const f = (a, b) => `${(a / b).toFixed(2)}× (${b.toFixed(2)} ms)`;
   console.log(`| ${r.keys} | ${f(r.sample.three, r.sample.ours)} | ${f(r.path.d3, r.path.ours)} | ${f(r.even.three, r.even.ours)} |`);
 }
-console.log(`cubic-bezier easing, 1,000,000 values: bezier-easing / ours = ${(easing.bezierEasing / easing.ours).toFixed(2)}× (ours ${easing.ours.toFixed(1)} ms)`);
+console.log(`cubic-bezier easing, 1,000,000 values (ours ${easing.ours.toFixed(1)} ms): ` +
+  `bezier-easing / ours = ${(easing.bezierEasing / easing.ours).toFixed(2)}× (its error ${easing.bezierEasingError.toExponential(1)}), ` +
+  `GSAP CustomEase / ours = ${(easing.gsap / easing.ours).toFixed(2)}× (its error ${easing.gsapError.toExponential(1)})`);
 writeFileSync(new URL("./scaling.json", import.meta.url), JSON.stringify({ results, easing }, null, 2));
 
 // The chart: milliseconds against keys, log-log, one line per library and operation.

@@ -151,6 +151,34 @@ impl Ease {
         self.eval_dual(tau).v
     }
 
+    /// The ease at `τ = k / (count − 1)`, `k = 0 … count − 1` (`count ≥ 2`): `eval` at each
+    /// τ, within the tolerance of its solve. A cubic-bezier ease starts each solve of
+    /// `x(s) = τ` from the one before, extrapolated from the two before, which takes one or two Newton steps where a cold start takes five.
+    pub fn sample(&self, count: usize) -> Vec<f64> {
+        let last = count.max(2) - 1;
+        let tau = |k: usize| k as f64 / last as f64;
+        match *self {
+            Ease::CubicBezier { x1, y1, x2, y2 } => {
+                let c = CubicEase::new(x1, y1, x2, y2);
+                // The last two solutions, extrapolated, start the next solve.
+                let (mut before, mut s) = (0.0f64, 0.0f64);
+                (0..=last)
+                    .map(|k| match k {
+                        0 => 0.0,
+                        _ if k == last => 1.0,
+                        _ => {
+                            let t = tau(k);
+                            let guess = (2.0 * s - before).clamp(s, 1.0);
+                            (before, s) = (s, c.solve(t, s, guess));
+                            c.y.at(s)
+                        }
+                    })
+                    .collect()
+            }
+            _ => (0..=last).map(|k| self.eval(tau(k))).collect(),
+        }
+    }
+
     /// Whether the ease never decreases (all but back, elastic and bounce).
     pub fn is_monotone(&self) -> bool {
         match self {
@@ -203,42 +231,88 @@ fn sine_cruise(t: Dual, k1: f64, k2: f64) -> Dual {
     s / f
 }
 
-/// The Bernstein cubic with end values 0 and 1 and inner values `p1`, `p2`.
-fn bez1(s: Dual, p1: f64, p2: f64) -> Dual {
-    let r = 1.0 - s;
-    3.0 * r * r * s * p1 + 3.0 * r * s * s * p2 + s * s * s
+/// The Bernstein cubic with end values 0 and 1 and inner values `p1`, `p2`, in power
+/// form: `B(s) = ((a s + b) s + c) s` with `c = 3 p1`, `b = 3 p2 − 6 p1`, `a = 1 − b − c`.
+#[derive(Clone, Copy)]
+struct Unit3 {
+    a: f64,
+    b: f64,
+    c: f64,
+}
+
+impl Unit3 {
+    fn new(p1: f64, p2: f64) -> Self {
+        let (c, b) = (3.0 * p1, 3.0 * p2 - 6.0 * p1);
+        Unit3 {
+            a: 1.0 - b - c,
+            b,
+            c,
+        }
+    }
+    fn at(self, s: f64) -> f64 {
+        ((self.a * s + self.b) * s + self.c) * s
+    }
+    fn slope(self, s: f64) -> f64 {
+        (3.0 * self.a * s + 2.0 * self.b) * s + self.c
+    }
+}
+
+/// CSS's `cubic-bezier(x1, y1, x2, y2)`: the curve `(x(s), y(s))` from (0, 0) to (1, 1), and
+/// the ease is `y` where `x(s) = τ`.
+#[derive(Clone, Copy)]
+struct CubicEase {
+    x: Unit3,
+    y: Unit3,
+}
+
+impl CubicEase {
+    fn new(x1: f64, y1: f64, x2: f64, y2: f64) -> Self {
+        CubicEase {
+            x: Unit3::new(x1, x2),
+            y: Unit3::new(y1, y2),
+        }
+    }
+
+    /// The `s ∈ [lo, 1]` with `|x(s) − τ| ≤ 1e-15`, starting from `s0`: `x` is monotone for
+    /// `x1, x2 ∈ [0, 1]`, so Newton's method, with bisection of the bracket as the fallback.
+    fn solve(self, tau: f64, lo: f64, s0: f64) -> f64 {
+        let (mut lo, mut hi, mut s) = (lo, 1.0, s0);
+        for _ in 0..100 {
+            let f = self.x.at(s) - tau;
+            if f.abs() <= 1e-15 {
+                break;
+            }
+            if f < 0.0 {
+                lo = s;
+            } else {
+                hi = s;
+            }
+            let d = self.x.slope(s);
+            let newton = s - f / d;
+            s = if d > 0.0 && newton > lo && newton < hi {
+                newton
+            } else {
+                0.5 * (lo + hi)
+            };
+            if hi - lo <= 1e-15 {
+                break;
+            }
+        }
+        s
+    }
+
+    /// The ease at `t` from the solution `s`, with `dy/dτ = y′(s) / x′(s)` chained onto
+    /// `t`'s own derivative.
+    fn at(self, t: Dual, s: f64) -> Dual {
+        let dx = self.x.slope(s);
+        let slope = if dx > 0.0 { self.y.slope(s) / dx } else { 0.0 };
+        Dual::new(self.y.at(s), slope * t.d)
+    }
 }
 
 fn cubic_bezier(t: Dual, x1: f64, y1: f64, x2: f64, y2: f64) -> Dual {
-    // x(s) is monotone for x1, x2 ∈ [0, 1]: Newton's method, bisection as the fallback.
-    let (mut lo, mut hi) = (0.0, 1.0);
-    let mut s = t.v;
-    for _ in 0..100 {
-        let x = bez1(Dual::new(s, 1.0), x1, x2);
-        let f = x.v - t.v;
-        if f.abs() <= 1e-15 {
-            break;
-        }
-        if f < 0.0 {
-            lo = s;
-        } else {
-            hi = s;
-        }
-        let newton = s - f / x.d;
-        s = if x.d > 0.0 && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if hi - lo <= 1e-15 {
-            break;
-        }
-    }
-    // dy/dτ = y′(s) / x′(s), chained onto t's own derivative.
-    let x = bez1(Dual::new(s, 1.0), x1, x2);
-    let y = bez1(Dual::new(s, 1.0), y1, y2);
-    let slope = if x.d > 0.0 { y.d / x.d } else { 0.0 };
-    Dual::new(y.v, slope * t.d)
+    let c = CubicEase::new(x1, y1, x2, y2);
+    c.at(t, c.solve(t.v, 0.0, t.v))
 }
 
 fn bounce_out(t: Dual) -> Dual {
@@ -610,6 +684,34 @@ mod tests {
                 let t = k as f64 / 2000.0;
                 let d = (css_linear(&css, t) - e.eval(t)).abs();
                 assert!(d <= CSS_TOLERANCE, "{name} at {t}: {d}");
+            }
+        }
+    }
+
+    #[test]
+    fn sampling_matches_eval() {
+        let beziers = [
+            (0.25, 0.1, 0.25, 1.0),
+            (0.0, 0.0, 1.0, 1.0),
+            (0.42, 0.0, 0.58, 1.0),
+            (0.0, 1.0, 0.0, 1.0),
+        ];
+        let mut eases: Vec<Ease> = beziers
+            .iter()
+            .map(|&(x1, y1, x2, y2)| Ease::CubicBezier { x1, y1, x2, y2 })
+            .collect();
+        eases.push(Ease::Sine);
+        for e in eases {
+            for n in [2, 3, 10, 1001] {
+                let v = e.sample(n);
+                assert_eq!(v.len(), n);
+                assert_eq!((v[0], v[n - 1]), (0.0, 1.0));
+                for (k, y) in v.iter().enumerate() {
+                    // Both solves stop within 1e-15 of τ in x; y differs by at most the
+                    // slope (≤ 3 max|y′| / min x′ here) times that.
+                    let want = e.eval(k as f64 / (n - 1) as f64);
+                    assert!((y - want).abs() <= 1e-11, "{e:?} {k}/{n}: {y} vs {want}");
+                }
             }
         }
     }

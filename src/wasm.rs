@@ -588,9 +588,7 @@ pub fn sample_ease(
 ) -> Result<Vec<f64>, JsError> {
     let n = count("count", count_, 2, MAX_SAMPLES).map_err(err)?;
     let ease = Ease::from_data(data(&ease)?).map_err(err)?;
-    Ok((0..n)
-        .map(|k| ease.eval(k as f64 / (n - 1) as f64))
-        .collect())
+    Ok(ease.sample(n))
 }
 
 /// The rotation at `u` over quaternion keys (`[x, y, z, w]` each, flattened), by `mode`:
