@@ -4,6 +4,7 @@
 //! A fixed, seeded set of 10,000 cubics (random, loops, cusps, near-straight, tiny, huge).
 //! For each tolerance and method: total segments, the worst distance / tolerance found by
 //! dense sampling of every cubic against its polyline, and ns per curve (median of runs).
+#![allow(clippy::disallowed_methods)] // f64::clamp is fine outside the wasm build
 
 use glam::DVec3;
 use inbetween::{Curve, CurveSpec, Kind};

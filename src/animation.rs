@@ -567,7 +567,7 @@ impl Animation {
         let (laps, frac) = if closed {
             (e.v.floor(), e.v - e.v.floor())
         } else {
-            (0.0, e.v.clamp(0.0, 1.0))
+            (0.0, e.v.max(0.0).min(1.0))
         };
         let held = !closed && (e.v < 0.0 || e.v > 1.0);
         let e_rate = if held { 0.0 } else { e_rate.abs() };
@@ -578,7 +578,7 @@ impl Animation {
                 let kt = &self.key_times;
                 let i = kt[1..m].partition_point(|&k| k <= x);
                 let span = kt[i + 1] - kt[i];
-                let lt = ((x - kt[i]) / span).clamp(0.0, 1.0);
+                let lt = ((x - kt[i]) / span).max(0.0).min(1.0);
                 let v = self.path.segments()[i].deriv(lt).length();
                 (i, lt, v * (e_rate * (self.duration / span)))
             }

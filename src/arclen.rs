@@ -233,7 +233,7 @@ impl Curve {
         if self.is_closed() && len > 0.0 {
             s.rem_euclid(len)
         } else {
-            s.max(0.0).min(len) // not clamp: its NaN check formats f64s into the wasm
+            s.max(0.0).min(len)
         }
     }
 

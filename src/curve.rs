@@ -270,7 +270,7 @@ impl Curve {
         if self.closed {
             u - u.floor()
         } else {
-            u.clamp(0.0, 1.0)
+            u.max(0.0).min(1.0)
         }
     }
 

@@ -168,7 +168,7 @@ impl Ease {
                         _ if k == last => 1.0,
                         _ => {
                             let t = tau(k);
-                            let guess = (2.0 * s - before).clamp(s, 1.0);
+                            let guess = (2.0 * s - before).max(s).min(1.0);
                             (before, s) = (s, c.solve(t, s, guess));
                             c.y.at(s)
                         }

@@ -10,6 +10,10 @@
 //!
 //! The pure core knows nothing of JavaScript; `wasm` (only on `wasm32`) is the binding.
 
+// `f64::clamp` is disallowed (clippy.toml: it adds std's float formatting to the wasm), so
+// the clamps are written out as `max`/`min`.
+#![allow(clippy::manual_clamp)]
+
 pub mod animation;
 pub mod arclen;
 pub mod basis;

@@ -163,7 +163,7 @@ pub fn interpolate(keys: &[DQuat], closed: bool, mode: QuatMode, u: f64) -> DQua
     let u = if closed {
         u - u.floor()
     } else {
-        u.clamp(0.0, 1.0)
+        u.max(0.0).min(1.0)
     };
     let x = u * m as f64;
     let i = (x as usize).min(m - 1);
@@ -185,7 +185,7 @@ pub fn interpolate(keys: &[DQuat], closed: bool, mode: QuatMode, u: f64) -> DQua
 
 /// Slerp without the shorter-arc flip (squad's construction needs the path it is given).
 fn slerp_raw(a: DQuat, b: DQuat, t: f64) -> DQuat {
-    let dot = a.dot(b).clamp(-1.0, 1.0);
+    let dot = a.dot(b).max(-1.0).min(1.0);
     if dot > 1.0 - 1e-12 {
         return (a + (b - a) * t).normalize();
     }

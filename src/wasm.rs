@@ -455,6 +455,8 @@ impl JsCurve {
 #[wasm_bindgen(js_name = Animation)]
 pub struct JsAnimation {
     inner: Animation,
+    /// What the `*View` methods return a view of, reused from call to call.
+    frame: Vec<f64>,
 }
 
 #[wasm_bindgen(js_class = Animation)]
@@ -466,6 +468,7 @@ impl JsAnimation {
         let spec = AnimationSpec::from_data(data(&spec)?).map_err(err)?;
         Ok(JsAnimation {
             inner: Animation::new(&spec).map_err(err)?,
+            frame: Vec::new(),
         })
     }
 
@@ -534,6 +537,30 @@ impl JsAnimation {
         Ok(out)
     }
 
+    /// `stateAt(t)` without copying: the state is written into this animation's own
+    /// buffer and returned as a `Float64Array` view of wasm memory. The view is valid until
+    /// the next call into inbetween (which may reuse the buffer, or grow wasm memory and
+    /// detach it): read it at once, or copy it with `slice()`.
+    #[wasm_bindgen(js_name = stateView)]
+    pub fn state_view(&mut self, t: f64) -> Result<Float64Array, JsError> {
+        let t = arg("t", t)?;
+        self.frame.clear();
+        self.inner.state_into(t, &mut self.frame);
+        Ok(self.view())
+    }
+
+    /// `sampleStates(times)` without copying the output, as `stateView`: the states of a
+    /// crowd of objects in one frame, say.
+    #[wasm_bindgen(js_name = statesView)]
+    pub fn states_view(&mut self, times: &[f64]) -> Result<Float64Array, JsError> {
+        self.frame.clear();
+        for (i, &t) in times.iter().enumerate() {
+            self.inner
+                .state_into(arg(&format!("times[{i}]"), t)?, &mut self.frame);
+        }
+        Ok(self.view())
+    }
+
     /// `{ name: value }` of every channel at time `t`: numbers, or arrays for vectors.
     #[wasm_bindgen(js_name = channelsAt)]
     pub fn channels_at(&self, t: f64) -> Result<Object, JsError> {
@@ -577,6 +604,15 @@ impl JsAnimation {
     #[wasm_bindgen(js_name = easeAt)]
     pub fn ease_at(&self, tau: f64) -> Result<f64, JsError> {
         Ok(self.inner.ease().eval(arg("tau", tau)?))
+    }
+}
+
+impl JsAnimation {
+    fn view(&self) -> Float64Array {
+        // SAFETY: the view aliases `frame`, which nothing changes or frees before the next
+        // call on this animation, and nothing allocates between here and the return to JS;
+        // the contract of the `*View` methods (read before calling in again) covers the rest.
+        unsafe { Float64Array::view(&self.frame) }
     }
 }
 

@@ -1,5 +1,6 @@
 //! Subdivision for display: the flatness recursion and the tolerance method.
 //! Native and wasm32 (wasm-bindgen-test), the same bodies.
+#![allow(clippy::disallowed_methods)] // f64::clamp is fine outside the wasm build
 
 mod common;
 

@@ -1,7 +1,7 @@
 // Arc length, flattening and Animation through the built package, in Node.
 import { test } from "node:test";
 import assert from "node:assert/strict";
-import core from "./core.mjs";
+import core, { wasm } from "./core.mjs";
 
 const { Curve, Animation, sampleEase, easeNames } = core;
 const PATH = { kind: "catmull-rom", points: [[0, 0], [100, 60], [220, 40], [300, 160], [180, 260]] };
@@ -108,4 +108,31 @@ test("toCssKeyframes, and the .d.ts types the spec objects", async () => {
   assert.match(dts, /constructor\(spec: AnimationSpec\);/);
   assert.match(dts, /export interface AnimationSpec \{/);
   assert.match(dts, /export type Ease =/);
+});
+
+test("Animation: stateView and statesView read wasm memory without copying", () => {
+  const a = new Animation({ path: PATH, duration: 4, loop: "repeat" });
+  const first = a.stateView(1);
+  assert.equal(first.buffer, wasm.memory.buffer, "a view of wasm memory, not a copy");
+  assert.deepEqual([...first], [...a.stateAt(1)]);
+  const offset = first.byteOffset;
+  // Per frame: the same buffer every time, and wasm memory does not grow.
+  const pages = wasm.memory.buffer.byteLength;
+  for (let k = 0; k < 1000; k++) {
+    const v = a.stateView(k / 60);
+    assert.equal(v.byteOffset, offset);
+    assert.deepEqual([...v], [...a.stateAt(k / 60)]);
+  }
+  assert.equal(wasm.memory.buffer.byteLength, pages);
+  const times = new Float64Array([0, 0.5, 1.5, 3.9]);
+  assert.deepEqual([...a.statesView(times)], [...a.sampleStates(times)]);
+  assert.throws(() => a.statesView(new Float64Array([0, NaN])), /^Error: times\[1\]: must be a finite number/);
+  // Growing wasm memory detaches an old view: it is to be read at once.
+  const held = a.stateView(2);
+  const before = wasm.memory.buffer.byteLength;
+  new Curve({ kind: "linear", points: Array.from({ length: 1 << 18 }, (_, i) => [i, i]) }).free();
+  assert.ok(wasm.memory.buffer.byteLength > before, "the big curve grew wasm memory");
+  assert.equal(held.length, 0, "the old view is detached");
+  assert.equal(a.stateView(2).length, 3, "a new call gives a live view");
+  a.free();
 });

@@ -214,7 +214,7 @@ function draw(app, colors) {
   strokeCurve(ctx, store.curve, view, { style: colors.curve });
   app.overlays.draw(ctx, view, colors, "over");
   drawKeys(ctx, store.scene, view, store.selected, colors);
-  const [x, y, angle] = store.animation.stateAt(store.time);
+  const [x, y, angle] = store.animation.stateView(store.time);
   const scale = store.animation.channelsAt(store.time).scale ?? 1;
   drawObject(ctx, x, y, angle, scale, view, colors.object);
   app.object = { x, y, angle, scale, time: store.time };

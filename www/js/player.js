@@ -145,7 +145,7 @@ export class InbetweenPlayer extends HTMLElement {
     view.begin();
     strokeCurve(view.ctx, this.curve, view, { style: colors.curve });
     drawKeys(view.ctx, scene, view, -1, colors);
-    const [x, y, angle] = this.animation.stateAt(this.time);
+    const [x, y, angle] = this.animation.stateView(this.time);
     const scale = this.animation.channelsAt(this.time).scale ?? 1;
     drawObject(view.ctx, x, y, angle, scale, view, color("--object", "#0b7f57"));
     this.state = { x, y, time: this.time };
