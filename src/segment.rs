@@ -19,6 +19,7 @@ pub struct Segment {
     pub bez: CubicBez,
 }
 
+#[inline]
 fn apply(m: &Matrix4, g: &[DVec3; 4]) -> [DVec3; 4] {
     let row = |r: &[f64; 4]| r[0] * g[0] + r[1] * g[1] + r[2] * g[2] + r[3] * g[3];
     [row(&m[0]), row(&m[1]), row(&m[2]), row(&m[3])]

@@ -117,6 +117,17 @@ export function encode(value, strings) {
         room(len);
         tape[n++] = 5; tape[n++] = len;
         for (i = 0; i < len; i++) tape[n++] = v[i];
+      } else if (rows(v)) {
+        // Points: every item an array of numbers, written in one go.
+        let size = 2;
+        for (i = 0; i < len; i++) size += 2 + v[i].length;
+        room(size);
+        tape[n++] = 6; tape[n++] = len;
+        for (i = 0; i < len; i++) {
+          const row = v[i], m = row.length;
+          tape[n++] = 5; tape[n++] = m;
+          for (let j = 0; j < m; j++) tape[n++] = row[j];
+        }
       } else {
         tape[n++] = 6; tape[n++] = len;
         for (i = 0; i < len; i++) walk(v[i], depth + 1);
@@ -126,6 +137,13 @@ export function encode(value, strings) {
       tape[n++] = 7; tape[n++] = keys.length;
       for (const k of keys) { room(1); tape[n++] = strings.push(k) - 1; walk(v[k], depth + 1); }
     } else { tape[n++] = 8; tape[n++] = strings.push(type) - 1; }
+  };
+  const rows = (v) => {
+    for (const row of v) {
+      if (!Array.isArray(row)) return false;
+      for (let j = 0; j < row.length; j++) if (typeof row[j] !== "number") return false;
+    }
+    return true;
   };
   walk(value, 0);
   return tape.subarray(0, n);
