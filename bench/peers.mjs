@@ -50,7 +50,10 @@ for (const n of [1000, 10000]) {
   three.needsUpdate = true;
   three.getLengths();
   const tThree = median(() => { for (const u of us) three.getPointAt(u); }, 9, 2);
-  row(`pointAtDistance ×${n} vs getPointAt`, tOurs, tThree, "");
+  row(`pointAtDistance ×${n} vs getPointAt`, tOurs, tThree, "a call per point");
+  const distances = new Float64Array(us.map((u) => u * curve.length()));
+  const tMany = median(() => curve.pointsAtDistances(distances), 9, 2);
+  row(`pointsAtDistances(${n}) vs getPointAt ×${n}`, tMany, tThree, "one call");
 }
 {
   const n = 1_000_000;

@@ -74,8 +74,10 @@ fn arg(name: &str, x: f64) -> Result<f64, JsError> {
     finite(name, x).map_err(err)
 }
 
-fn coords(p: DVec3, dim: usize) -> Float64Array {
-    Float64Array::from(&p.to_array()[..dim])
+/// A point's `dim` coordinates, returned to JS as a `Float64Array`. (A `Vec` crosses as one
+/// copy out of wasm memory; building a `Float64Array` here costs twice as much per call.)
+fn coords(p: DVec3, dim: usize) -> Vec<f64> {
+    p.to_array()[..dim].to_vec()
 }
 
 fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
@@ -285,14 +287,14 @@ impl JsCurve {
 
     /// `Q(u)` as `dim` numbers.
     #[wasm_bindgen(js_name = pointAt)]
-    pub fn point_at(&self, u: f64) -> Result<Float64Array, JsError> {
+    pub fn point_at(&self, u: f64) -> Result<Vec<f64>, JsError> {
         let u = arg("u", u)?;
         Ok(coords(self.inner.point_at(u), self.inner.dim()))
     }
 
     /// `dQ/dt` (order 1) or `d²Q/dt²` (order 2) at `u`.
     #[wasm_bindgen(js_name = derivativeAt)]
-    pub fn derivative_at(&self, u: f64, order: f64) -> Result<Float64Array, JsError> {
+    pub fn derivative_at(&self, u: f64, order: f64) -> Result<Vec<f64>, JsError> {
         let u = arg("u", u)?;
         let order = count("order", order, 1, 2).map_err(err)?;
         Ok(coords(
@@ -317,7 +319,7 @@ impl JsCurve {
 
     /// The curvature vector `κN` at `u`: towards the centre of the osculating circle.
     #[wasm_bindgen(js_name = curvatureVectorAt)]
-    pub fn curvature_vector_at(&self, u: f64) -> Result<Float64Array, JsError> {
+    pub fn curvature_vector_at(&self, u: f64) -> Result<Vec<f64>, JsError> {
         Ok(coords(
             self.inner.curvature_vector(arg("u", u)?),
             self.inner.dim(),
@@ -441,11 +443,26 @@ impl JsCurve {
 
     /// The point at arc length `s`.
     #[wasm_bindgen(js_name = pointAtDistance)]
-    pub fn point_at_distance(&self, s: f64) -> Result<Float64Array, JsError> {
+    pub fn point_at_distance(&self, s: f64) -> Result<Vec<f64>, JsError> {
         Ok(coords(
             self.inner.point_at_distance(arg("s", s)?),
             self.inner.dim(),
         ))
+    }
+
+    /// The points at each of the arc lengths `distances`, concatenated (`dim` numbers each):
+    /// one call for many, where `pointAtDistance` costs a crossing per point.
+    #[wasm_bindgen(js_name = pointsAtDistances)]
+    pub fn points_at_distances(&self, distances: &[f64]) -> Result<Vec<f64>, JsError> {
+        let dim = self.inner.dim();
+        let mut out = Vec::with_capacity(distances.len() * dim);
+        for (i, &s) in distances.iter().enumerate() {
+            let p = self
+                .inner
+                .point_at_distance(arg(&format!("distances[{i}]"), s)?);
+            out.extend_from_slice(&p.to_array()[..dim]);
+        }
+        Ok(out)
     }
 
     /// `count` points equally spaced along the curve, both ends included.
@@ -509,7 +526,7 @@ impl JsAnimation {
 
     /// The position at time `t` (seconds).
     #[wasm_bindgen(js_name = positionAt)]
-    pub fn position_at(&self, t: f64) -> Result<Float64Array, JsError> {
+    pub fn position_at(&self, t: f64) -> Result<Vec<f64>, JsError> {
         let p = self.inner.position_at(arg("t", t)?);
         Ok(coords(p, self.inner.path().dim()))
     }

@@ -13,6 +13,13 @@ test("arc length: a polyline's length and its inverse", () => {
   assert.ok(Math.abs(c.uAtDistance(80) - 0.75) < 1e-12);
   const p = c.pointAtDistance(80);
   assert.ok(Math.abs(p[0] - 30) < 1e-12 && Math.abs(p[1] - 70) < 1e-12);
+  assert.ok(p instanceof Float64Array);
+  // In one call: the same points, concatenated.
+  const many = c.pointsAtDistances(new Float64Array([0, 50, 80, c.length()]));
+  assert.deepEqual([...many.slice(4, 6)], [...p]);
+  assert.deepEqual([...many.slice(0, 2)], [0, 0]);
+  assert.deepEqual([...many.slice(6)], [30, 100]);
+  assert.throws(() => c.pointsAtDistances(new Float64Array([1, NaN])), /^Error: distances\[1\]: must be a finite number/);
   const even = c.sampleEvenly(12);
   assert.equal(even.length, 24);
   for (let k = 1; k < 12; k++) {
