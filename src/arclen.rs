@@ -9,8 +9,9 @@
 //!
 //! * `distance_at(u)`: a binary search for the piece, and Gauss–Legendre from its start.
 //! * `u_at_distance(s)`: binary searches for the segment and the piece, then Newton's
-//!   method on `s(t) − s = 0` with `s′(t) = |Q′(t)|`, kept inside the piece's bracket by
-//!   bisection where the speed nears zero.
+//!   method on `s(t) − s = 0` with `s′(t) = |Q′(t)|` from the cubic Hermite interpolant of
+//!   `t(s)` between the piece's ends (the table keeps the speed there), kept inside the
+//!   piece's bracket by bisection where the speed nears zero.
 //!
 //! Error bound: every length, distance and inverse agrees with the exact integral to within
 //! `1e-12` of the curve's length (tested against closed forms at `1e-10`, loops and
@@ -59,10 +60,28 @@ pub fn gauss_length(seg: &Segment, a: f64, b: f64) -> f64 {
 pub struct ArcTable {
     /// Length from the curve's start to the start of each segment; `m + 1` entries.
     seg_start: Vec<f64>,
-    /// `nodes[first[i]..first[i + 1]]` are segment `i`'s piece ends `(t, s)`, `s` from the
+    /// `nodes[first[i]..first[i + 1]]` are segment `i`'s piece ends, `s` from the
     /// curve's start, beginning with `(0, seg_start[i])` and ending with `t = 1`.
     first: Vec<usize>,
-    nodes: Vec<(f64, f64)>,
+    nodes: Vec<Node>,
+}
+
+/// A piece's end: local `t`, arc length `s` from the curve's start, speed `v = |Q′(t)|`.
+#[derive(Clone, Copy, Debug, Default)]
+struct Node {
+    t: f64,
+    s: f64,
+    v: f64,
+}
+
+impl Node {
+    fn at(seg: &Segment, t: f64, s: f64) -> Node {
+        Node {
+            t,
+            s,
+            v: seg.deriv(t).length(),
+        }
+    }
 }
 
 impl ArcTable {
@@ -75,7 +94,7 @@ impl ArcTable {
         let mut s = 0.0;
         for seg in segments {
             table.first.push(table.nodes.len());
-            table.nodes.push((0.0, s));
+            table.nodes.push(Node::at(seg, 0.0, s));
             let mut breaks = [1.0; 3];
             for (b, r) in breaks
                 .iter_mut()
@@ -110,15 +129,15 @@ impl ArcTable {
         *self.seg_start.last().unwrap_or(&0.0)
     }
 
-    fn pieces(&self, i: usize) -> &[(f64, f64)] {
+    fn pieces(&self, i: usize) -> &[Node] {
         &self.nodes[self.first[i]..self.first[i + 1]]
     }
 
     /// Arc length from the curve's start to segment `i`'s local `t`.
     pub fn distance_at(&self, segments: &[Segment], i: usize, t: f64) -> f64 {
         let nodes = self.pieces(i);
-        let k = nodes.partition_point(|n| n.0 <= t).saturating_sub(1);
-        let (t0, s0) = nodes[k];
+        let k = nodes.partition_point(|n| n.t <= t).saturating_sub(1);
+        let Node { t: t0, s: s0, .. } = nodes[k];
         if t == t0 {
             return s0;
         }
@@ -130,9 +149,8 @@ impl ArcTable {
         let m = segments.len();
         let i = self.seg_start[1..].partition_point(|&e| e < s).min(m - 1);
         let nodes = self.pieces(i);
-        let k = nodes.partition_point(|n| n.1 < s).clamp(1, nodes.len() - 1);
-        let ((ta, sa), (tb, sb)) = (nodes[k - 1], nodes[k]);
-        (i, solve(&segments[i], ta, sa, tb, sb, s))
+        let k = nodes.partition_point(|n| n.s < s).clamp(1, nodes.len() - 1);
+        (i, solve(&segments[i], nodes[k - 1], nodes[k], s))
     }
 }
 
@@ -144,7 +162,7 @@ struct Quadrature<'a> {
     s: f64,
     /// Splits left: bounds the work where rounding keeps the halves from agreeing.
     budget: usize,
-    nodes: &'a mut Vec<(f64, f64)>,
+    nodes: &'a mut Vec<Node>,
 }
 
 impl Quadrature<'_> {
@@ -158,9 +176,9 @@ impl Quadrature<'_> {
         let settled = diff <= self.accuracy || diff <= 32.0 * f64::EPSILON * (l + r);
         if depth >= MAX_DEPTH || self.budget == 0 || settled {
             self.s += l;
-            self.nodes.push((m, self.s));
+            self.nodes.push(Node::at(self.seg, m, self.s));
             self.s += r;
-            self.nodes.push((b, self.s));
+            self.nodes.push(Node::at(self.seg, b, self.s));
         } else {
             self.budget -= 1;
             self.piece(a, m, l, depth + 1);
@@ -169,9 +187,12 @@ impl Quadrature<'_> {
     }
 }
 
-/// The `t ∈ [ta, tb]` with `s(t) = s`, where `s(ta) = sa`, `s(tb) = sb`: Newton's method
-/// from the linear guess, bisection whenever a step leaves the bracket.
-fn solve(seg: &Segment, ta: f64, sa: f64, tb: f64, sb: f64, s: f64) -> f64 {
+/// The `t` between the nodes `a` and `b` with `s(t) = s`: Newton's method from the cubic
+/// Hermite interpolant of `t(s)` (whose slopes `1/v` the nodes carry), bisection whenever a
+/// step leaves the bracket; the last step is taken unchecked when its predicted error is
+/// well inside the tolerance.
+fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
+    let (ta, sa, tb, sb) = (a.t, a.s, b.t, b.s);
     if s <= sa {
         return ta;
     }
@@ -179,10 +200,18 @@ fn solve(seg: &Segment, ta: f64, sa: f64, tb: f64, sb: f64, s: f64) -> f64 {
         return tb;
     }
     let (mut lo, mut hi) = (ta, tb);
-    // A second-order guess, Δt = Δs/v − v′Δs²/(2v³), else the linear one.
-    let mut t = predict(seg, ta, s - sa).unwrap_or(-1.0);
+    let (h, u) = (sb - sa, (s - sa) / (sb - sa));
+    let mut t = if a.v > 0.0 && b.v > 0.0 {
+        let (u2, u3) = (u * u, u * u * u);
+        (2.0 * u3 - 3.0 * u2 + 1.0) * ta
+            + (u3 - 2.0 * u2 + u) * h / a.v
+            + (3.0 * u2 - 2.0 * u3) * tb
+            + (u3 - u2) * h / b.v
+    } else {
+        -1.0
+    };
     if !(t > ta && t < tb) {
-        t = ta + (tb - ta) * (s - sa) / (sb - sa);
+        t = ta + (tb - ta) * u;
     }
     let done = 1e-14 * (sb - sa);
     for _ in 0..60 {
@@ -195,9 +224,17 @@ fn solve(seg: &Segment, ta: f64, sa: f64, tb: f64, sb: f64, s: f64) -> f64 {
         } else {
             hi = t;
         }
-        let speed = seg.deriv(t).length();
+        let d1 = seg.deriv(t);
+        let speed = d1.length();
         let newton = t - f / speed;
         let next = if speed > 0.0 && newton > lo && newton < hi {
+            // After this step Newton's error in arc length is about |v′| f² / (2v²)
+            // (v = |Q′|, v′ = Q′·Q″/v): when that is a tenth of `done`, it is the answer,
+            // and checking it would cost another quadrature.
+            let dv = d1.dot(seg.deriv2(t)) / speed;
+            if dv.abs() * f * f <= 0.2 * done * speed * speed {
+                return newton;
+            }
             newton
         } else {
             0.5 * (lo + hi)
@@ -281,11 +318,11 @@ impl Curve {
                 (t, s) = (0.0, table.seg_start[i]);
                 piece = table.first[i];
             }
-            while piece + 2 < table.first[i + 1] && table.nodes[piece + 1].1 < target {
+            while piece + 2 < table.first[i + 1] && table.nodes[piece + 1].s < target {
                 piece += 1;
             }
             // Step from whichever is nearer below the target: the last point or the piece's start.
-            let (pt, ps) = table.nodes[piece];
+            let Node { t: pt, s: ps, .. } = table.nodes[piece];
             if ps > s {
                 (t, s) = (pt, ps);
             }

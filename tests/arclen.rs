@@ -190,3 +190,30 @@ fn sample_evenly_spaces_points_equally() {
         }
     }
 }
+
+#[test]
+fn distance_and_its_inverse_round_trip_everywhere() {
+    // Through a cusp and a loop as well as smooth stretches.
+    for c in [
+        curve(Kind::CatmullRom, &KEYS, true),
+        curve(
+            Kind::Bezier,
+            &[[0.0, 0.0], [100.0, 100.0], [0.0, 100.0], [100.0, 0.0]],
+            false,
+        ),
+        curve(
+            Kind::Bezier,
+            &[[0.0, 0.0], [100.0, 50.0], [0.0, 50.0], [100.0, 0.0]],
+            false,
+        ),
+    ] {
+        let len = c.length();
+        // A closed curve's length wraps to 0, so its end is its start.
+        let last = if c.is_closed() { 999 } else { 1000 };
+        for k in 0..=last {
+            let s = len * k as f64 / 1000.0;
+            let back = c.distance_at(c.u_at_distance(s));
+            assert!((back - s).abs() <= 1e-12 * len, "{s}: {back}");
+        }
+    }
+}
