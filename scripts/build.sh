@@ -14,3 +14,8 @@ node node_modules/binaryen/bin/wasm-opt -O1 \
   --enable-bulk-memory --enable-nontrapping-float-to-int --enable-sign-ext \
   --enable-mutable-globals --enable-reference-types --enable-multivalue \
   www/pkg/inbetween_bg.wasm -o www/pkg/inbetween_bg.wasm
+# The JS glue minified (its doc comments live on in inbetween.d.ts): 6.7 -> 3.5 KB gzipped.
+for js in www/pkg/inbetween.js www/pkg/snippets/*/*.js; do
+  node_modules/.bin/esbuild "$js" --minify --format=esm --log-level=warning \
+    --outfile="$js" --allow-overwrite
+done

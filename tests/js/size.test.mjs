@@ -10,7 +10,7 @@ import { readFileSync, readdirSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 
 const GOAL = 40 * 1024;
-const BUDGET = 90 * 1024;
+const BUDGET = 86 * 1024;
 
 const pkg = new URL("../../www/pkg/", import.meta.url);
 const files = readdirSync(pkg, { recursive: true })
