@@ -54,3 +54,61 @@ export async function page(env, path = "", { width = 1280, height = 800, dpr = 1
 export function shot(p, name) {
   return p.screenshot({ path: new URL(`${name}.png`, SHOTS).pathname });
 }
+
+/** Page coordinates of a world point on the stage. */
+export function screen(p, x, y) {
+  return p.evaluate(([x, y]) => {
+    const { view } = window.inbetween;
+    const r = view.canvas.getBoundingClientRect();
+    const [sx, sy] = view.toScreen(x, y);
+    return [r.left + sx, r.top + sy];
+  }, [x, y]);
+}
+
+/** The page's scene, as plain data. */
+export const scene = (p) => p.evaluate(() => structuredClone(window.inbetween.store.scene));
+
+/** Resolves after the page has drawn `n` more frames. */
+export const waitFrames = (p, n = 3) => p.evaluate((n) => new Promise((done) => {
+  const f0 = window.inbetween.frames;
+  const tick = () => (window.inbetween.frames >= f0 + n ? done() : requestAnimationFrame(tick));
+  tick();
+}), n);
+
+/** A fresh page with no saved scene. */
+export async function freshPage(env, opts) {
+  const p = await page(env, "", opts);
+  await p.evaluate(() => localStorage.clear());
+  await p.reload();
+  await p.waitForFunction(() => window.inbetween?.frames > 2);
+  return p;
+}
+
+/**
+ * Drag the middle key of an `n`-key curve across 60 frames: the page's work per frame
+ * (milliseconds, sorted), its median and p95.
+ */
+export async function dragCost(p, n) {
+  await p.evaluate((n) => {
+    const { store } = window.inbetween;
+    const keys = Array.from({ length: n }, (_, i) => ({
+      x: 40 + (880 * i) / (n - 1),
+      y: 300 + 200 * Math.sin(i * 0.35),
+      angle: 0,
+      scale: 1,
+    }));
+    store.commit({ ...store.scene, keys, closed: false, keyTimes: null });
+  }, n);
+  const k = (await scene(p)).keys[n >> 1];
+  const [kx, ky] = await screen(p, k.x, k.y);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.evaluate(() => (window.inbetween.frameMs.length = 0));
+  for (let i = 1; i <= 60; i++) {
+    await p.mouse.move(kx + i * 1.5, ky + Math.sin(i / 5) * 20);
+    await waitFrames(p, 1);
+  }
+  await p.mouse.up();
+  const ms = await p.evaluate(() => [...window.inbetween.frameMs].sort((a, b) => a - b));
+  return { ms, median: ms[ms.length >> 1], p95: ms[Math.floor(ms.length * 0.95)], frames: ms.length };
+}

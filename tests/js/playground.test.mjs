@@ -4,38 +4,15 @@ import assert from "node:assert/strict";
 import { writeFileSync, mkdtempSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
-import { open, page, shot } from "./browser.mjs";
+import { open, page, shot, screen, scene, freshPage, dragCost, waitFrames } from "./browser.mjs";
 
 let env;
 before(async () => (env = await open()));
 after(() => env?.close());
 
-/** Page coordinates of a world point on the stage. */
-function screen(p, x, y) {
-  return p.evaluate(([x, y]) => {
-    const { view } = window.inbetween;
-    const r = view.canvas.getBoundingClientRect();
-    const [sx, sy] = view.toScreen(x, y);
-    return [r.left + sx, r.top + sy];
-  }, [x, y]);
-}
-
-const scene = (p) => p.evaluate(() => structuredClone(window.inbetween.store.scene));
 const exported = (p) => p.evaluate(() => JSON.stringify(window.inbetween.store.animation.keyTimes) + JSON.stringify(window.inbetween.store.curve.toBezier()));
-const waitFrames = (p, n = 3) => p.evaluate((n) => new Promise((done) => {
-  const f0 = window.inbetween.frames;
-  const tick = () => (window.inbetween.frames >= f0 + n ? done() : requestAnimationFrame(tick));
-  tick();
-}), n);
-
 /** A fresh page with no saved scene. */
-async function fresh(opts) {
-  const p = await page(env, "", opts);
-  await p.evaluate(() => localStorage.clear());
-  await p.reload();
-  await p.waitForFunction(() => window.inbetween?.frames > 2);
-  return p;
-}
+const fresh = (opts) => freshPage(env, opts);
 
 test("add, move and delete a key change the curve, and undo and redo walk back", async () => {
   const p = await fresh();
@@ -272,42 +249,17 @@ test("the scene survives a reload, imports a valid file, rejects a broken one, a
   await p.context().close();
 });
 
-/** The page's work per frame (median, p95) while a key of an n-key curve is dragged. */
-async function dragCost(p, n) {
-  await p.evaluate((n) => {
-    const { store } = window.inbetween;
-    const keys = Array.from({ length: n }, (_, i) => ({
-      x: 40 + (880 * i) / (n - 1),
-      y: 300 + 200 * Math.sin(i * 0.35),
-      angle: 0,
-      scale: 1,
-    }));
-    store.commit({ ...store.scene, keys, closed: false, keyTimes: null });
-  }, n);
-  const k = (await scene(p)).keys[n >> 1];
-  const [kx, ky] = await screen(p, k.x, k.y);
-  await p.mouse.move(kx, ky);
-  await p.mouse.down();
-  await p.evaluate(() => (window.inbetween.frameMs.length = 0));
-  for (let i = 1; i <= 60; i++) {
-    await p.mouse.move(kx + i * 1.5, ky + Math.sin(i / 5) * 20);
-    await waitFrames(p, 1);
-  }
-  await p.mouse.up();
-  const ms = await p.evaluate(() => [...window.inbetween.frameMs].sort((a, b) => a - b));
-  return { median: ms[ms.length >> 1], p95: ms[Math.floor(ms.length * 0.95)], frames: ms.length };
-}
-
-test("dragging a key keeps the page's work per frame small (10, 100, 200 and 1,000 keys)", async () => {
+test("dragging a key of a 1,000-key curve redraws every frame (the costs: bench/interaction.mjs)", async () => {
   const p = await fresh();
-  const first = await p.evaluate(() => performance.getEntriesByName("first-contentful-paint")[0]?.startTime ?? null);
-  const drawn = await p.evaluate(() => window.inbetween.firstFrameMs);
-  console.log(`navigation to first drawn frame: ${drawn?.toFixed(1)} ms (first contentful paint ${first?.toFixed(1)} ms)`);
-  for (const n of [10, 100, 200, 1000]) {
-    const c = await dragCost(p, n);
-    console.log(`${n}-key drag: ${c.frames} frames, median ${c.median.toFixed(2)} ms, p95 ${c.p95.toFixed(2)} ms per frame`);
-    if (n === 200) assert.ok(c.p95 <= 8 * 2, `p95 ${c.p95} ms (goal 8 ms, asserted with 2× slack)`);
-  }
+  const before = await p.evaluate(() => window.inbetween.store.curve.toBezier().length);
+  const cost = await dragCost(p, 1000);
+  assert.ok(cost.frames >= 50, `${cost.frames} frames recorded over 60 moves`);
+  const after = await scene(p);
+  assert.equal(after.keys.length, 1000);
+  // Keys lie closer than a pixel: one of those under the pointer followed it.
+  const moved = Math.max(...after.keys.map((k, i) => k.x - (40 + (880 * i) / 999)));
+  assert.ok(moved > 10, `a key followed the pointer (moved ${moved})`);
+  assert.ok(before > 0);
   await shot(p, "drag-1000-keys");
   assert.deepEqual(p.errors, []);
   await p.context().close();

@@ -7,33 +7,25 @@ const KEY_RADIUS = 11; // screen pixels
 const HANDLE_RADIUS = 9;
 const CURVE_RADIUS = 10;
 
-/** What is under the screen point (sx, sy): the nearest pickable thing, or null. */
+/**
+ * What is under the screen point (sx, sy): the nearest pickable thing within its radius, or
+ * null. Nearest, not first: on a dense curve another key's rotation knob can lie over the
+ * key under the pointer. On a tie a key wins.
+ */
 export function pick(store, view, sx, sy) {
   const scene = store.scene;
-  const near = (p, r) => {
+  let best = null;
+  let bestD = Infinity;
+  const consider = (p, r, hit) => {
     const [x, y] = view.toScreen(p[0], p[1]);
-    return Math.hypot(x - sx, y - sy) <= r;
+    const d = Math.hypot(x - sx, y - sy);
+    if (d <= r && d < bestD) [best, bestD] = [hit, d];
   };
-  for (let i = scene.keys.length - 1; i >= 0; i--) {
-    if (near(knobPosition(scene.keys[i], 26, view), HANDLE_RADIUS)) return { type: "angle", index: i };
-  }
-  for (let i = scene.keys.length - 1; i >= 0; i--) {
-    const k = scene.keys[i];
-    if (near([k.x, k.y], KEY_RADIUS)) return { type: "key", index: i };
-  }
-  if (scene.handles) {
-    for (let s = 0; s < scene.handles.length; s++) {
-      for (const which of [0, 1]) {
-        if (near(scene.handles[s][which], HANDLE_RADIUS)) return { type: "handle", index: s, which };
-      }
-    }
-  }
-  if (scene.tangents) {
-    for (let i = 0; i < scene.keys.length; i++) {
-      if (near(tangentHandle(scene.keys[i], scene.tangents[i]), HANDLE_RADIUS)) return { type: "tangent", index: i };
-    }
-  }
-  return null;
+  scene.keys.forEach((k, i) => consider([k.x, k.y], KEY_RADIUS, { type: "key", index: i }));
+  scene.keys.forEach((k, i) => consider(knobPosition(k, 26, view), HANDLE_RADIUS, { type: "angle", index: i }));
+  scene.handles?.forEach((h, s) => [0, 1].forEach((which) => consider(h[which], HANDLE_RADIUS, { type: "handle", index: s, which })));
+  scene.tangents?.forEach((t, i) => consider(tangentHandle(scene.keys[i], t), HANDLE_RADIUS, { type: "tangent", index: i }));
+  return best;
 }
 
 export class Editor {
