@@ -9,6 +9,15 @@
 //!   cannot fail.
 //!
 //! The pure core knows nothing of JavaScript; `wasm` (only on `wasm32`) is the binding.
+//!
+//! ```
+//! use inbetween::{data::Data, Curve, CurveSpec};
+//!
+//! let json = r#"{ "kind": "natural", "points": [[0, 0], [100, 80], [200, 0]] }"#;
+//! let curve = Curve::new(&CurveSpec::from_data(Data::from_json(json)?)?)?;
+//! assert_eq!(curve.point_at(0.5).to_array(), [100.0, 80.0, 0.0]);
+//! # Ok::<(), inbetween::SpecError>(())
+//! ```
 
 // `f64::clamp` is disallowed (clippy.toml: it adds std's float formatting to the wasm), so
 // the clamps are written out as `max`/`min`.
