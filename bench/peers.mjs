@@ -86,6 +86,61 @@ const tBez = median(() => {
 const relErr = Math.max(...theirLens.map((l, i) => Math.abs(l - ourLens[i]) / ourLens[i]));
 row(`length of ${cubics.length} cubics vs bezier-js length()`, tOurs, tBez, `bezier-js worst relative error ${relErr.toExponential(1)}`);
 
+// Length of the whole path, each library building its curve afresh (three: 200 chords).
+{
+  let ours = 0, theirs = 0;
+  const tOurs = median(() => {
+    const c = new core.Curve({ kind: "catmull-rom", points: K });
+    ours = c.length();
+    c.free();
+  }, 15, 3);
+  const tThree = median(() => {
+    theirs = new THREE.CatmullRomCurve3(K.map(([x, y]) => new THREE.Vector3(x, y, 0)), false, "catmullrom", 0.5).getLength();
+  }, 15, 3);
+  row("length() of the path vs getLength() (both built afresh)", tOurs, tThree, `three's relative error ${(Math.abs(theirs - ours) / ours).toExponential(1)}`);
+}
+
+// Single cubics: 100 points each (three's CubicBezierCurve.getPoints, bezier-js getLUT) and
+// the nearest point to a point (bezier-js project), each building its curve per cubic.
+{
+  const V = (p) => new THREE.Vector2(p[0], p[1]);
+  const tOurs = median(() => {
+    for (const p of cubics) {
+      const c = new core.Curve({ kind: "bezier", points: p });
+      c.sample(100);
+      c.free();
+    }
+  }, 7, 1);
+  const tThree = median(() => {
+    for (const p of cubics) new THREE.CubicBezierCurve(V(p[0]), V(p[1]), V(p[2]), V(p[3])).getPoints(99);
+  }, 7, 1);
+  row(`100 points of each of ${cubics.length} cubics vs three CubicBezierCurve.getPoints`, tOurs, tThree, "");
+  const tLut = median(() => {
+    for (const p of cubics) new Bezier(p.flat()).getLUT(99);
+  }, 7, 1);
+  row(`100 points of each of ${cubics.length} cubics vs bezier-js getLUT`, tOurs, tLut, "");
+  const targets = cubics.map((p) => [p[0][0] + rand() * (p[3][0] - p[0][0]), p[1][1] + rand() * (p[2][1] - p[1][1])]);
+  let ourD = [], theirD = [];
+  const tNear = median(() => {
+    ourD = cubics.map((p, i) => {
+      const c = new core.Curve({ kind: "bezier", points: p });
+      const d = c.nearest(targets[i]).distance;
+      c.free();
+      return d;
+    });
+  }, 7, 1);
+  const tProject = median(() => {
+    theirD = cubics.map((p, i) => new Bezier(p.flat()).project({ x: targets[i][0], y: targets[i][1] }));
+  }, 7, 1);
+  // The distance of the point bezier-js returns (its own `d` can be stale: at t = 1 it once
+  // reported 2299.5 for a point 2666.0 away).
+  theirD = theirD.map((q, i) => Math.hypot(q.x - targets[i][0], q.y - targets[i][1]));
+  const worse = Math.max(...theirD.map((d, i) => (d - ourD[i]) / Math.max(ourD[i], 1e-300)));
+  const better = Math.min(...theirD.map((d, i) => d - ourD[i]));
+  row(`nearest point on each of ${cubics.length} cubics vs bezier-js project`, tNear, tProject,
+    `bezier-js's point up to ${(100 * worse).toFixed(1)} % farther; never nearer by more than ${Math.max(0, -better).toExponential(1)}`);
+}
+
 console.log("| operation | inbetween (ms) | peer (ms) | peer / ours | note |");
 console.log("| --- | ---: | ---: | ---: | --- |");
 for (const r of rows) console.log(`| ${r.name} | ${r.ours.toFixed(3)} | ${r.peer.toFixed(3)} | ${r.ratio.toFixed(2)}× | ${r.note} |`);

@@ -89,87 +89,108 @@ fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
 }
 
 #[wasm_bindgen(inline_js = r#"
-// A JS value as plain data for the core, in one crossing: a Float64Array "tape" of tags and
-// numbers, with the strings (keys, names) pushed onto `strings`:
-//   0 null or undefined · 1 false · 2 true · 3 number, x · 4 string, its index ·
+// A JS value as plain data for the core, in two crossings: a Float64Array "tape" of tags and
+// numbers, and its strings (keys, names) joined into one, each on the tape as its length in
+// UTF-16 units:
+//   0 null or undefined · 1 false · 2 true · 3 number, x · 4 string, its length ·
 //   5 array of numbers, n, x₁ … xₙ · 6 other array, n, items · 7 object, n, (key, value)s ·
-//   8 anything else, the index of its typeof.
-export function encode(value, strings) {
-  let tape = new Float64Array(1024), n = 0;
-  const room = (k) => {
-    if (n + k > tape.length) {
-      const grown = new Float64Array(Math.max(2 * tape.length, n + k));
-      grown.set(tape);
-      tape = grown;
-    }
-  };
-  const walk = (v, depth) => {
-    room(2);
-    const type = typeof v;
-    if (type === "number") { tape[n++] = 3; tape[n++] = v; }
-    else if (v === null || v === undefined) tape[n++] = 0;
-    else if (type === "boolean") tape[n++] = v ? 2 : 1;
-    else if (type === "string") { tape[n++] = 4; tape[n++] = strings.push(v) - 1; }
-    else if (depth > 64) { tape[n++] = 8; tape[n++] = strings.push("a value nested too deeply") - 1; }
-    else if (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) {
-      const len = v.length;
-      let i = 0;
-      while (i < len && typeof v[i] === "number") i++;
-      if (i === len) {
-        room(len);
-        tape[n++] = 5; tape[n++] = len;
-        for (i = 0; i < len; i++) tape[n++] = v[i];
-      } else if (rows(v)) {
-        // Points: every item an array of numbers, written in one go.
-        let size = 2;
-        for (i = 0; i < len; i++) size += 2 + v[i].length;
-        room(size);
-        tape[n++] = 6; tape[n++] = len;
-        for (i = 0; i < len; i++) {
-          const row = v[i], m = row.length;
-          tape[n++] = 5; tape[n++] = m;
-          for (let j = 0; j < m; j++) tape[n++] = row[j];
-        }
-      } else {
-        tape[n++] = 6; tape[n++] = len;
-        for (i = 0; i < len; i++) walk(v[i], depth + 1);
+//   8 anything else, the length of its typeof.
+// One tape, grown as needed (to the largest spec read) and reused: Rust copies it out
+// before the next call.
+let tape = new Float64Array(1024);
+let n = 0;
+let parts = null;
+
+function str(s) {
+  parts.push(s);
+  tape[n++] = s.length;
+}
+
+function room(k) {
+  if (n + k > tape.length) {
+    const grown = new Float64Array(Math.max(2 * tape.length, n + k));
+    grown.set(tape.subarray(0, n));
+    tape = grown;
+  }
+}
+
+/** Whether every item of the array `v` is an array of numbers. */
+function rows(v) {
+  for (const row of v) {
+    if (!Array.isArray(row)) return false;
+    for (let j = 0; j < row.length; j++) if (typeof row[j] !== "number") return false;
+  }
+  return true;
+}
+
+function walk(v, depth) {
+  room(2);
+  const type = typeof v;
+  if (type === "number") { tape[n++] = 3; tape[n++] = v; }
+  else if (v === null || v === undefined) tape[n++] = 0;
+  else if (type === "boolean") tape[n++] = v ? 2 : 1;
+  else if (type === "string") { tape[n++] = 4; str(v); }
+  else if (depth > 64) { tape[n++] = 8; str("a value nested too deeply"); }
+  else if (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) {
+    const len = v.length;
+    let i = 0;
+    while (i < len && typeof v[i] === "number") i++;
+    if (i === len) {
+      room(len);
+      tape[n++] = 5; tape[n++] = len;
+      for (i = 0; i < len; i++) tape[n++] = v[i];
+    } else if (rows(v)) {
+      // Points: every item an array of numbers, written in one go.
+      let size = 2;
+      for (i = 0; i < len; i++) size += 2 + v[i].length;
+      room(size);
+      tape[n++] = 6; tape[n++] = len;
+      for (i = 0; i < len; i++) {
+        const row = v[i], m = row.length;
+        tape[n++] = 5; tape[n++] = m;
+        for (let j = 0; j < m; j++) tape[n++] = row[j];
       }
-    } else if (type === "object") {
-      const keys = Object.keys(v);
-      tape[n++] = 7; tape[n++] = keys.length;
-      for (const k of keys) { room(1); tape[n++] = strings.push(k) - 1; walk(v[k], depth + 1); }
-    } else { tape[n++] = 8; tape[n++] = strings.push(type) - 1; }
-  };
-  const rows = (v) => {
-    for (const row of v) {
-      if (!Array.isArray(row)) return false;
-      for (let j = 0; j < row.length; j++) if (typeof row[j] !== "number") return false;
+    } else {
+      tape[n++] = 6; tape[n++] = len;
+      for (i = 0; i < len; i++) walk(v[i], depth + 1);
     }
-    return true;
-  };
+  } else if (type === "object") {
+    const keys = Object.keys(v);
+    tape[n++] = 7; tape[n++] = keys.length;
+    for (const k of keys) { room(1); str(k); walk(v[k], depth + 1); }
+  } else { tape[n++] = 8; str(type); }
+}
+
+/** Encode `value`: returns the strings, joined; `encoded()` then gives the tape. */
+export function encode(value) {
+  n = 0;
+  parts = [];
   walk(value, 0);
+  const text = parts.join("");
+  parts = null;
+  return text;
+}
+
+export function encoded() {
   return tape.subarray(0, n);
 }
 "#)]
 extern "C" {
     #[wasm_bindgen(catch)]
-    fn encode(value: &JsValue, strings: &Array) -> Result<Float64Array, JsValue>;
+    fn encode(value: &JsValue) -> Result<String, JsValue>;
+    fn encoded() -> Float64Array;
 }
 
 /// A JS value as the core's plain data: encoded in JS in one go, decoded here.
 fn data(value: &JsValue) -> Result<Data, JsError> {
-    let strings = Array::new();
-    let tape = encode(value, &strings)
-        .map_err(|_| err(SpecError::new("spec", "could not be read: a getter threw")))?
-        .to_vec();
-    let strings: Vec<String> = strings
-        .iter()
-        .map(|s| s.as_string().unwrap_or_default())
-        .collect();
+    let text = encode(value)
+        .map_err(|_| err(SpecError::new("spec", "could not be read: a getter threw")))?;
+    let tape = encoded().to_vec();
     Ok(Tape {
         nums: &tape,
-        strings: &strings,
+        text: &text,
         at: 0,
+        text_at: 0,
     }
     .read())
 }
@@ -177,8 +198,10 @@ fn data(value: &JsValue) -> Result<Data, JsError> {
 /// The decoder of `encode`'s tape. It cannot fail: a short tape reads as nulls.
 struct Tape<'a> {
     nums: &'a [f64],
-    strings: &'a [String],
+    text: &'a str,
     at: usize,
+    /// Where the next string starts in `text`, in bytes.
+    text_at: usize,
 }
 
 impl Tape<'_> {
@@ -193,9 +216,22 @@ impl Tape<'_> {
         (self.next() as usize).min(self.nums.len().saturating_sub(self.at))
     }
 
+    /// The next string: as many chars of `text` as make its length in UTF-16 units (a JS
+    /// string's lone surrogate arrives as U+FFFD, one unit, so the count holds).
     fn string(&mut self) -> String {
-        let i = self.next() as usize;
-        self.strings.get(i).cloned().unwrap_or_default()
+        let units = self.next() as usize;
+        // `get`, not indexing: a str slicing panic would bring std's string escaping along.
+        let rest = self.text.get(self.text_at..).unwrap_or("");
+        let (mut count, mut end) = (0, rest.len());
+        for (i, c) in rest.char_indices() {
+            if count >= units {
+                end = i;
+                break;
+            }
+            count += c.len_utf16();
+        }
+        self.text_at += end;
+        rest.get(..end).unwrap_or("").to_string()
     }
 
     fn read(&mut self) -> Data {
