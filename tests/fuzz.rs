@@ -147,6 +147,31 @@ fn config() -> ProptestConfig {
 proptest! {
     #![proptest_config(config())]
 
+    /// Any text: JSON or an error naming `json` and the byte; and a spec read from JSON is
+    /// a curve or an error naming a field. Fragments of specs make most texts nearly valid.
+    #[test]
+    fn any_text_reads_as_json_or_says_where_not(
+        parts in prop::collection::vec(prop_oneof![
+            Just("{".to_string()), Just("}".to_string()), Just("[".to_string()), Just("]".to_string()),
+            Just(",".to_string()), Just(":".to_string()), Just("\"kind\"".to_string()),
+            Just("\"points\"".to_string()), Just("\"natural\"".to_string()), Just("null".to_string()),
+            Just("true".to_string()), Just("-0.5e3".to_string()), Just("1e999".to_string()),
+            Just("\"\\u00e9\\ud800\"".to_string()), any::<String>(), "[0-9.eE+-]{1,8}",
+        ], 0..24),
+    ) {
+        let text = parts.concat();
+        match Data::from_json(&text) {
+            Err(e) => prop_assert!(e.field == "json" && e.rule.contains(" at byte "), "{}", e),
+            Ok(d) => {
+                if let Ok(spec) = CurveSpec::from_data(d) {
+                    if let Err(e) = Curve::new(&spec) {
+                        prop_assert!(!e.field.is_empty() && !e.rule.is_empty());
+                    }
+                }
+            }
+        }
+    }
+
     #[test]
     fn curves_build_or_say_why_and_then_answer_finitely(
         spec in curve_spec(),
