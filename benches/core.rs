@@ -22,11 +22,11 @@ fn median<F: FnMut()>(runs: usize, mut f: F) -> f64 {
 }
 
 /// `n` keys on a wobbly loop, deterministic.
-fn keys(n: usize) -> Vec<Vec<f64>> {
+fn keys(n: usize) -> Vec<[f64; 2]> {
     (0..n)
         .map(|i| {
             let a = i as f64 * 0.7;
-            vec![
+            [
                 i as f64 * 10.0 + 30.0 * a.sin(),
                 200.0 * (a * 0.31).cos() + 20.0 * (a * 3.0).sin(),
             ]
@@ -35,7 +35,7 @@ fn keys(n: usize) -> Vec<Vec<f64>> {
 }
 
 fn main() {
-    let c = Curve::new(&CurveSpec::new(Kind::CatmullRom, keys(100))).unwrap();
+    let c = Curve::new(&CurveSpec::from_2d(Kind::CatmullRom, &keys(100))).unwrap();
     let mut out = Vec::with_capacity(2_000_000);
     let s = median(15, || {
         out.clear();
@@ -50,7 +50,7 @@ fn main() {
 
     let mut last = 0.0;
     for n in [1_000, 10_000, 100_000] {
-        let spec = CurveSpec::new(Kind::Natural, keys(n));
+        let spec = CurveSpec::from_2d(Kind::Natural, &keys(n));
         let s = median(9, || {
             black_box(Curve::new(black_box(&spec)).unwrap());
         });

@@ -175,11 +175,7 @@ fn validate_checker(set: &[Cubic], curves: &[Curve]) {
 }
 
 fn curve_of(c: &Cubic) -> Curve {
-    Curve::new(&CurveSpec::new(
-        Kind::Bezier,
-        c.iter().map(|p| p.to_vec()).collect(),
-    ))
-    .unwrap()
+    Curve::new(&CurveSpec::from_2d(Kind::Bezier, c)).unwrap()
 }
 
 /// The largest ε (a power of two) whose recursion keeps within `tol` on this cubic, by

@@ -40,11 +40,11 @@ impl Rng {
     }
 }
 
-fn keys(n: usize) -> Vec<Vec<f64>> {
+fn keys(n: usize) -> Vec<[f64; 2]> {
     (0..n)
         .map(|i| {
             let a = i as f64 * 0.7;
-            vec![i as f64 * 10.0 + 30.0 * a.sin(), 200.0 * (a * 0.31).cos()]
+            [i as f64 * 10.0 + 30.0 * a.sin(), 200.0 * (a * 0.31).cos()]
         })
         .collect()
 }
@@ -70,10 +70,10 @@ fn main() {
 
     // Eval: a Bézier chain of 100 cubics, 1,000,000 points evenly in the curve's parameter.
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
-    let chain: Vec<Vec<f64>> = (0..301)
-        .map(|_| vec![500.0 * rng.next(), 500.0 * rng.next()])
+    let chain: Vec<[f64; 2]> = (0..301)
+        .map(|_| [500.0 * rng.next(), 500.0 * rng.next()])
         .collect();
-    let curve = Curve::new(&CurveSpec::new(Kind::Bezier, chain.clone())).unwrap();
+    let curve = Curve::new(&CurveSpec::from_2d(Kind::Bezier, &chain)).unwrap();
     let cubics: Vec<kurbo::CubicBez> = chain
         .windows(4)
         .step_by(3)
@@ -113,13 +113,7 @@ fn main() {
         .collect();
     let ours_curves: Vec<Curve> = set
         .iter()
-        .map(|c| {
-            Curve::new(&CurveSpec::new(
-                Kind::Bezier,
-                c.iter().map(|p| p.to_vec()).collect(),
-            ))
-            .unwrap()
-        })
+        .map(|c| Curve::new(&CurveSpec::from_2d(Kind::Bezier, c)).unwrap())
         .collect();
     let kurbo_cubics: Vec<kurbo::CubicBez> = set
         .iter()
@@ -136,14 +130,14 @@ fn main() {
     let ours = median(9, || {
         for (l, c) in lengths.iter_mut().zip(&set) {
             // A fresh curve each time: its arc-length table is built once and cached.
-            let spec = CurveSpec::new(Kind::Bezier, c.iter().map(|p| p.to_vec()).collect());
+            let spec = CurveSpec::from_2d(Kind::Bezier, c);
             *l = Curve::new(&spec).unwrap().length();
         }
         black_box(&lengths);
     });
     let build = median(9, || {
         for c in &set {
-            let spec = CurveSpec::new(Kind::Bezier, c.iter().map(|p| p.to_vec()).collect());
+            let spec = CurveSpec::from_2d(Kind::Bezier, c);
             black_box(Curve::new(&spec).unwrap());
         }
     });
@@ -169,7 +163,7 @@ fn main() {
     // Catmull-Rom sampling from 10 to 100,000 keys.
     for n in [10, 100, 1_000, 10_000, 100_000] {
         let pts = keys(n);
-        let c = Curve::new(&CurveSpec::new(Kind::CatmullRom, pts.clone())).unwrap();
+        let c = Curve::new(&CurveSpec::from_2d(Kind::CatmullRom, &pts)).unwrap();
         let ours = median(9, || {
             out.clear();
             c.sample_into(N, &mut out);

@@ -74,6 +74,12 @@ impl Value {
         match d {
             Data::Null => Ok(None),
             Data::Numbers(v) => Ok(Some(v.into_iter().map(Value::Scalar).collect())),
+            Data::Rows { width, values } => Ok(Some(
+                values
+                    .chunks_exact(width)
+                    .map(|r| Value::Vector(r.to_vec()))
+                    .collect(),
+            )),
             Data::Array(items) => {
                 let mut out = Vec::with_capacity(items.len());
                 for (i, item) in items.into_iter().enumerate() {
@@ -364,7 +370,7 @@ impl Animation {
         let Some(keys) = &spec.rotations else {
             return Ok(Rotations::None);
         };
-        let n = spec.path.points.len();
+        let n = spec.path.point_count();
         if keys.len() != n {
             let rule = format!("must have one rotation per point ({n}), got {}", keys.len());
             return Err(SpecError::new("rotations", rule));
@@ -438,7 +444,7 @@ impl Animation {
 
     fn channel(spec: &AnimationSpec, name: &str, values: &[Value]) -> Result<Channel, SpecError> {
         let field = format!("channels.{name}");
-        let n = spec.path.points.len();
+        let n = spec.path.point_count();
         if values.len() != n {
             let rule = format!("must have one value per point ({n}), got {}", values.len());
             return Err(SpecError::new(field, rule));

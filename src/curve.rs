@@ -89,43 +89,39 @@ pub fn coordinate(field: &str, x: f64) -> Result<f64, SpecError> {
     Ok(x)
 }
 
-/// The points of a spec as vectors, checked: 2 or 3 coordinates, all alike, finite.
-fn vectors(field: &str, points: &[Vec<f64>], dim: usize) -> Result<Vec<DVec3>, SpecError> {
-    points
-        .iter()
-        .enumerate()
-        .map(|(i, p)| {
-            if p.len() != dim {
-                let rule = format!(
-                    "must have {dim} coordinates like points[0], got {}",
-                    p.len()
-                );
-                return Err(SpecError::new(format!("{field}[{i}]"), rule));
-            }
-            let mut v = [0.0; 3];
-            for (j, &x) in p.iter().enumerate() {
-                // Named only on failure: building the name for every coordinate is slow.
-                v[j] = if x.is_finite() && x.abs() <= MAX_COORDINATE {
-                    x
-                } else {
-                    coordinate(&format!("{field}[{i}][{j}]"), x)?
-                };
-            }
-            Ok(DVec3::from_array(v))
-        })
-        .collect()
+/// The `dim`-coordinate points of a spec, one after another, as vectors: checked finite and
+/// within ±[`MAX_COORDINATE`].
+fn vectors(field: &str, flat: &[f64], dim: usize) -> Result<Vec<DVec3>, SpecError> {
+    if flat.len() % dim != 0 {
+        let rule = format!("must hold {dim} numbers per point, got {}", flat.len());
+        return Err(SpecError::new(field, rule));
+    }
+    let mut out = Vec::with_capacity(flat.len() / dim);
+    for (i, p) in flat.chunks_exact(dim).enumerate() {
+        let mut v = [0.0; 3];
+        for (j, &x) in p.iter().enumerate() {
+            // Named only on failure: building the name for every coordinate is slow.
+            v[j] = if x.is_finite() && x.abs() <= MAX_COORDINATE {
+                x
+            } else {
+                coordinate(&format!("{field}[{i}][{j}]"), x)?
+            };
+        }
+        out.push(DVec3::from_array(v));
+    }
+    Ok(out)
 }
 
 impl Curve {
     /// Build the curve a spec describes, or say which field breaks which rule.
     pub fn new(spec: &CurveSpec) -> Result<Curve, SpecError> {
-        let n = spec.points.len();
-        let dim = spec.points.first().map_or(2, Vec::len);
+        let dim = spec.dim;
         if !(2..=3).contains(&dim) {
             let rule = format!("must have 2 or 3 coordinates, got {dim}");
             return Err(SpecError::new("points[0]", rule));
         }
         let points = vectors("points", &spec.points, dim)?;
+        let n = points.len();
         let tangents = match (spec.kind, &spec.tangents) {
             (Kind::Hermite, None) => {
                 return Err(SpecError::new(
@@ -133,8 +129,11 @@ impl Curve {
                     "hermite needs one tangent per point",
                 ))
             }
-            (Kind::Hermite, Some(t)) if t.len() != n => {
-                let rule = format!("must have one tangent per point ({n}), got {}", t.len());
+            (Kind::Hermite, Some(t)) if t.len() != spec.points.len() => {
+                let rule = format!(
+                    "must have one tangent per point ({n}), got {}",
+                    t.len() / dim
+                );
                 return Err(SpecError::new("tangents", rule));
             }
             (Kind::Hermite, Some(t)) => Some(vectors("tangents", t, dim)?),

@@ -17,6 +17,12 @@ pub enum Data {
     String(String),
     /// An array whose items are all numbers, the empty array included.
     Numbers(Vec<f64>),
+    /// An array whose items are all arrays of `width ≥ 1` numbers (points, say), row
+    /// after row.
+    Rows {
+        width: usize,
+        values: Vec<f64>,
+    },
     /// Any other array.
     Array(Vec<Data>),
     /// An object's fields, in order.
@@ -29,20 +35,34 @@ pub enum Data {
 pub const MAX_DEPTH: usize = 64;
 
 impl Data {
-    /// An array: [`Data::Numbers`] when every item is a number.
+    /// An array: [`Data::Numbers`] when every item is a number, [`Data::Rows`] when every
+    /// item is an array of the same number (≥ 1) of numbers, else [`Data::Array`].
     pub fn array(items: Vec<Data>) -> Data {
         if items.iter().all(|d| matches!(d, Data::Number(_))) {
             let numbers = items
-                .into_iter()
+                .iter()
                 .map(|d| match d {
-                    Data::Number(x) => x,
+                    Data::Number(x) => *x,
                     _ => f64::NAN, // unreachable: every item is a number
                 })
                 .collect();
-            Data::Numbers(numbers)
-        } else {
-            Data::Array(items)
+            return Data::Numbers(numbers);
         }
+        let width = match items.first() {
+            Some(Data::Numbers(v)) => v.len(),
+            _ => 0,
+        };
+        let same = |d: &Data| matches!(d, Data::Numbers(v) if v.len() == width);
+        if width == 0 || !items.iter().all(same) {
+            return Data::Array(items);
+        }
+        let mut values = Vec::with_capacity(width * items.len());
+        for d in &items {
+            if let Data::Numbers(v) = d {
+                values.extend_from_slice(v);
+            }
+        }
+        Data::Rows { width, values }
     }
 
     /// What the value is, for "invalid type" errors: `number 5`, `string "a"`, `an array`.
@@ -52,7 +72,7 @@ impl Data {
             Data::Bool(b) => format!("boolean `{b}`"),
             Data::Number(x) => format!("number {}", crate::number::Num(*x)),
             Data::String(s) => format!("string \"{s}\""),
-            Data::Numbers(_) | Data::Array(_) => "an array".into(),
+            Data::Numbers(_) | Data::Rows { .. } | Data::Array(_) => "an array".into(),
             Data::Object(_) => "an object".into(),
             Data::Other(t) => t.clone(),
         }
@@ -104,6 +124,10 @@ pub fn numbers(field: &str, d: Data) -> Result<Option<Vec<f64>>, SpecError> {
     match d {
         Data::Null => Ok(None),
         Data::Numbers(v) => Ok(Some(v)),
+        Data::Rows { .. } => Err(SpecError::new(
+            format!("{field}[0]"),
+            "invalid type: an array, expected a number",
+        )),
         Data::Array(items) => {
             let i = items
                 .iter()
@@ -115,11 +139,13 @@ pub fn numbers(field: &str, d: Data) -> Result<Option<Vec<f64>>, SpecError> {
     }
 }
 
-/// An array of arrays of numbers (points, tangents), or `None` for null.
-pub fn vectors(field: &str, d: Data) -> Result<Option<Vec<Vec<f64>>>, SpecError> {
+/// An array of arrays of numbers, all of one length (points, tangents): that length and the
+/// numbers row after row, or `None` for null. The empty array is `(0, [])`.
+pub fn vectors(field: &str, d: Data) -> Result<Option<(usize, Vec<f64>)>, SpecError> {
     let items = match d {
         Data::Null => return Ok(None),
-        Data::Numbers(v) if v.is_empty() => return Ok(Some(Vec::new())),
+        Data::Rows { width, values } => return Ok(Some((width, values))),
+        Data::Numbers(v) if v.is_empty() => return Ok(Some((0, Vec::new()))),
         Data::Numbers(v) => {
             return Err(invalid(
                 &format!("{field}[0]"),
@@ -130,19 +156,26 @@ pub fn vectors(field: &str, d: Data) -> Result<Option<Vec<Vec<f64>>>, SpecError>
         Data::Array(items) => items,
         d => return Err(invalid(field, &d, "an array of points")),
     };
-    let mut out = Vec::with_capacity(items.len());
+    // Irregular: find the first item that is not like the first (or not numbers at all).
+    let mut width = None;
+    let mut values = Vec::new();
     for (i, item) in items.into_iter().enumerate() {
-        match item {
-            Data::Numbers(v) => out.push(v),
-            // Named only on failure: building the name for every point is slow.
+        let at = || format!("{field}[{i}]");
+        let v = match item {
+            Data::Numbers(v) => v,
             d => {
-                let field = format!("{field}[{i}]");
-                let e = numbers(&field, d).err();
-                return Err(e.unwrap_or_else(|| invalid(&field, &Data::Null, "an array")));
+                let e = numbers(&at(), d).err();
+                return Err(e.unwrap_or_else(|| invalid(&at(), &Data::Null, "an array")));
             }
+        };
+        let w = *width.get_or_insert(v.len());
+        if v.len() != w {
+            let rule = format!("must have {w} coordinates like {field}[0], got {}", v.len());
+            return Err(SpecError::new(at(), rule));
         }
+        values.extend_from_slice(&v);
     }
-    Ok(Some(out))
+    Ok(Some((width.unwrap_or(0), values)))
 }
 
 /// One of the named `choices`, or `None` for null.
@@ -444,7 +477,31 @@ mod tests {
             "p[1][1]"
         );
         assert_eq!(vectors("p", json("[5]")).unwrap_err().field, "p[0]");
-        assert_eq!(vectors("p", json("[]")), Ok(Some(vec![])));
+        assert_eq!(vectors("p", json("[]")), Ok(Some((0, vec![]))));
+        assert_eq!(
+            json("[[1, 2], [3, 4]]"),
+            Data::Rows {
+                width: 2,
+                values: vec![1.0, 2.0, 3.0, 4.0]
+            }
+        );
+        assert_eq!(
+            vectors("p", json("[[1, 2], [3, 4]]")),
+            Ok(Some((2, vec![1.0, 2.0, 3.0, 4.0])))
+        );
+        let e = vectors("p", json("[[1, 2], [3, 4, 5]]")).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "p[1]: must have 2 coordinates like p[0], got 3"
+        );
+        assert_eq!(
+            vectors("p", json("[[1, 2], null]")).unwrap_err().field,
+            "p[1]"
+        );
+        assert!(
+            matches!(json("[[], []]"), Data::Array(_)),
+            "no rows of width 0"
+        );
         let e = choice("k", json("\"c\""), &[("a", 1), ("b", 2)]).unwrap_err();
         assert_eq!(e.rule, "unknown variant `c`, expected one of `a`, `b`");
         assert_eq!(boolean("b", json("false")), Ok(Some(false)));

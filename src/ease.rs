@@ -504,7 +504,7 @@ impl Ease {
                 })
             }
             Data::Object(fields) => fields,
-            Data::Numbers(_) | Data::Array(_) => {
+            Data::Numbers(_) | Data::Rows { .. } | Data::Array(_) => {
                 return Err("an ease is a name or an object, not an array".into())
             }
             d => {

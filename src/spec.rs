@@ -55,13 +55,15 @@ impl Kind {
 #[derive(Clone, Debug, PartialEq)]
 pub struct CurveSpec {
     pub kind: Kind,
-    /// Keys or control points, `[x, y]` or `[x, y, z]`, all of one dimension. Missing
+    /// The coordinates of each point: 2 or 3.
+    pub dim: usize,
+    /// Keys or control points, `dim` coordinates each, one point after another. Missing
     /// points are no points (and building says how many the kind needs).
-    pub points: Vec<Vec<f64>>,
+    pub points: Vec<f64>,
     /// Loop back to the first point (default false).
     pub closed: bool,
-    /// Hermite: one tangent per point, of the points' dimension.
-    pub tangents: Option<Vec<Vec<f64>>>,
+    /// Hermite: one tangent per point, `dim` coordinates each.
+    pub tangents: Option<Vec<f64>>,
     /// Catmull-Rom knot exponent: 0 uniform (default), 0.5 centripetal, 1 chordal.
     pub alpha: Option<f64>,
     /// Catmull-Rom (cardinal) tension: tangents scaled by `1 − tension` (default 0).
@@ -76,10 +78,11 @@ impl CurveSpec {
         "kind", "points", "closed", "tangents", "alpha", "tension", "clamped",
     ];
 
-    /// A spec with only `kind` and `points`.
-    pub fn new(kind: Kind, points: Vec<Vec<f64>>) -> Self {
+    /// A spec with only `kind` and `points` (`dim` coordinates each, one after another).
+    pub fn new(kind: Kind, dim: usize, points: Vec<f64>) -> Self {
         CurveSpec {
             kind,
+            dim,
             points,
             closed: false,
             tangents: None,
@@ -87,6 +90,21 @@ impl CurveSpec {
             tension: None,
             clamped: None,
         }
+    }
+
+    /// A spec with only `kind` and 2D `points`.
+    pub fn from_2d(kind: Kind, points: &[[f64; 2]]) -> Self {
+        CurveSpec::new(kind, 2, points.concat())
+    }
+
+    /// A spec with only `kind` and 3D `points`.
+    pub fn from_3d(kind: Kind, points: &[[f64; 3]]) -> Self {
+        CurveSpec::new(kind, 3, points.concat())
+    }
+
+    /// How many points: `points.len() / dim`.
+    pub fn point_count(&self) -> usize {
+        self.points.len() / self.dim.max(1)
     }
 
     /// Read a spec, naming the bad field: `points[2][0]: invalid type: …`, or `spec: …`
@@ -100,13 +118,26 @@ impl CurveSpec {
     pub(crate) fn read(d: Data) -> Result<Self, SpecError> {
         let mut f = Fields::new(d, Self::FIELDS, "a curve spec object { kind, points, … }")?;
         let kinds = Kind::ALL.map(|k| (k.name(), k));
+        // `require` leaves no null for `choice` to pass over.
         let kind = data::choice("kind", f.require("kind")?, &kinds)?.unwrap_or(Kind::Linear);
+        // Missing points are no points (and building says how many the kind needs).
+        let (dim, points) = match data::vectors("points", f.take("points"))? {
+            Some((dim, points)) if !points.is_empty() => (dim, points),
+            _ => (2, Vec::new()),
+        };
+        let tangents = match data::vectors("tangents", f.take("tangents"))? {
+            Some((d, t)) if d != dim && !t.is_empty() => {
+                let rule = format!("must have {dim} coordinates like points[0], got {d}");
+                return Err(SpecError::new("tangents[0]", rule));
+            }
+            t => t.map(|(_, t)| t),
+        };
         Ok(CurveSpec {
             kind,
-            // Missing points are no points (and building says how many the kind needs).
-            points: data::vectors("points", f.take("points"))?.unwrap_or_default(),
+            dim,
+            points,
             closed: data::boolean("closed", f.take("closed"))?.unwrap_or(false),
-            tangents: data::vectors("tangents", f.take("tangents"))?,
+            tangents,
             alpha: data::number("alpha", f.take("alpha"))?,
             tension: data::number("tension", f.take("tension"))?,
             clamped: data::boolean("clamped", f.take("clamped"))?,
@@ -127,7 +158,7 @@ mod tests {
         let s = parse(r#"{"kind":"catmull-rom","points":[[0,0],[1,1]]}"#).unwrap();
         assert_eq!(
             s,
-            CurveSpec::new(Kind::CatmullRom, vec![vec![0.0, 0.0], vec![1.0, 1.0]])
+            CurveSpec::from_2d(Kind::CatmullRom, &[[0.0, 0.0], [1.0, 1.0]])
         );
     }
 
@@ -143,7 +174,12 @@ mod tests {
         assert!(e.rule.contains("missing field `kind`"), "{e}");
         assert_eq!(
             parse(r#"{"kind":"linear"}"#).unwrap().points,
-            Vec::<Vec<f64>>::new()
+            Vec::<f64>::new()
+        );
+        let e = parse(r#"{"kind":"hermite","points":[[0,0]],"tangents":[[1,0,0]]}"#).unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "tangents[0]: must have 2 coordinates like points[0], got 3"
         );
         let e = parse("5").unwrap_err();
         assert_eq!(e.field, "spec");

@@ -94,7 +94,8 @@ fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
 // UTF-16 units:
 //   0 null or undefined · 1 false · 2 true · 3 number, x · 4 string, its length ·
 //   5 array of numbers, n, x₁ … xₙ · 6 other array, n, items · 7 object, n, (key, value)s ·
-//   8 anything else, the length of its typeof.
+//   8 anything else, the length of its typeof ·
+//   9 array of arrays of m ≥ 1 numbers each (points), n, m, the n·m numbers.
 // One tape, grown as needed (to the largest spec read) and reused: Rust copies it out
 // before the next call.
 let tape = new Float64Array(1024);
@@ -141,14 +142,26 @@ function walk(v, depth) {
       for (i = 0; i < len; i++) tape[n++] = v[i];
     } else if (rows(v)) {
       // Points: every item an array of numbers, written in one go.
-      let size = 2;
-      for (i = 0; i < len; i++) size += 2 + v[i].length;
-      room(size);
-      tape[n++] = 6; tape[n++] = len;
+      const m = v[0].length;
+      let size = 3, same = m > 0;
       for (i = 0; i < len; i++) {
-        const row = v[i], m = row.length;
-        tape[n++] = 5; tape[n++] = m;
-        for (let j = 0; j < m; j++) tape[n++] = row[j];
+        size += 2 + v[i].length;
+        same = same && v[i].length === m;
+      }
+      room(size);
+      if (same) {
+        tape[n++] = 9; tape[n++] = len; tape[n++] = m;
+        for (i = 0; i < len; i++) {
+          const row = v[i];
+          for (let j = 0; j < m; j++) tape[n++] = row[j];
+        }
+      } else {
+        tape[n++] = 6; tape[n++] = len;
+        for (i = 0; i < len; i++) {
+          const row = v[i], k = row.length;
+          tape[n++] = 5; tape[n++] = k;
+          for (let j = 0; j < k; j++) tape[n++] = row[j];
+        }
       }
     } else {
       tape[n++] = 6; tape[n++] = len;
@@ -213,7 +226,19 @@ impl Tape<'_> {
 
     /// A count, at most what is left of the tape.
     fn len(&mut self) -> usize {
-        (self.next() as usize).min(self.nums.len().saturating_sub(self.at))
+        (self.next() as usize).min(self.left())
+    }
+
+    fn left(&self) -> usize {
+        self.nums.len().saturating_sub(self.at)
+    }
+
+    /// The next `n` numbers (fewer if the tape ends first).
+    fn numbers(&mut self, n: usize) -> Vec<f64> {
+        let v = self.nums.get(self.at..).unwrap_or(&[]);
+        let v = v.get(..n).unwrap_or(v).to_vec();
+        self.at += n;
+        v
     }
 
     /// The next string: as many chars of `text` as make its length in UTF-16 units (a JS
@@ -242,9 +267,7 @@ impl Tape<'_> {
             4 => Data::String(self.string()),
             5 => {
                 let n = self.len();
-                let v = self.nums[self.at..self.at + n].to_vec();
-                self.at += n;
-                Data::Numbers(v)
+                Data::Numbers(self.numbers(n))
             }
             6 => {
                 let n = self.len();
@@ -255,6 +278,15 @@ impl Tape<'_> {
                 Data::Object((0..n).map(|_| (self.string(), self.read())).collect())
             }
             8 => Data::Other(self.string()),
+            9 => {
+                let rows = self.next() as usize;
+                let width = (self.next() as usize).max(1);
+                let n = rows.saturating_mul(width).min(self.left());
+                Data::Rows {
+                    width,
+                    values: self.numbers(n - n % width),
+                }
+            }
             _ => Data::Null,
         }
     }

@@ -10,7 +10,7 @@ use inbetween::{Curve, CurveSpec, Kind};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 fn hermite(p: [[f64; 2]; 2], d: [[f64; 2]; 2]) -> Curve {
-    let mut s = CurveSpec::new(Kind::Hermite, pts(&p));
+    let mut s = CurveSpec::from_2d(Kind::Hermite, &p);
     s.tangents = Some(pts(&d));
     Curve::new(&s).unwrap()
 }

@@ -11,7 +11,7 @@ use glam::DVec3;
 use inbetween::animation::{Animation, AnimationSpec, LoopMode, Orient, Speed, Value};
 use inbetween::data::Data;
 use inbetween::ease::Ease;
-use inbetween::{Curve, CurveSpec, Kind};
+use inbetween::{Curve, CurveSpec, Kind, SpecError};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
 
@@ -58,7 +58,9 @@ fn kind() -> impl Strategy<Value = Kind> {
     prop::sample::select(Kind::ALL.to_vec())
 }
 
-fn curve_spec() -> impl Strategy<Value = CurveSpec> {
+/// A curve spec as plain data, read as from JS: a spec, or the error that names the field
+/// (points of mixed dimensions are caught here).
+fn curve_spec() -> impl Strategy<Value = Result<CurveSpec, SpecError>> {
     (
         kind(),
         points(),
@@ -69,31 +71,40 @@ fn curve_spec() -> impl Strategy<Value = CurveSpec> {
         any::<Option<bool>>(),
     )
         .prop_map(|(kind, points, closed, t, alpha, tension, clamped)| {
-            let tangents = match t % 4 {
-                0 => None,
-                1 => Some(points.iter().map(|p| vec![0.0; p.len()]).collect()), // zero tangents
-                _ => Some(
-                    points
-                        .iter()
-                        .map(|p| p.iter().map(|x| x * 0.5 - 3.0).collect())
-                        .collect(),
-                ),
+            let rows = |f: &dyn Fn(f64) -> f64| {
+                let rows = points
+                    .iter()
+                    .map(|p| Data::Numbers(p.iter().map(|x| f(*x)).collect()));
+                Data::array(rows.collect())
             };
-            let mut s = CurveSpec::new(kind, points);
-            s.closed = closed;
-            s.tangents = tangents;
-            s.alpha = Some(if alpha.is_finite() {
+            let tangents = match t % 4 {
+                0 => Data::Null,
+                1 => rows(&|_| 0.0), // zero tangents
+                _ => rows(&|x| x * 0.5 - 3.0),
+            };
+            let alpha = if alpha.is_finite() {
                 alpha.abs().fract()
             } else {
                 alpha
-            });
-            s.tension = Some(if tension.is_finite() {
+            };
+            let tension = if tension.is_finite() {
                 tension.fract()
             } else {
                 tension
-            });
-            s.clamped = clamped;
-            s
+            };
+            let field = |k: &str, d: Data| (k.to_string(), d);
+            let mut fields = vec![
+                field("kind", Data::String(kind.name().to_string())),
+                field("points", rows(&|x| x)),
+                field("closed", Data::Bool(closed)),
+                field("tangents", tangents),
+                field("alpha", Data::Number(alpha)),
+                field("tension", Data::Number(tension)),
+            ];
+            if let Some(c) = clamped {
+                fields.push(field("clamped", Data::Bool(c)));
+            }
+            CurveSpec::from_data(Data::Object(fields))
         })
 }
 
@@ -179,7 +190,7 @@ proptest! {
         count in 2usize..300,
         q in prop::collection::vec(-2000.0..2000.0f64, 3),
     ) {
-        match Curve::new(&spec) {
+        match spec.and_then(|s| Curve::new(&s)) {
             Err(e) => prop_assert!(!e.field.is_empty() && !e.rule.is_empty()),
             Ok(c) => exercise(&c, u, count, DVec3::new(q[0], q[1], if c.dim() == 3 { q[2] } else { 0.0 }))?,
         }
@@ -199,6 +210,10 @@ proptest! {
         quat in any::<bool>(),
         times in prop::collection::vec(prop_oneof![-1e3..1e3f64, Just(1e7), Just(-1e15), Just(1e300)], 1..6),
     ) {
+        let path = match path {
+            Ok(p) => p,
+            Err(e) => return { prop_assert!(!e.field.is_empty() && !e.rule.is_empty()); Ok(()) },
+        };
         let names = Ease::names();
         // Object eases go through the parser, as from JS, so that its checks are exercised.
         let ease = if ease_pick < names.len() {
@@ -214,7 +229,7 @@ proptest! {
             };
             Ease::from_data(Data::Object(fields)).ok()
         };
-        let n = path.points.len();
+        let n = path.point_count();
         let rotations = (!rot.is_empty()).then(|| {
             (0..n).map(|i| {
                 let x = rot[i % rot.len()];
@@ -253,7 +268,7 @@ fn generated_specs_mostly_build() {
     let mut built = 0;
     for _ in 0..200 {
         let spec = curve_spec().new_tree(&mut runner).unwrap().current();
-        built += usize::from(Curve::new(&spec).is_ok());
+        built += usize::from(spec.and_then(|s| Curve::new(&s)).is_ok());
     }
     assert!(
         built >= 40,

@@ -5,6 +5,7 @@ mod common;
 
 use common::*;
 use glam::DVec3;
+use inbetween::data::Data;
 use inbetween::{Continuity, Curve, CurveSpec, Kind};
 
 #[cfg(target_arch = "wasm32")]
@@ -13,10 +14,10 @@ use wasm_bindgen_test::wasm_bindgen_test as test;
 const ALL_KINDS: [Kind; 6] = Kind::ALL;
 
 fn spec(kind: Kind, n: usize, closed: bool) -> CurveSpec {
-    let mut s = CurveSpec::new(kind, pts(&KEYS[..n]));
+    let mut s = CurveSpec::from_2d(kind, &KEYS[..n]);
     s.closed = closed;
     if kind == Kind::Hermite {
-        s.tangents = Some(vec![vec![1.0, 0.0]; n]);
+        s.tangents = Some([1.0, 0.0].repeat(n));
     }
     s
 }
@@ -67,18 +68,24 @@ fn fewest_points_per_kind() {
 
 #[test]
 fn bad_points_name_the_coordinate() {
-    let mut s = CurveSpec::new(Kind::Linear, vec![vec![0.0, 0.0], vec![1.0, f64::NAN]]);
+    let mut s = CurveSpec::from_2d(Kind::Linear, &[[0.0, 0.0], [1.0, f64::NAN]]);
     assert_eq!(Curve::new(&s).unwrap_err().field, "points[1][1]");
-    s.points = vec![vec![0.0, 0.0], vec![1.0, 2.0, 3.0]];
-    let e = Curve::new(&s).unwrap_err();
+    // Mixed dimensions are caught where specs are read.
+    let json = r#"{"kind": "linear", "points": [[0, 0], [1, 2, 3]]}"#;
+    let e = CurveSpec::from_data(Data::from_json(json).unwrap()).unwrap_err();
     assert_eq!(e.field, "points[1]");
     assert!(e.rule.contains("2 coordinates"), "{e}");
-    s.points = vec![vec![0.0], vec![1.0]];
+    s = CurveSpec::new(Kind::Linear, 1, vec![0.0, 1.0]);
     assert!(Curve::new(&s).unwrap_err().rule.contains("2 or 3"));
-    s.points = vec![vec![0.0, 0.0], vec![1e300, 0.0]];
+    s = CurveSpec::new(Kind::Linear, 2, vec![0.0, 0.0, 1.0]);
+    assert_eq!(
+        Curve::new(&s).unwrap_err().to_string(),
+        "points: must hold 2 numbers per point, got 3"
+    );
+    s = CurveSpec::from_2d(Kind::Linear, &[[0.0, 0.0], [1e300, 0.0]]);
     assert_eq!(Curve::new(&s).unwrap_err().field, "points[1][0]");
     let mut h = spec(Kind::Hermite, 3, false);
-    h.tangents = Some(vec![vec![0.0, 0.0]; 2]);
+    h.tangents = Some(vec![0.0; 4]);
     assert_eq!(Curve::new(&h).unwrap_err().field, "tangents");
     h.tangents = None;
     assert_eq!(Curve::new(&h).unwrap_err().field, "tangents");
@@ -123,7 +130,7 @@ fn linear_is_the_lerp_between_keys() {
 
 #[test]
 fn hermite_meets_positions_and_tangents() {
-    let mut s = CurveSpec::new(Kind::Hermite, pts(&[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0]]));
+    let mut s = CurveSpec::from_2d(Kind::Hermite, &[[0.0, 0.0], [4.0, 0.0], [4.0, 4.0]]);
     s.tangents = Some(pts(&[[3.0, 3.0], [0.0, 2.0], [-1.0, 0.0]]));
     let c = Curve::new(&s).unwrap();
     close(c.point_at(0.0), v2(0.0, 0.0), 0.0);
@@ -179,7 +186,7 @@ fn bspline_ends_and_segment_starts() {
         let want = (b(i + n - 1) + 4.0 * b(i) + b(i + 1)) / 6.0;
         close(closed.point_at(i as f64 / n as f64), want, 1e-14);
     }
-    let mut plain = CurveSpec::new(Kind::BSpline, pts(&KEYS));
+    let mut plain = CurveSpec::from_2d(Kind::BSpline, &KEYS);
     plain.clamped = Some(false);
     let plain = Curve::new(&plain).unwrap();
     assert_eq!(plain.segment_count(), KEYS.len() - 3);
@@ -199,7 +206,7 @@ fn catmull_rom_tangents_and_ends() {
     // Interior tangent at key 2: (C3 − C1)/2.
     close(c.derivative_at(2.0 / m, 1), v2(2.0, -1.25), 1e-14);
     // Tension 1 makes every tangent zero.
-    let mut s = CurveSpec::new(Kind::CatmullRom, pts(&KEYS));
+    let mut s = CurveSpec::from_2d(Kind::CatmullRom, &KEYS);
     s.tension = Some(1.0);
     let tight = Curve::new(&s).unwrap();
     close(
@@ -212,7 +219,7 @@ fn catmull_rom_tangents_and_ends() {
 #[test]
 fn catmull_rom_alpha_zero_agrees_with_the_non_uniform_formula() {
     // alpha → 0 of the Barry–Goldman form is the uniform spline.
-    let mut a = CurveSpec::new(Kind::CatmullRom, pts(&KEYS));
+    let mut a = CurveSpec::from_2d(Kind::CatmullRom, &KEYS);
     a.alpha = Some(1e-12);
     let near = Curve::new(&a).unwrap();
     let uniform = curve(Kind::CatmullRom, &KEYS, false);
@@ -227,7 +234,7 @@ fn repeated_points_give_no_nan() {
     let p = [[0.0, 0.0], [0.0, 0.0], [3.0, 1.0], [3.0, 1.0], [5.0, 0.0]];
     for alpha in [0.0, 0.5, 1.0] {
         for closed in [false, true] {
-            let mut s = CurveSpec::new(Kind::CatmullRom, pts(&p));
+            let mut s = CurveSpec::from_2d(Kind::CatmullRom, &p);
             s.alpha = Some(alpha);
             s.closed = closed;
             let c = Curve::new(&s).unwrap();
@@ -238,9 +245,8 @@ fn repeated_points_give_no_nan() {
         }
     }
     for kind in ALL_KINDS {
-        let same = vec![vec![1.0, 1.0]; 4];
-        let mut s = CurveSpec::new(kind, same);
-        s.tangents = Some(vec![vec![0.0, 0.0]; 4]);
+        let mut s = CurveSpec::from_2d(kind, &[[1.0, 1.0]; 4]);
+        s.tangents = Some(vec![0.0; 8]);
         let c = Curve::new(&s).unwrap();
         close(c.point_at(0.3), v2(1.0, 1.0), 1e-14);
     }
@@ -318,7 +324,7 @@ fn continuity_classes_per_kind() {
         }
     }
     for alpha in [0.5, 1.0] {
-        let mut s = CurveSpec::new(Kind::CatmullRom, pts(&KEYS));
+        let mut s = CurveSpec::from_2d(Kind::CatmullRom, &KEYS);
         s.alpha = Some(alpha);
         for j in Curve::new(&s).unwrap().continuity() {
             assert_eq!(j.class, Continuity::G1, "alpha {alpha} {j:?}");
@@ -378,9 +384,9 @@ fn to_bezier_by_de_casteljau_equals_point_at() {
 
 #[test]
 fn three_dimensional_points_keep_z() {
-    let s = CurveSpec::new(
+    let s = CurveSpec::from_3d(
         Kind::CatmullRom,
-        pts3(&[[0.0, 0.0, 0.0], [1.0, 1.0, 2.0], [2.0, 0.0, 4.0]]),
+        &[[0.0, 0.0, 0.0], [1.0, 1.0, 2.0], [2.0, 0.0, 4.0]],
     );
     let c = Curve::new(&s).unwrap();
     assert_eq!(c.dim(), 3);
@@ -442,7 +448,7 @@ fn nearest_finds_the_closest_point() {
 #[test]
 fn curvature_matches_the_parabolas_closed_form() {
     // Q(t) = (t, t²) as a Hermite segment: κ = 2 / (1 + 4t²)^{3/2}, turning counter-clockwise.
-    let mut s = CurveSpec::new(Kind::Hermite, pts(&[[0.0, 0.0], [1.0, 1.0]]));
+    let mut s = CurveSpec::from_2d(Kind::Hermite, &[[0.0, 0.0], [1.0, 1.0]]);
     s.tangents = Some(pts(&[[1.0, 0.0], [1.0, 2.0]]));
     let c = Curve::new(&s).unwrap();
     for j in 0..=10 {
@@ -491,6 +497,6 @@ fn svg_path_reads_back_as_the_bezier_points() {
             format!("M{}{}", "C".repeat(m), if closed { "Z" } else { "" })
         );
     }
-    let s = CurveSpec::new(Kind::Linear, pts3(&[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]));
+    let s = CurveSpec::from_3d(Kind::Linear, &[[0.0, 0.0, 0.0], [1.0, 1.0, 1.0]]);
     assert!(Curve::new(&s).unwrap().to_svg_path().is_none());
 }

@@ -17,16 +17,11 @@ fn keys3(min: usize, max: usize) -> impl Strategy<Value = Vec<Vec<f64>>> {
 }
 
 fn build(kind: Kind, points: &[Vec<f64>], closed: bool, alpha: f64) -> Curve {
-    let mut s = CurveSpec::new(kind, points.to_vec());
+    let mut s = CurveSpec::new(kind, points[0].len(), points.concat());
     s.closed = closed;
     s.alpha = Some(alpha);
     if kind == Kind::Hermite {
-        s.tangents = Some(
-            points
-                .iter()
-                .map(|p| p.iter().map(|x| x * 0.3 + 1.0).collect())
-                .collect(),
-        );
+        s.tangents = Some(points.concat().iter().map(|x| x * 0.3 + 1.0).collect());
     }
     Curve::new(&s).unwrap()
 }

@@ -13,7 +13,7 @@ use inbetween::{Curve, CurveSpec, Kind};
 use wasm_bindgen_test::wasm_bindgen_test as test;
 
 fn bezier(p: [[f64; 2]; 4]) -> Curve {
-    Curve::new(&CurveSpec::new(Kind::Bezier, pts(&p))).unwrap()
+    Curve::new(&CurveSpec::from_2d(Kind::Bezier, &p)).unwrap()
 }
 
 /// Cubics a flattener gets wrong first: cusps, loops, all points equal, points that

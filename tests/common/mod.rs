@@ -4,19 +4,16 @@
 use glam::DVec3;
 use inbetween::{Curve, CurveSpec, Kind};
 
-pub fn pts(p: &[[f64; 2]]) -> Vec<Vec<f64>> {
-    p.iter().map(|q| q.to_vec()).collect()
-}
-
-pub fn pts3(p: &[[f64; 3]]) -> Vec<Vec<f64>> {
-    p.iter().map(|q| q.to_vec()).collect()
+/// 2D points one after another, as specs hold them.
+pub fn pts(p: &[[f64; 2]]) -> Vec<f64> {
+    p.concat()
 }
 
 pub fn curve(kind: Kind, p: &[[f64; 2]], closed: bool) -> Curve {
-    let mut spec = CurveSpec::new(kind, pts(p));
+    let mut spec = CurveSpec::from_2d(kind, p);
     spec.closed = closed;
     if kind == Kind::Hermite {
-        spec.tangents = Some(p.iter().map(|_| vec![1.0, 0.5]).collect());
+        spec.tangents = Some([1.0, 0.5].repeat(p.len()));
     }
     Curve::new(&spec).unwrap()
 }
