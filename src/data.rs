@@ -38,15 +38,12 @@ impl Data {
     /// An array: [`Data::Numbers`] when every item is a number, [`Data::Rows`] when every
     /// item is an array of the same number (≥ 1) of numbers, else [`Data::Array`].
     pub fn array(items: Vec<Data>) -> Data {
-        if items.iter().all(|d| matches!(d, Data::Number(_))) {
-            let numbers = items
-                .iter()
-                .map(|d| match d {
-                    Data::Number(x) => *x,
-                    _ => f64::NAN, // unreachable: every item is a number
-                })
-                .collect();
-            return Data::Numbers(numbers);
+        let number = |d: &Data| match d {
+            Data::Number(x) => Some(*x),
+            _ => None,
+        };
+        if items.iter().all(|d| number(d).is_some()) {
+            return Data::Numbers(items.iter().filter_map(number).collect());
         }
         let width = match items.first() {
             Some(Data::Numbers(v)) => v.len(),
@@ -133,7 +130,8 @@ pub fn numbers(field: &str, d: Data) -> Result<Option<Vec<f64>>, SpecError> {
                 .iter()
                 .position(|d| !matches!(d, Data::Number(_)))
                 .unwrap_or(0);
-            Err(invalid(&format!("{field}[{i}]"), &items[i], "a number"))
+            let got = items.get(i).unwrap_or(&Data::Null);
+            Err(invalid(&format!("{field}[{i}]"), got, "a number"))
         }
         d => Err(invalid(field, &d, "an array of numbers")),
     }

@@ -101,6 +101,11 @@ fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
 let tape = new Float64Array(1024);
 let n = 0;
 let parts = null;
+// Values walked before the rest reads as too large: shared sub-arrays (or a value that
+// contains itself) could otherwise make the walk exponential. Arrays of points count once;
+// 100,000 points that are not all arrays of numbers take less than half of it.
+const BUDGET = 1 << 18;
+let budget = 0;
 
 function str(s) {
   parts.push(s);
@@ -132,6 +137,7 @@ function walk(v, depth) {
   else if (type === "boolean") tape[n++] = v ? 2 : 1;
   else if (type === "string") { tape[n++] = 4; str(v); }
   else if (depth > 64) { tape[n++] = 8; str("a value nested too deeply"); }
+  else if (--budget < 0) { tape[n++] = 8; str("a value too large to read"); }
   else if (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) {
     const len = v.length;
     let i = 0;
@@ -178,6 +184,7 @@ function walk(v, depth) {
 export function encode(value) {
   n = 0;
   parts = [];
+  budget = BUDGET;
   walk(value, 0);
   const text = parts.join("");
   parts = null;
