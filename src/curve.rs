@@ -373,6 +373,18 @@ impl Curve {
         out
     }
 
+    /// [`Curve::to_bezier`]'s points with `dim` coordinates each, appended to `out`.
+    pub fn to_bezier_into(&self, out: &mut Vec<f64>) {
+        let dim = self.dim;
+        out.reserve((3 * self.segments.len() + 1) * dim);
+        out.extend_from_slice(&self.segments[0].bez.p0.to_array()[..dim]);
+        for s in &self.segments {
+            for p in [s.bez.p1, s.bez.p2, s.bez.p3] {
+                out.extend_from_slice(&p.to_array()[..dim]);
+            }
+        }
+    }
+
     /// The SVG path data of the curve as exact cubic Béziers: `M x y C x1 y1 x2 y2 x y …`,
     /// closed curves ending in `Z`. 2D curves only (`None` in 3D). Numbers are written in
     /// the shortest form that reads back to the same f64.

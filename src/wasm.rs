@@ -419,7 +419,9 @@ impl JsCurve {
     /// The Bézier control points of every segment, (3m + 1)·dim numbers.
     #[wasm_bindgen(js_name = toBezier)]
     pub fn to_bezier(&self) -> Vec<f64> {
-        flat(&self.inner.to_bezier(), self.inner.dim())
+        let mut out = Vec::new();
+        self.inner.to_bezier_into(&mut out);
+        out
     }
 
     /// The SVG path data (`d`) of the curve as exact cubic Béziers (2D curves).

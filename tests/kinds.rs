@@ -363,6 +363,10 @@ fn to_bezier_by_de_casteljau_equals_point_at() {
             let v = c.to_bezier();
             let m = c.segment_count();
             assert_eq!(v.len(), 3 * m + 1);
+            let mut flat = Vec::new();
+            c.to_bezier_into(&mut flat);
+            let want: Vec<f64> = v.iter().flat_map(|p| [p.x, p.y]).collect();
+            assert_eq!(flat, want);
             for i in 0..m {
                 let bez =
                     inbetween::CubicBez::new(v[3 * i], v[3 * i + 1], v[3 * i + 2], v[3 * i + 3]);
