@@ -120,10 +120,15 @@ function room(k) {
   }
 }
 
-/** Whether every item of the array `v` is an array of numbers. */
+/** Whether `v` is an array or a typed array (whose items are numbers, or bigints). */
+function list(v) {
+  return Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView));
+}
+
+/** Whether every item of the array `v` is a list of numbers. */
 function rows(v) {
   for (const row of v) {
-    if (!Array.isArray(row)) return false;
+    if (!list(row)) return false;
     for (let j = 0; j < row.length; j++) if (typeof row[j] !== "number") return false;
   }
   return true;
@@ -138,7 +143,7 @@ function walk(v, depth) {
   else if (type === "string") { tape[n++] = 4; str(v); }
   else if (depth > 64) { tape[n++] = 8; str("a value nested too deeply"); }
   else if (--budget < 0) { tape[n++] = 8; str("a value too large to read"); }
-  else if (Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView))) {
+  else if (list(v)) {
     const len = v.length;
     let i = 0;
     while (i < len && typeof v[i] === "number") i++;

@@ -128,3 +128,13 @@ test("curvature: signed value, vector and comb", () => {
   assert.ok(Math.abs(comb[3] - 2) < 1e-12, "at t = 0 the curvature vector is (0, 2)");
   assert.throws(() => c.curvatureComb(1), /^Error: count: must be an integer/);
 });
+
+test("points may be typed arrays, alone or mixed with arrays, with the same curve", () => {
+  const plain = new Curve({ kind: "catmull-rom", points: [[0, 0], [1, 2], [3, 1], [4, 4]] });
+  const typed = new Curve({ kind: "catmull-rom", points: [new Float64Array([0, 0]), new Float32Array([1, 2]), [3, 1], new Int16Array([4, 4])] });
+  assert.deepEqual([...typed.sample(9)], [...plain.sample(9)]);
+  assert.throws(() => new Curve({ kind: "linear", points: [new BigInt64Array(2), [1, 2]] }), /^Error: points\[0\]\[0\]: invalid type: bigint/);
+  assert.throws(() => new Curve({ kind: "linear", points: [new DataView(new ArrayBuffer(16)), [1, 2]] }), /^Error: points\[0\]: invalid type: an object/);
+  plain.free();
+  typed.free();
+});
