@@ -255,6 +255,10 @@ impl Unit3 {
     fn slope(self, s: f64) -> f64 {
         (3.0 * self.a * s + 2.0 * self.b) * s + self.c
     }
+    /// `B″(s)`.
+    fn curvature(self, s: f64) -> f64 {
+        6.0 * self.a * s + 2.0 * self.b
+    }
 }
 
 /// CSS's `cubic-bezier(x1, y1, x2, y2)`: the curve `(x(s), y(s))` from (0, 0) to (1, 1), and
@@ -289,11 +293,22 @@ impl CubicEase {
             }
             let d = self.x.slope(s);
             let newton = s - f / d;
-            s = if d > 0.0 && newton > lo && newton < hi {
-                newton
+            if d > 0.0 && newton > lo && newton < hi {
+                // After the step |x(s) − τ| ≤ max|x″| f² / (2x′²), the max over the step
+                // (x″ is linear, so at one of its ends): within half the tolerance, the step
+                // is the answer without another evaluation.
+                let x2 = self
+                    .x
+                    .curvature(s)
+                    .abs()
+                    .max(self.x.curvature(newton).abs());
+                if x2 * f * f <= 1e-15 * d * d {
+                    return newton;
+                }
+                s = newton;
             } else {
-                0.5 * (lo + hi)
-            };
+                s = 0.5 * (lo + hi);
+            }
             if hi - lo <= 1e-15 {
                 break;
             }
@@ -684,6 +699,22 @@ mod tests {
                 let t = k as f64 / 2000.0;
                 let d = (css_linear(&css, t) - e.eval(t)).abs();
                 assert!(d <= CSS_TOLERANCE, "{name} at {t}: {d}");
+            }
+        }
+    }
+
+    #[test]
+    fn cubic_bezier_solves_x_to_its_tolerance() {
+        // x1, x2 over [0, 1] in steps of 1/8 (flat ends, inflections, near-steps), τ dense.
+        for i in 0..=8 {
+            for j in 0..=8 {
+                let c = CubicEase::new(i as f64 / 8.0, 0.3, j as f64 / 8.0, 0.7);
+                for k in 0..=1000 {
+                    let tau = k as f64 / 1000.0;
+                    let s = c.solve(tau, 0.0, tau);
+                    let err = (c.x.at(s) - tau).abs();
+                    assert!(err <= 1e-15, "x1 {i}/8, x2 {j}/8, τ {tau}: {err:e}");
+                }
             }
         }
     }
