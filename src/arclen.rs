@@ -189,8 +189,8 @@ impl Quadrature<'_> {
 
 /// The `t` between the nodes `a` and `b` with `s(t) = s`: Newton's method from the cubic
 /// Hermite interpolant of `t(s)` (whose slopes `1/v` the nodes carry), bisection whenever a
-/// step leaves the bracket; the last step is taken unchecked when its predicted error is
-/// well inside the tolerance.
+/// step leaves the bracket; the last step is taken unchecked when a bound on its error is
+/// within half the tolerance.
 fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
     let (ta, sa, tb, sb) = (a.t, a.s, b.t, b.s);
     if s <= sa {
@@ -224,15 +224,15 @@ fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
         } else {
             hi = t;
         }
-        let d1 = seg.deriv(t);
-        let speed = d1.length();
+        let speed = seg.deriv(t).length();
         let newton = t - f / speed;
         let next = if speed > 0.0 && newton > lo && newton < hi {
-            // After this step Newton's error in arc length is about |v′| f² / (2v²)
-            // (v = |Q′|, v′ = Q′·Q″/v): when that is a tenth of `done`, it is the answer,
-            // and checking it would cost another quadrature.
-            let dv = d1.dot(seg.deriv2(t)) / speed;
-            if dv.abs() * f * f <= 0.2 * done * speed * speed {
+            // After this step the arc length is off by at most max|v′| f² / (2v²), where
+            // |v′| = |Q′·Q″| / |Q′| ≤ |Q″|, which is linear in t and so largest at an end of
+            // the step. Within half of `done`, the step is the answer, and checking it would
+            // cost another quadrature.
+            let q2 = seg.deriv2(t).length().max(seg.deriv2(newton).length());
+            if q2 * f * f <= done * speed * speed {
                 return newton;
             }
             newton
