@@ -66,9 +66,7 @@ impl Value {
             Value::Vector(v) => v,
         }
     }
-}
 
-impl Value {
     /// Per-point values at `field`: numbers, or arrays of numbers; `None` for null.
     fn read_all(field: &str, d: Data) -> Result<Option<Vec<Value>>, SpecError> {
         match d {

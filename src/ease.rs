@@ -256,7 +256,7 @@ impl Unit3 {
         (3.0 * self.a * s + 2.0 * self.b) * s + self.c
     }
     /// `B″(s)`.
-    fn curvature(self, s: f64) -> f64 {
+    fn second(self, s: f64) -> f64 {
         6.0 * self.a * s + 2.0 * self.b
     }
 }
@@ -297,11 +297,7 @@ impl CubicEase {
                 // After the step |x(s) − τ| ≤ max|x″| f² / (2x′²), the max over the step
                 // (x″ is linear, so at one of its ends): within half the tolerance, the step
                 // is the answer without another evaluation.
-                let x2 = self
-                    .x
-                    .curvature(s)
-                    .abs()
-                    .max(self.x.curvature(newton).abs());
+                let x2 = self.x.second(s).abs().max(self.x.second(newton).abs());
                 if x2 * f * f <= 1e-15 * d * d {
                     return newton;
                 }
