@@ -19,8 +19,8 @@ use wasm_bindgen::prelude::*;
 const SPEC_TYPES: &'static str = r#"
 /** The interpolation kinds. */
 export type Kind = "linear" | "hermite" | "bezier" | "bspline" | "catmull-rom" | "natural";
-/** A point: [x, y] or [x, y, z]. */
-export type Point = [number, number] | [number, number, number];
+/** A point: [x, y] or [x, y, z], as an array or a typed array. */
+export type Point = [number, number] | [number, number, number] | Float64Array | Float32Array;
 /** A curve: keys or control points of one dimension, and the kind's options. */
 export interface CurveSpec {
   kind: Kind;
