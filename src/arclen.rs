@@ -10,8 +10,8 @@
 //! * `distance_at(u)`: a binary search for the piece, and Gauss–Legendre from its start.
 //! * `u_at_distance(s)`: binary searches for the segment and the piece, then Newton's
 //!   method on `s(t) − s = 0` with `s′(t) = |Q′(t)|` from the cubic Hermite interpolant of
-//!   `t(s)` between the piece's ends (the table keeps the speed there), kept inside the
-//!   piece's bracket by bisection where the speed nears zero.
+//!   `t(s)` between the piece's ends, kept inside the piece's bracket by bisection where the
+//!   speed nears zero.
 //!
 //! Error bound: every length, distance and inverse agrees with the exact integral to within
 //! `1e-12` of the curve's length (tested against closed forms at `1e-10`, loops and
@@ -66,22 +66,11 @@ pub struct ArcTable {
     nodes: Vec<Node>,
 }
 
-/// A piece's end: local `t`, arc length `s` from the curve's start, speed `v = |Q′(t)|`.
+/// A piece's end: local `t`, arc length `s` from the curve's start.
 #[derive(Clone, Copy, Debug, Default)]
 struct Node {
     t: f64,
     s: f64,
-    v: f64,
-}
-
-impl Node {
-    fn at(seg: &Segment, t: f64, s: f64) -> Node {
-        Node {
-            t,
-            s,
-            v: seg.deriv(t).length(),
-        }
-    }
 }
 
 impl ArcTable {
@@ -94,7 +83,7 @@ impl ArcTable {
         let mut s = 0.0;
         for seg in segments {
             table.first.push(table.nodes.len());
-            table.nodes.push(Node::at(seg, 0.0, s));
+            table.nodes.push(Node { t: 0.0, s });
             let mut breaks = [1.0; 3];
             for (b, r) in breaks
                 .iter_mut()
@@ -176,9 +165,9 @@ impl Quadrature<'_> {
         let settled = diff <= self.accuracy || diff <= 32.0 * f64::EPSILON * (l + r);
         if depth >= MAX_DEPTH || self.budget == 0 || settled {
             self.s += l;
-            self.nodes.push(Node::at(self.seg, m, self.s));
+            self.nodes.push(Node { t: m, s: self.s });
             self.s += r;
-            self.nodes.push(Node::at(self.seg, b, self.s));
+            self.nodes.push(Node { t: b, s: self.s });
         } else {
             self.budget -= 1;
             self.piece(a, m, l, depth + 1);
@@ -188,8 +177,8 @@ impl Quadrature<'_> {
 }
 
 /// The `t` between the nodes `a` and `b` with `s(t) = s`: Newton's method from the cubic
-/// Hermite interpolant of `t(s)` (whose slopes `1/v` the nodes carry), bisection whenever a
-/// step leaves the bracket; the last step is taken unchecked when a bound on its error is
+/// Hermite interpolant of `t(s)` (whose slopes are `1/v`, `v = |Q′|` at the nodes),
+/// bisection whenever a step leaves the bracket; the last step is taken unchecked when a bound on its error is
 /// within half the tolerance.
 fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
     let (ta, sa, tb, sb) = (a.t, a.s, b.t, b.s);
@@ -201,12 +190,13 @@ fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
     }
     let (mut lo, mut hi) = (ta, tb);
     let (h, u) = (sb - sa, (s - sa) / (sb - sa));
-    let mut t = if a.v > 0.0 && b.v > 0.0 {
+    let (va, vb) = (seg.deriv(ta).length(), seg.deriv(tb).length());
+    let mut t = if va > 0.0 && vb > 0.0 {
         let (u2, u3) = (u * u, u * u * u);
         (2.0 * u3 - 3.0 * u2 + 1.0) * ta
-            + (u3 - 2.0 * u2 + u) * h / a.v
+            + (u3 - 2.0 * u2 + u) * h / va
             + (3.0 * u2 - 2.0 * u3) * tb
-            + (u3 - u2) * h / b.v
+            + (u3 - u2) * h / vb
     } else {
         -1.0
     };
