@@ -1,7 +1,8 @@
 //! Native benchmark of the interpolation core: `cargo bench --bench core`.
 //!
 //! Prints the median of several timed runs after a warm-up, for sampling a 100-key
-//! Catmull-Rom curve and for building natural splines of growing size.
+//! Catmull-Rom curve (by `u` and equally spaced) and for building natural splines of
+//! growing size.
 
 use inbetween::{Curve, CurveSpec, Kind};
 use std::hint::black_box;
@@ -46,6 +47,17 @@ fn main() {
         "sample: 1,000,000 points of a 100-key catmull-rom: {:.2} ms, {:.0} M points/s",
         s * 1e3,
         1e-6 / s * 1e6
+    );
+
+    let s = median(15, || {
+        out.clear();
+        c.sample_evenly_into(10_000, &mut out);
+        black_box(&out);
+    });
+    println!(
+        "sample_evenly: 10,000 points of the same curve: {:.3} ms, {:.0} ns per point",
+        s * 1e3,
+        s * 1e9 / 1e4
     );
 
     let mut last = 0.0;

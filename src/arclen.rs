@@ -357,24 +357,17 @@ fn gauss5_length(seg: &Segment, a: f64, b: f64) -> f64 {
     sum * h
 }
 
-/// The second-order inverse step `t0 + Δs/v − v′Δs²/(2v³)`, where the speed is not zero.
-fn predict(seg: &Segment, t0: f64, ds: f64) -> Option<f64> {
-    let d1 = seg.deriv(t0);
-    let v = d1.length();
-    if v <= 0.0 {
-        return None;
-    }
-    let dv = d1.dot(seg.deriv2(t0)) / v;
-    Some(t0 + ds / v - dv * ds * ds / (2.0 * v * v * v))
-}
-
 /// The `t` at arc length `ds` past `t0` in `seg` (whose length is `seg_len`), or `None`
 /// where the fast step is not safe.
 fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
-    if seg.deriv(t0).length() <= 1e-3 * seg_len || ds < 0.0 {
+    let d0 = seg.deriv(t0);
+    let v0 = d0.length();
+    if v0 <= 1e-3 * seg_len || ds < 0.0 {
         return None;
     }
-    let mut t1 = predict(seg, t0, ds)?;
+    // The second-order step of the inverse, Δt = Δs/v − v′Δs²/(2v³), v′ = Q′·Q″/v.
+    let dv = d0.dot(seg.deriv2(t0)) / v0;
+    let mut t1 = t0 + ds / v0 - dv * ds * ds / (2.0 * v0 * v0 * v0);
     if !(t1 > t0 && t1 <= 1.0) {
         return None;
     }
@@ -390,11 +383,16 @@ fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
         if v1 <= 0.0 || err.abs() > 0.1 * ds {
             return None;
         }
-        t1 += err / v1;
-        if !(t1 > t0 && t1 <= 1.0) {
+        let next = t1 + err / v1;
+        if !(next > t0 && next <= 1.0) {
             return None;
         }
-        if err.abs() <= 1e-9 * ds {
+        // After the correction the arc length is off by at most max|Q″| err² / (2v²)
+        // (|v′| ≤ |Q″|, which is linear in t): small enough, no quadrature checks it again.
+        let q2 = seg.deriv2(t1).length().max(seg.deriv2(next).length());
+        let settled = err.abs() <= 1e-9 * ds || q2 * err * err <= 2e-12 * ds * v1 * v1;
+        t1 = next;
+        if settled {
             break;
         }
     }
