@@ -1,6 +1,6 @@
 //! Numbers in text: error messages, SVG paths, CSS and glTF all write an `f64` the way
 //! JavaScript's `String(x)` does (ECMA-262 `Number::toString`): the shortest digits that
-//! read back as the same `f64`, positional for `1e-7 < |x| < 1e21`, else `1.5e+21`, and
+//! read back as the same `f64`, positional for `1e-6 ≤ |x| < 1e21`, else `1.5e+21`, and
 //! `NaN`, `Infinity`, `-Infinity`.
 //!
 //! The shortest digits come from [zmij](https://docs.rs/zmij) (Schubfach), whose tables are
