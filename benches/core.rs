@@ -4,23 +4,11 @@
 //! Catmull-Rom curve (by `u` and equally spaced) and for building natural splines of
 //! growing size.
 
+mod common;
+
+use common::median;
 use inbetween::{Curve, CurveSpec, Kind};
 use std::hint::black_box;
-use std::time::Instant;
-
-/// Median seconds of `runs` calls of `f`, after one warm-up call.
-fn median<F: FnMut()>(runs: usize, mut f: F) -> f64 {
-    f();
-    let mut t: Vec<f64> = (0..runs)
-        .map(|_| {
-            let start = Instant::now();
-            f();
-            start.elapsed().as_secs_f64()
-        })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    t[runs / 2]
-}
 
 /// `n` keys on a wobbly loop, deterministic.
 fn keys(n: usize) -> Vec<[f64; 2]> {

@@ -6,25 +6,15 @@
 //! dense sampling of every cubic against its polyline, and ns per curve (median of runs).
 #![allow(clippy::disallowed_methods)] // f64::clamp is fine outside the wasm build
 
+mod common;
+
+use common::Rng;
 use glam::DVec3;
 use inbetween::{Curve, CurveSpec, Kind};
 use std::hint::black_box;
 use std::time::Instant;
 
 type Cubic = [[f64; 2]; 4];
-
-struct Rng(u64);
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64
-    }
-    fn point(&mut self, scale: f64) -> [f64; 2] {
-        [self.next() * scale, self.next() * scale]
-    }
-}
 
 fn cubics() -> Vec<Cubic> {
     let mut r = Rng(0x2545_F491_4F6C_DD1D);

@@ -8,37 +8,14 @@
 //! * Catmull-Rom sampling: 1,000,000 points over 10 to 100,000 keys, against the `splines`
 //!   crate (one spline per coordinate, as it interpolates scalars).
 
+mod common;
+
+use common::{median, Rng};
 use inbetween::{Curve, CurveSpec, Kind};
 use kurbo::{ParamCurve, ParamCurveArclen, Point};
 use splines::{Interpolation, Key, Spline};
 use std::hint::black_box;
 use std::time::Instant;
-
-/// Median seconds of `runs` calls of `f`, after one warm-up call.
-fn median<F: FnMut()>(runs: usize, mut f: F) -> f64 {
-    f();
-    let mut t: Vec<f64> = (0..runs)
-        .map(|_| {
-            let start = Instant::now();
-            f();
-            start.elapsed().as_secs_f64()
-        })
-        .collect();
-    t.sort_by(f64::total_cmp);
-    t[runs / 2]
-}
-
-/// A deterministic generator of coordinates in `[-scale, scale]` (xorshift).
-struct Rng(u64);
-
-impl Rng {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 << 13;
-        self.0 ^= self.0 >> 7;
-        self.0 ^= self.0 << 17;
-        (self.0 >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0
-    }
-}
 
 fn keys(n: usize) -> Vec<[f64; 2]> {
     (0..n)
@@ -71,7 +48,7 @@ fn main() {
     // Eval: a Bézier chain of 100 cubics, 1,000,000 points evenly in the curve's parameter.
     let mut rng = Rng(0x9E37_79B9_7F4A_7C15);
     let chain: Vec<[f64; 2]> = (0..301)
-        .map(|_| [500.0 * rng.next(), 500.0 * rng.next()])
+        .map(|_| [500.0 * rng.signed(), 500.0 * rng.signed()])
         .collect();
     let curve = Curve::new(&CurveSpec::from_2d(Kind::Bezier, &chain)).unwrap();
     let cubics: Vec<kurbo::CubicBez> = chain
@@ -109,7 +86,7 @@ fn main() {
 
     // Arc length of 2,000 cubics at the same relative accuracy.
     let set: Vec<[[f64; 2]; 4]> = (0..2000)
-        .map(|_| std::array::from_fn(|_| [400.0 * rng.next(), 400.0 * rng.next()]))
+        .map(|_| std::array::from_fn(|_| [400.0 * rng.signed(), 400.0 * rng.signed()]))
         .collect();
     let ours_curves: Vec<Curve> = set
         .iter()

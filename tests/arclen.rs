@@ -159,16 +159,21 @@ fn distance_and_its_inverse_round_trip() {
     }
 }
 
-#[test]
-fn sample_evenly_spaces_points_equally() {
-    for c in [
+/// A closed Catmull-Rom loop and a Bézier cubic with a loop in it.
+fn loops() -> [Curve; 2] {
+    [
         curve(Kind::CatmullRom, &KEYS, true),
         curve(
             Kind::Bezier,
             &[[0.0, 0.0], [100.0, 100.0], [0.0, 100.0], [100.0, 0.0]],
             false,
         ),
-    ] {
+    ]
+}
+
+#[test]
+fn sample_evenly_spaces_points_equally() {
+    for c in loops() {
         let n = 257;
         let mut out = Vec::new();
         c.sample_evenly_into(n, &mut out);
@@ -194,19 +199,12 @@ fn sample_evenly_spaces_points_equally() {
 #[test]
 fn distance_and_its_inverse_round_trip_everywhere() {
     // Through a cusp and a loop as well as smooth stretches.
-    for c in [
-        curve(Kind::CatmullRom, &KEYS, true),
-        curve(
-            Kind::Bezier,
-            &[[0.0, 0.0], [100.0, 100.0], [0.0, 100.0], [100.0, 0.0]],
-            false,
-        ),
-        curve(
-            Kind::Bezier,
-            &[[0.0, 0.0], [100.0, 50.0], [0.0, 50.0], [100.0, 0.0]],
-            false,
-        ),
-    ] {
+    let cusp = curve(
+        Kind::Bezier,
+        &[[0.0, 0.0], [100.0, 50.0], [0.0, 50.0], [100.0, 0.0]],
+        false,
+    );
+    for c in loops().into_iter().chain([cusp]) {
         let len = c.length();
         // A closed curve's length wraps to 0, so its end is its start.
         let last = if c.is_closed() { 999 } else { 1000 };
