@@ -121,9 +121,11 @@ pub fn numbers(field: &str, d: Data) -> Result<Option<Vec<f64>>, SpecError> {
     match d {
         Data::Null => Ok(None),
         Data::Numbers(v) => Ok(Some(v)),
-        Data::Rows { .. } => Err(SpecError::new(
-            format!("{field}[0]"),
-            "invalid type: an array, expected a number",
+        // Its first item is an array.
+        Data::Rows { .. } => Err(invalid(
+            &format!("{field}[0]"),
+            &Data::Numbers(Vec::new()),
+            "a number",
         )),
         Data::Array(items) => {
             let i = items
