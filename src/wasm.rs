@@ -74,6 +74,15 @@ fn arg(name: &str, x: f64) -> Result<f64, JsError> {
     finite(name, x).map_err(err)
 }
 
+/// Every number of `xs` finite, or the error for the first that is not, at `name[i]`
+/// (named only on failure: a name for each of many numbers is slow to build).
+fn finite_all(name: &str, xs: &[f64]) -> Result<(), JsError> {
+    match xs.iter().position(|x| !x.is_finite()) {
+        Some(i) => arg(&format!("{name}[{i}]"), xs[i]).map(|_| ()),
+        None => Ok(()),
+    }
+}
+
 /// A point's `dim` coordinates, returned to JS as a `Float64Array`. (A `Vec` crosses as one
 /// copy out of wasm memory; building a `Float64Array` here costs twice as much per call.)
 fn coords(p: DVec3, dim: usize) -> Vec<f64> {
@@ -325,10 +334,9 @@ impl JsCurve {
             );
             return Err(err(SpecError::new(name, rule)));
         }
+        finite_all(name, p)?;
         let mut v = [0.0; 3];
-        for (i, x) in p.iter().enumerate() {
-            v[i] = arg(&format!("{name}[{i}]"), *x)?;
-        }
+        v[..p.len()].copy_from_slice(p);
         Ok(DVec3::from_array(v))
     }
 }
@@ -537,11 +545,10 @@ impl JsCurve {
     #[wasm_bindgen(js_name = pointsAtDistances)]
     pub fn points_at_distances(&self, distances: &[f64]) -> Result<Vec<f64>, JsError> {
         let dim = self.inner.dim();
+        finite_all("distances", distances)?;
         let mut out = Vec::with_capacity(distances.len() * dim);
-        for (i, &s) in distances.iter().enumerate() {
-            let p = self
-                .inner
-                .point_at_distance(arg(&format!("distances[{i}]"), s)?);
+        for &s in distances {
+            let p = self.inner.point_at_distance(s);
             out.extend_from_slice(&p.to_array()[..dim]);
         }
         Ok(out)
@@ -636,10 +643,10 @@ impl JsAnimation {
     /// The states at each of `times`, concatenated.
     #[wasm_bindgen(js_name = sampleStates)]
     pub fn sample_states(&self, times: Vec<f64>) -> Result<Vec<f64>, JsError> {
+        finite_all("times", &times)?;
         let mut out = Vec::with_capacity(times.len() * self.inner.state_len());
-        for (i, &t) in times.iter().enumerate() {
-            self.inner
-                .state_into(arg(&format!("times[{i}]"), t)?, &mut out);
+        for &t in &times {
+            self.inner.state_into(t, &mut out);
         }
         Ok(out)
     }
@@ -670,10 +677,10 @@ impl JsAnimation {
     /// crowd of objects in one frame, say.
     #[wasm_bindgen(js_name = statesView)]
     pub fn states_view(&mut self, times: &[f64]) -> Result<Float64Array, JsError> {
+        finite_all("times", times)?;
         self.frame.clear();
-        for (i, &t) in times.iter().enumerate() {
-            self.inner
-                .state_into(arg(&format!("times[{i}]"), t)?, &mut self.frame);
+        for &t in times {
+            self.inner.state_into(t, &mut self.frame);
         }
         Ok(self.view())
     }
@@ -801,9 +808,7 @@ pub fn rotation_axes(q: Vec<f64>) -> Result<Vec<f64>, JsError> {
             format!("must have 4 numbers, got {}", q.len()),
         )));
     }
-    for (i, x) in q.iter().enumerate() {
-        arg(&format!("q[{i}]"), *x)?;
-    }
+    finite_all("q", &q)?;
     let m = glam::DMat3::from_quat(glam::DQuat::from_xyzw(q[0], q[1], q[2], q[3]).normalize());
     Ok(m.to_cols_array().to_vec())
 }
