@@ -2,6 +2,11 @@
 import { withKind, withClosed } from "./scene.js";
 import { withDuration, setAngle, setScale } from "./edits.js";
 
+/** The ranges of the number fields (as the fields' min and max state them). */
+const DURATION = { min: 0.1, max: 3600 };
+const SCALE = { min: 0.1, max: 10 };
+const ANGLE = { min: -36000, max: 36000 };
+
 /** Eases offered besides the named ones: one of each object form. */
 const EASE_PRESETS = [
   ["accelerate 30 % / decelerate 30 %", { accelerate: 0.3, decelerate: 0.3 }],
@@ -47,34 +52,53 @@ export class Controls {
       $("ease").append(o);
     }
     this.gallery();
-    const edit = (f) => store.commit(f(store.scene));
-    $("kind").addEventListener("change", (e) => edit((s) => withKind(s, e.target.value, core)));
-    $("closed").addEventListener("change", (e) => edit((s) => withClosed(s, e.target.checked, core)));
-    $("alpha").addEventListener("change", (e) => edit((s) => ({ ...s, alpha: Number(e.target.value) })));
+    /** One undoable edit from a control named `label`; one the core rejects is reported. */
+    const edit = (label, f) => {
+      let next;
+      this.note = null;
+      try {
+        next = f(store.scene);
+      } catch (e) {
+        return store.emit("error", new Error(`${label}: ${e.message}`));
+      }
+      if (JSON.stringify(next) === JSON.stringify(store.scene)) this.render();
+      else if (!store.commit(next)) return this.render();
+      if (this.note) store.emit("notice", this.note);
+    };
+    const on = (id, event, label, f) => $(id).addEventListener(event, (e) => edit(label, (s) => f(s, e.target)));
+    on("kind", "change", "Kind", (s, el) => withKind(s, el.value, core));
+    on("closed", "change", "Closed loop", (s, el) => withClosed(s, el.checked, core));
+    on("alpha", "change", "Knots", (s, el) => ({ ...s, alpha: Number(el.value) }));
     $("tension").addEventListener("input", (e) => {
       if (store.dragStart === null) store.beginDrag();
       store.drag({ ...store.scene, tension: Number(e.target.value) });
     });
     $("tension").addEventListener("change", () => store.endDrag());
-    $("clamped").addEventListener("change", (e) => edit((s) => ({ ...s, clamped: e.target.checked, keyTimes: null })));
-    $("duration").addEventListener("change", (e) => {
-      const d = Number(e.target.value);
-      if (!(d > 0)) return this.render();
-      edit((s) => withDuration(s, d));
-    });
-    $("speed").addEventListener("change", (e) => edit((s) => ({ ...s, speed: e.target.value })));
-    $("ease").addEventListener("change", (e) => edit((s) => ({ ...s, ease: JSON.parse(e.target.value) })));
-    $("loop").addEventListener("change", (e) => edit((s) => ({ ...s, loop: e.target.value })));
-    $("orient").addEventListener("change", (e) => edit((s) => ({ ...s, orient: e.target.checked ? "path" : "fixed" })));
-    $("key-angle").addEventListener("change", (e) => {
-      const i = store.selected;
-      if (i >= 0) edit((s) => setAngle(s, i, (Number(e.target.value) * Math.PI) / 180));
-    });
-    $("key-scale").addEventListener("change", (e) => {
-      const i = store.selected;
-      const v = Number(e.target.value);
-      if (i >= 0 && v > 0) edit((s) => setScale(s, i, v));
-    });
+    on("clamped", "change", "Clamped ends", (s, el) => ({ ...s, clamped: el.checked, keyTimes: null }));
+    on("duration", "change", "Duration", (s, el) => withDuration(s, this.number(el, "Duration", DURATION, " s")));
+    on("speed", "change", "Speed", (s, el) => ({ ...s, speed: el.value }));
+    on("ease", "change", "Ease", (s, el) => ({ ...s, ease: JSON.parse(el.value) }));
+    on("loop", "change", "Loop", (s, el) => ({ ...s, loop: el.value }));
+    on("orient", "change", "Orient", (s, el) => ({ ...s, orient: el.checked ? "path" : "fixed" }));
+    const key = (f) => (s, el) => {
+      if (store.selected < 0) throw new Error("select a key first");
+      return f(s, store.selected, el);
+    };
+    on("key-angle", "change", "Angle", key((s, i, el) =>
+      setAngle(s, i, (this.number(el, "Angle", ANGLE, "°") * Math.PI) / 180)));
+    on("key-scale", "change", "Scale", key((s, i, el) => setScale(s, i, this.number(el, "Scale", SCALE, ""))));
+  }
+
+  /**
+   * The number a field holds, clamped to `[min, max]` with a note that says so; a field that
+   * holds no number throws (the edit is refused and the field shows the value in force).
+   */
+  number(el, label, { min, max }, unit) {
+    const v = el.value.trim() === "" ? NaN : Number(el.value);
+    if (!Number.isFinite(v)) throw new Error(`must be a number from ${min} to ${max}${unit}`);
+    const c = Math.min(Math.max(v, min), max);
+    if (c !== v) this.note = `${label}: must be between ${min} and ${max}${unit}; set to ${c}${unit}.`;
+    return c;
   }
 
   /** A small preview of every ease, each a button that picks it. */
@@ -110,7 +134,7 @@ export class Controls {
     $("tension-value").textContent = s.tension.toFixed(2);
     $("clamped").checked = s.clamped;
     for (const el of document.querySelectorAll("[data-for]")) el.hidden = el.dataset.for !== s.kind;
-    if (document.activeElement !== $("duration")) $("duration").value = String(s.duration);
+    $("duration").value = String(s.duration);
     $("speed").value = s.speed;
     const ease = JSON.stringify(s.ease);
     if (![...$("ease").options].some((o) => o.value === ease)) {

@@ -2,6 +2,7 @@
 // Picking on the curve uses the core's Curve.nearest.
 import * as edits from "./edits.js";
 import { knobPosition, tangentHandle } from "./draw.js";
+import { WORLD } from "./view.js";
 
 const KEY_RADIUS = 11; // screen pixels
 const HANDLE_RADIUS = 9;
@@ -81,9 +82,7 @@ export class Editor {
 
   /** The index of the key an insertion added: the first that differs from before the drag. */
   added(next) {
-    const before = JSON.parse(this.store.dragStart).keys;
-    const i = next.keys.findIndex((k, j) => !before[j] || before[j].x !== k.x || before[j].y !== k.y);
-    return i < 0 ? next.keys.length - 1 : i;
+    return addedIndex(JSON.parse(this.store.dragStart).keys, next.keys);
   }
 
   move(e) {
@@ -107,34 +106,53 @@ export class Editor {
     this.store.endDrag();
   }
 
+  /** The canvas is one tab stop: Tab leaves it, and the keys below work inside. */
   key(e) {
     const { store } = this;
     const i = store.selected;
     const n = store.scene.keys.length;
-    if (e.key === "Tab") {
-      const next = i + (e.shiftKey ? -1 : 1);
-      if (next < 0 || next >= n) {
-        this.select(-1); // let focus move on past the last key
-        return;
-      }
-      this.select(next);
-      e.preventDefault();
-      return;
-    }
-    if (i < 0) return;
-    if (e.key === "Delete" || e.key === "Backspace") {
+    if (e.key === "]" || e.key === "[") {
+      const step = e.key === "]" ? 1 : -1;
+      this.select(i < 0 ? (step > 0 ? 0 : n - 1) : (i + step + n) % n);
+    } else if (e.key === "Enter" || e.key === "+" || e.key === "Insert") {
+      this.addKey();
+    } else if (e.key === "Escape") {
+      this.select(-1);
+    } else if (i >= 0 && (e.key === "Delete" || e.key === "Backspace")) {
       const next = edits.deleteKey(store.scene, i);
-      if (next && store.commit(next)) this.select(Math.min(i, next.keys.length - 1));
-      e.preventDefault();
-      return;
-    }
-    if (e.key === "Escape") return this.select(-1);
-    const step = (e.shiftKey ? 10 : 1) / this.view.scale;
-    const d = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] }[e.key];
-    if (d) {
+      if (!next) store.emit("error", new Error(`Delete: a ${store.scene.kind} curve here needs every one of its ${n} keys`));
+      else if (store.commit(next)) this.select(Math.min(i, next.keys.length - 1));
+    } else {
+      const step = (e.shiftKey ? 10 : 1) / this.view.scale;
+      const d = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] }[e.key];
+      if (!d || i < 0) return;
       const k = store.scene.keys[i];
       store.commit(edits.moveKey(store.scene, i, k.x + d[0], k.y + d[1]));
-      e.preventDefault();
     }
+    e.preventDefault();
   }
+
+  /** A key from the keyboard: on the curve after the selected key (mid-segment), or, with
+   *  none selected, appended at the middle of the board. */
+  addKey() {
+    const { store } = this;
+    const scene = store.scene;
+    const i = store.selected;
+    const m = store.curve.segmentCount;
+    let next;
+    if (i >= 0) {
+      const seg = Math.min(i, m - 1);
+      const [x, y] = store.curve.pointAt((seg + 0.5) / m);
+      next = edits.insertKey(scene, seg, 0.5, x, y, store.core);
+    } else {
+      next = edits.appendKey(scene, WORLD.width / 2, WORLD.height / 2, store.core);
+    }
+    if (store.commit(next)) this.select(addedIndex(scene.keys, next.keys));
+  }
+}
+
+/** The index of the key an insertion added: the first that differs from `before`. */
+function addedIndex(before, after) {
+  const i = after.findIndex((k, j) => !before[j] || before[j].x !== k.x || before[j].y !== k.y);
+  return i < 0 ? after.length - 1 : i;
 }

@@ -1,6 +1,6 @@
 // Edits of a scene: each takes a scene and returns a new one, leaving the old untouched
 // (the undo history keeps it). Geometry that needs the curve asks the core.
-import { segmentCount, minKeys, pathSpec } from "./scene.js";
+import { segmentCount, minKeys, pathSpec, straightHandles } from "./scene.js";
 
 const clone = (scene) => structuredClone(scene);
 
@@ -86,14 +86,6 @@ export function insertKey(scene, seg, t, x, y, core) {
     kt.splice(seg + 1, 0, kt[seg] + t * (kt[seg + 1] - kt[seg]));
   });
   return next;
-}
-
-/** Handles for a new straight Bézier segment from p to q: the core's linear segment. */
-function straightHandles(p, q, core) {
-  const c = new core.Curve({ kind: "linear", points: [[p.x, p.y], [q.x, q.y]] });
-  const v = c.toBezier();
-  c.free();
-  return [[v[2], v[3]], [v[4], v[5]]];
 }
 
 /** A key appended after the last one (open) or before the seam (closed). */

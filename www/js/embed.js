@@ -8,11 +8,16 @@ import { loadCore } from "./core.js";
 const player = document.getElementById("player");
 const params = new URLSearchParams(location.search);
 if (params.has("controls")) player.setAttribute("controls", params.get("controls"));
-const core = await loadCore();
 try {
-  const scene = sceneFromHash(location.hash, (spec) => new core.Animation(spec).free());
+  const core = await loadCore();
+  let scene = null;
+  try {
+    scene = sceneFromHash(location.hash, (spec) => new core.Animation(spec).free());
+  } catch (e) {
+    player.fail("scene", `The link's scene could not be read (${e.message}).`);
+  }
   if (scene) player.load(toDocument(scene));
-  else player.setAttribute("scene", params.get("scene") ?? "scenes/loop.json");
+  else if (!player.errors.scene) player.setAttribute("scene", params.get("scene") ?? "scenes/loop.json");
 } catch (e) {
-  player.fail(e.message);
+  player.fail("start", `inbetween could not start: ${e.message}`);
 }

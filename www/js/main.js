@@ -17,35 +17,43 @@ import { View3D } from "./view3d.js";
 const $ = (id) => document.getElementById(id);
 const status = $("status");
 
+const UNSAVED = "Not saved: the browser's storage is full or blocked. Your scene stays on this page " +
+  "(Export JSON keeps it); saving is tried again at every edit and every 5 s.";
+
 function report(message, error = true) {
   status.textContent = message;
   status.className = error ? "error" : "";
 }
 
-/** The scene to open with: the share link's, else the saved one, else the default. */
-function initialScene(validate) {
+/**
+ * The scene the page opens with: the saved one, else the default. A saved entry that cannot
+ * be read is moved to the recovery slot first, so nothing the person made is overwritten.
+ */
+function savedScene(validate) {
   try {
-    const fromHash = storage.sceneFromHash(location.hash, validate);
-    if (fromHash) return { scene: fromHash, note: "Opened the scene from the link." };
+    return { scene: storage.load(validate) ?? defaultScene(), saved: storage.savedText() !== null };
   } catch (e) {
-    return { scene: defaultScene(), note: `The link's scene could not be read (${e.message}); showing the default scene.`, error: true };
+    storage.keepForRecovery(e.text, "unreadable");
+    const note = `The saved scene could not be read (${e.message}); showing the default scene. ` +
+      "Its text is kept: Recover offers it as a file.";
+    return { scene: defaultScene(), saved: false, note };
   }
-  try {
-    const saved = storage.load(validate);
-    if (saved) return { scene: saved, note: "" };
-  } catch (e) {
-    return { scene: defaultScene(), note: `The saved scene could not be read (${e.message}); showing the default scene.`, error: true };
-  }
-  return { scene: defaultScene(), note: "" };
 }
 
 async function boot() {
   const core = await loadCore();
   const validate = (spec) => new core.Animation(spec).free();
-  const start = initialScene(validate);
-  const store = new Store(core, start.scene);
-  if (start.note) report(start.note, !!start.error);
-  if (start.error) storage.save(store.scene); // replace the broken entry
+  const start = savedScene(validate);
+  const saveState = $("save-state");
+  const autosave = new storage.Autosave((saved, recovered) => {
+    saveState.textContent = saved ? "saved" : "not saved";
+    saveState.className = saved ? "" : "error";
+    if (!saved) report(UNSAVED);
+    else if (recovered) report("Saved again.", false);
+  });
+  const store = new Store(core, start.scene, { autosave });
+  saveState.textContent = start.saved ? "saved" : "not saved yet";
+  if (start.note) report(start.note);
 
   const view = new View($("stage"));
   const clock = window.inbetweenClock ?? { now: () => performance.now() };
@@ -77,9 +85,14 @@ async function boot() {
     plots.update();
     view3d.update();
     controls.render();
-    if (status.classList.contains("error")) report("", false);
+    if (!autosave.saved) report(UNSAVED);
+    else if (status.classList.contains("error")) report("", false);
   });
-  store.on("error", (e) => report(e.message));
+  store.on("notice", (message) => report(message));
+  store.on("error", (e) => {
+    controls.render(); // every control shows the state in force again
+    report(e.message);
+  });
 
   $("undo").addEventListener("click", () => store.undo());
   $("redo").addEventListener("click", () => store.redo());
@@ -100,17 +113,17 @@ async function boot() {
     e.target.value = "";
     if (!file) return;
     try {
-      if (file.size > storage.MAX_FILE_BYTES) throw new Error(`scene: larger than ${storage.MAX_FILE_BYTES / 1024} KB`);
+      if (file.size > storage.MAX_TEXT_BYTES) throw new Error(`scene: larger than ${storage.MAX_TEXT_BYTES / 1024} KB of text`);
       const scene = storage.parseScene(await file.text(), validate);
-      if (store.commit(scene)) report(`Imported ${file.name}.`, false);
+      if (store.commit(scene)) report(`Imported ${file.name} (Undo brings back the scene you had).`, false);
     } catch (err) {
       report(`Import failed, the scene is unchanged: ${err.message}`);
     }
   });
   $("share").addEventListener("click", async () => {
+    // The link is offered, not followed: the address stays as it is (links are read once).
     const url = storage.shareUrl(store.scene);
     $("share-url").value = url;
-    history.replaceState(null, "", url);
     try {
       await navigator.clipboard.writeText(url);
       report("Link copied.", false);
@@ -118,6 +131,30 @@ async function boot() {
       report("Link ready below.", false);
     }
   });
+  const recovery = bindRecovery(store, validate, report);
+
+  /** A scene in the address: read once, then cleared from it; opening it is one undoable edit. */
+  const openLink = () => {
+    if (!storage.hasScene(location.hash)) return;
+    const hash = location.hash;
+    history.replaceState(null, "", location.pathname + location.search);
+    let scene;
+    try {
+      scene = storage.sceneFromHash(hash, validate);
+    } catch (e) {
+      return report(`The link's scene could not be read (${e.message}); the scene you had is unchanged.`);
+    }
+    const before = storage.savedText();
+    const mine = JSON.stringify(store.scene);
+    if (!store.commit(scene)) return;
+    if (before !== null && JSON.stringify(scene) !== mine) {
+      storage.keepForRecovery(before, "link");
+      recovery.render();
+    }
+    report("Opened the scene from the link. Undo (or Recover) brings back the scene you had.", false);
+  };
+  openLink();
+  window.addEventListener("hashchange", openLink);
 
   document.addEventListener("keydown", (e) => {
     const mod = e.ctrlKey || e.metaKey;
@@ -139,28 +176,85 @@ async function boot() {
   let anchor = clock.now();
   let base = store.time;
   function frame() {
+    requestAnimationFrame(frame); // first: nothing below can stop the loop
     const now = clock.now();
     if (store.playing) store.time = base + (now - anchor) / 1000;
-    else {
+    if (store.playing && store.scene.loop === "once" && store.time >= store.scene.duration) {
+      store.time = store.scene.duration; // the end of a single run: Play starts it again
+      store.playing = false;
+    }
+    if (!store.playing) {
       base = store.time;
       anchor = now;
     }
     const t0 = performance.now();
+    // Each part draws on its own: one that throws shows its message in place, the rest draw.
+    const errors = {};
+    /** Run one part of the frame; returns its error message, or null when it drew. */
+    const part = (name, f) => {
+      try {
+        f();
+        return null;
+      } catch (e) {
+        return (errors[name] = String(e?.message ?? e));
+      }
+    };
     const colors = palette();
-    draw(app, colors);
-    timeline.render();
-    plots.draw(colors);
-    view3d.draw(colors);
+    draw(app, colors, part);
+    part("timeline", () => timeline.render());
+    plots.draw(colors, part);
+    part("3D view", () => view3d.draw(colors));
     $("flatten-count").textContent = String(overlays.stats.flatten);
     $("tolerance-count").textContent = String(overlays.stats.tolerance);
+    app.drawErrors = errors;
     app.frameMs.push(performance.now() - t0 + store.pendingMs);
     store.pendingMs = 0;
     if (app.frameMs.length > 600) app.frameMs.shift();
     app.frames++;
     app.firstFrameMs ??= performance.now(); // since navigation: the first drawn frame
-    requestAnimationFrame(frame);
   }
   requestAnimationFrame(frame);
+}
+
+/**
+ * The Recover button: shown while the recovery slot holds a scene that something other than
+ * an edit displaced. A readable one comes back as an undoable edit; any other is a download.
+ */
+function bindRecovery(store, validate, report) {
+  const button = $("recover");
+  const dismiss = $("recover-dismiss");
+  const readable = (r) => {
+    try {
+      return storage.parseScene(r.text, validate);
+    } catch {
+      return null;
+    }
+  };
+  const render = () => {
+    const r = storage.recovery();
+    button.hidden = dismiss.hidden = !r;
+    if (!r) return;
+    button.textContent = readable(r)
+      ? (r.reason === "link" ? "Recover the scene from before the link" : "Recover the saved scene")
+      : "Download the unreadable saved scene";
+  };
+  button.addEventListener("click", () => {
+    const r = storage.recovery();
+    if (!r) return render();
+    const scene = readable(r);
+    if (!scene) return storage.download("inbetween-recovered.json", r.text);
+    if (store.commit(scene)) {
+      storage.clearRecovery();
+      report("Recovered the earlier scene (Undo brings back the one you had).", false);
+    }
+    render();
+  });
+  dismiss.addEventListener("click", () => {
+    storage.clearRecovery();
+    render();
+  });
+  render();
+  return { render };
 }
 
 /** The Mathematics panel: overlay toggles and their parameters, and the joint tooltips. */
@@ -203,21 +297,31 @@ function bindMathematics(overlays, view, $) {
   return sync;
 }
 
-/** One frame of the stage, from the state. */
-function draw(app, colors) {
+/** One frame of the stage, from the state; `part(name, f)` runs a piece that may fail. */
+function draw(app, colors, part) {
   const { store, view } = app;
   view.resize();
   view.begin();
   const ctx = view.ctx;
-  app.overlays.draw(ctx, view, colors, "under");
-  drawHandles(ctx, store.scene, view, colors);
-  strokeCurve(ctx, store.curve, view, { style: colors.curve });
-  app.overlays.draw(ctx, view, colors, "over");
-  drawKeys(ctx, store.scene, view, store.selected, colors);
-  const [x, y, angle] = store.animation.stateView(store.time);
-  const scale = store.animation.channelsAt(store.time).scale ?? 1;
-  drawObject(ctx, x, y, angle, scale, view, colors.object);
-  app.object = { x, y, angle, scale, time: store.time };
+  const failed = [];
+  const piece = (name, f) => {
+    ctx.save();
+    const message = part(name, f);
+    ctx.restore();
+    if (message) failed.push(`${name}: ${message}`);
+  };
+  app.overlays.draw(ctx, view, colors, "under", piece);
+  piece("handles", () => drawHandles(ctx, store.scene, view, colors));
+  piece("curve", () => strokeCurve(ctx, store.curve, view, { style: colors.curve }));
+  app.overlays.draw(ctx, view, colors, "over", piece);
+  piece("keys", () => drawKeys(ctx, store.scene, view, store.selected, colors));
+  piece("object", () => {
+    const [x, y, angle] = store.animation.stateView(store.time);
+    const scale = store.animation.channelsAt(store.time).scale ?? 1;
+    drawObject(ctx, x, y, angle, scale, view, colors.object);
+    app.object = { x, y, angle, scale, time: store.time };
+  });
+  if (failed.length) view.message(failed, colors.key);
 }
 
 boot().catch((e) => report(`inbetween could not start: ${e.message}`));

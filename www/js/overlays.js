@@ -40,6 +40,10 @@ function dots(ctx, points, r, color) {
   }
 }
 
+/** World units drawn per unit of dQ/du and of d²Q/du² by the tangent overlay. */
+export const TANGENT_SCALE = 0.04;
+export const ACCELERATION_SCALE = 0.004;
+
 /** Colour of a subdivision depth. */
 const depthColor = (d) => `hsl(${(d * 47) % 360} 70% 45%)`;
 
@@ -51,20 +55,31 @@ export class Overlays {
     this.badges = [];
   }
 
-  /** Draw the overlays that are on, under (`layer` "under") or over the curve. */
-  draw(ctx, view, colors, layer) {
-    const { store, show } = this;
+  /**
+   * Draw the overlays that are on, under (`layer` "under") or over the curve, each through
+   * `piece(name, f)`, which keeps one that throws from stopping the others.
+   */
+  draw(ctx, view, colors, layer, piece = (name, f) => f()) {
+    const { show } = this;
     const px = 1 / view.scale;
+    const each = (list) => {
+      for (const [key, name, f] of list) if (show.on[key]) piece(name, f);
+    };
     if (layer === "under") {
-      if (show.on.ghost) this.ghost(ctx, view, colors);
-      if (show.on.onion) this.onion(ctx, view, colors);
-      if (show.on.subdivision) this.subdivision(ctx, px, colors);
+      each([
+        ["ghost", "Ghost", () => this.ghost(ctx, view, colors)],
+        ["onion", "Onion skin", () => this.onion(ctx, view, colors)],
+      ]);
       return;
     }
-    if (show.on.polygon) this.polygon(ctx, px, colors);
-    if (show.on.decasteljau) this.decasteljau(ctx, px, colors);
-    if (show.on.frenet) this.frenet(ctx, px, colors);
-    this.badges = show.on.continuity ? this.continuity(ctx, view) : [];
+    this.badges = [];
+    each([
+      ["subdivision", "Adaptive subdivision", () => this.subdivision(ctx, view, colors)],
+      ["polygon", "Control polygon", () => this.polygon(ctx, px, colors)],
+      ["decasteljau", "de Casteljau", () => this.decasteljau(ctx, px, colors)],
+      ["frenet", "Tangent, acceleration, curvature", () => this.frenet(ctx, px, colors)],
+      ["continuity", "Continuity", () => (this.badges = this.continuity(ctx, view))],
+    ]);
   }
 
   /** The scene's own points joined in order, and the Bézier polygon of every segment:
@@ -104,24 +119,43 @@ export class Overlays {
     this.decasteljauPoint = q;
   }
 
-  subdivision(ctx, px, colors) {
+  /** The pieces of flatten(ε) over the curve, coloured by depth, with a legend; the dots
+   *  are flattenTolerance's vertices. */
+  subdivision(ctx, view, colors) {
     const { store, show } = this;
+    const px = 1 / view.scale;
     const d = store.curve.dim;
     const stride = 4 + 2 * d;
     const tree = store.curve.flattenTree(show.epsilon);
-    ctx.lineWidth = 5 * px;
+    const tol = pts(store.curve.flattenTolerance(show.tolerance), d);
+    ctx.lineWidth = 4 * px;
     ctx.lineCap = "round";
+    let deepest = 0;
     for (let i = 0; i < tree.length; i += stride) {
       ctx.beginPath();
       ctx.moveTo(tree[i + 4], tree[i + 5]);
       ctx.lineTo(tree[i + 4 + d], tree[i + 5 + d]);
       ctx.strokeStyle = depthColor(tree[i + 3]);
       ctx.stroke();
+      deepest = Math.max(deepest, tree[i + 3]);
     }
     ctx.lineCap = "butt";
-    const tol = pts(store.curve.flattenTolerance(show.tolerance), d);
     dots(ctx, tol, 2.2 * px, colors.fg);
     this.stats = { flatten: tree.length / stride, tolerance: tol.length - 1 };
+    // The legend, in screen pixels at the stage's bottom-left.
+    ctx.setTransform(view.dpr, 0, 0, view.dpr, 0, 0);
+    const y = view.canvas.clientHeight - 14;
+    ctx.font = "12px system-ui, sans-serif";
+    ctx.textBaseline = "middle";
+    ctx.fillStyle = colors.fg;
+    ctx.fillText("depth", 8, y);
+    for (let k = 0; k <= deepest; k++) {
+      const x = 48 + 26 * k;
+      ctx.fillStyle = depthColor(k);
+      ctx.fillRect(x, y - 5, 10, 10);
+      ctx.fillStyle = colors.fg;
+      ctx.fillText(String(k), x + 12, y);
+    }
   }
 
   /** A badge at every joint with its class; returns where they are, for hovering. */
@@ -186,9 +220,10 @@ export class Overlays {
       ctx.strokeStyle = color;
       ctx.stroke();
     };
-    // Derivatives per unit of u (the local t runs m times as fast), shown at a fixed scale.
-    arrow(c.derivativeAt(u, 1), 0.25 / m, "#1f8a4c");
-    arrow(c.derivativeAt(u, 2), 0.05 / (m * m), "#d08a00");
+    // Derivatives per unit of u: the local t runs m times as fast as u, so dQ/du = m·dQ/dt
+    // and d²Q/du² = m²·d²Q/dt², drawn at fixed scales (stated in the panel).
+    arrow(c.derivativeAt(u, 1), TANGENT_SCALE * m, "#1f8a4c");
+    arrow(c.derivativeAt(u, 2), ACCELERATION_SCALE * m * m, "#d08a00");
     // The osculating circle: its centre is p + κN / κ², from the core's curvature vector.
     const [kx, ky] = c.curvatureVectorAt(u);
     const k2 = kx * kx + ky * ky;
@@ -227,19 +262,28 @@ export class Overlays {
     ctx.globalAlpha = 1;
   }
 
-  /** The in-betweens of one cycle as fading ghosts; the object at the key times solid. */
+  /** The in-betweens of one cycle as fading ghosts, each at its own scale; the object solid
+   *  where it passes the joints (the keys of the interpolating kinds). */
   onion(ctx, view, colors) {
     const { store, show } = this;
     const a = store.animation;
     const states = a.inbetweens(show.fps);
     const n = states.length / 3;
-    const scale = a.channelsAt(0).scale ?? 1;
-    for (let k = 0; k < n; k++) {
-      drawObject(ctx, states[3 * k], states[3 * k + 1], states[3 * k + 2], scale * 0.8, view, colors.object, 0.12 + 0.3 * (k / n));
+    if (n > MAX_ONION_FRAMES) {
+      throw new Error(`${n} in-betweens at ${show.fps} fps are too many to draw (at most ${MAX_ONION_FRAMES}); shorten the duration or lower the fps`);
     }
-    const keys = a.sampleStates(a.keyTimes);
-    for (let k = 0; k < keys.length; k += 3) {
-      drawObject(ctx, keys[k], keys[k + 1], keys[k + 2], scale * 0.9, view, colors.key, 0.9);
+    const scaleAt = (t) => a.channelsAt(t).scale ?? 1;
+    for (let k = 0; k < n; k++) {
+      const s = scaleAt(k / show.fps);
+      drawObject(ctx, states[3 * k], states[3 * k + 1], states[3 * k + 2], s * 0.8, view, colors.object, 0.12 + 0.3 * (k / n));
+    }
+    const times = a.jointTimes();
+    const keys = a.sampleStates(times);
+    for (let k = 0; k < times.length; k++) {
+      drawObject(ctx, keys[3 * k], keys[3 * k + 1], keys[3 * k + 2], scaleAt(times[k]) * 0.9, view, colors.key, 0.9);
     }
   }
 }
+
+/** The most in-betweens the onion skin draws: more is a smear, and a slow frame. */
+const MAX_ONION_FRAMES = 2000;

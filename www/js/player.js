@@ -16,7 +16,7 @@ const STYLE = `
   .bar { display: flex; gap: 0.5rem; align-items: center; padding: 0.3rem; }
   .bar[hidden], [hidden] { display: none; }
   input[type=range] { flex: 1; }
-  .error { color: #c93a24; padding: 0.5rem; }
+  .error { color: #c93a24; padding: 0.5rem; white-space: pre-line; }
 `;
 
 export class InbetweenPlayer extends HTMLElement {
@@ -57,11 +57,26 @@ export class InbetweenPlayer extends HTMLElement {
       this.playing = false;
       this.time = Number(e.target.value) * (this.scene?.duration ?? 1);
     });
-    this.$("select").addEventListener("change", (e) => this.setScene(withKind(this.scene, e.target.value, this.core)));
+    this.$("select").addEventListener("change", (e) => {
+      try {
+        this.setScene(withKind(this.scene, e.target.value, this.core));
+      } catch (err) {
+        this.fail("scene", `kind ${e.target.value}: ${err.message}`);
+      }
+      this.$("select").value = this.scene?.kind ?? "";
+    });
+    /** The messages shown inside the player, by source: controls, scene, start. */
+    this.errors = {};
+    /** Counts scene requests: only the latest may land. */
+    this.requests = 0;
   }
 
   async connectedCallback() {
-    this.core ??= await loadCore();
+    try {
+      this.core ??= await loadCore();
+    } catch (e) {
+      return this.fail("start", `inbetween could not start: ${e.message}`);
+    }
     this.view = new View(this.$("canvas"));
     this.applyControls();
     if (!this.scene && this.getAttribute("scene")) await this.loadUrl(this.getAttribute("scene"));
@@ -87,11 +102,13 @@ export class InbetweenPlayer extends HTMLElement {
     if (name === "scene" && value) this.loadUrl(value);
   }
 
-  /** Show an error inside the player (as text) instead of the stage. */
-  fail(message) {
+  /** Show (or, with null, clear) the error of `source` inside the player, as text. */
+  fail(source, message) {
+    this.errors[source] = message;
+    const shown = Object.values(this.errors).filter(Boolean);
     const p = this.$(".error");
-    p.textContent = message;
-    p.hidden = false;
+    p.textContent = shown.join("\n");
+    p.hidden = !shown.length;
   }
 
   /** The `controls` attribute: a comma-separated subset of CONTROLS (default: play,scrub). */
@@ -99,40 +116,62 @@ export class InbetweenPlayer extends HTMLElement {
     const raw = this.getAttribute("controls") ?? "play,scrub";
     const wanted = raw.split(",").map((s) => s.trim()).filter(Boolean);
     const unknown = wanted.filter((c) => !CONTROLS.includes(c));
-    if (unknown.length) this.fail(`controls: unknown ${unknown.join(", ")}; expected some of ${CONTROLS.join(", ")}`);
+    this.fail("controls", unknown.length ? `controls: unknown ${unknown.join(", ")}; expected some of ${CONTROLS.join(", ")}` : null);
     for (const el of this.shadowRoot.querySelectorAll("[data-control]")) el.hidden = !wanted.includes(el.dataset.control);
     this.$(".bar").hidden = !wanted.some((c) => CONTROLS.includes(c));
   }
 
+  /** Fetch a scene document and show it, unless a later request has been made meanwhile. */
   async loadUrl(url) {
+    const request = ++this.requests;
     try {
       const res = await fetch(new URL(url, document.baseURI));
       if (!res.ok) throw new Error(`scene: ${url} answered ${res.status}`);
-      await this.load(await res.json());
+      const text = await res.text();
+      if (request !== this.requests) return;
+      let doc;
+      try {
+        doc = JSON.parse(text);
+      } catch {
+        throw new Error(`scene: ${url} is not JSON`);
+      }
+      await this.load(doc, request);
     } catch (e) {
-      this.fail(e.message);
+      if (request === this.requests) this.fail("scene", e.message);
     }
   }
 
   /** Show a scene document ({ format, version, animation }); callable before the wasm is in. */
-  async load(doc) {
-    this.core ??= await loadCore();
+  async load(doc, request = ++this.requests) {
+    try {
+      this.core ??= await loadCore();
+    } catch (e) {
+      return this.fail("start", `inbetween could not start: ${e.message}`);
+    }
+    if (request !== this.requests) return;
     const validate = (spec) => new this.core.Animation(spec).free();
     try {
       this.setScene(fromDocument(doc, validate));
     } catch (e) {
-      this.fail(e.message);
+      this.fail("scene", e.message);
     }
   }
 
+  /** Show `scene`; throws (and keeps the one shown) when the core rejects it. */
   setScene(scene) {
     const animation = new this.core.Animation(animationSpec(scene));
-    const curve = new this.core.Curve(pathSpec(scene));
+    let curve;
+    try {
+      curve = new this.core.Curve(pathSpec(scene));
+    } catch (e) {
+      animation.free();
+      throw e;
+    }
     this.animation?.free();
     this.curve?.free();
     Object.assign(this, { scene, animation, curve });
     this.$("select").value = scene.kind;
-    this.$(".error").hidden = true;
+    this.fail("scene", null);
   }
 
   draw() {

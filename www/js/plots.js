@@ -53,8 +53,18 @@ export class Plots {
     this.data = null;
   }
 
-  /** Recompute the samples (after a change of the scene). */
+  /** Recompute the samples (after a change of the scene); a failure is shown in the plots. */
   update() {
+    try {
+      this.data = this.sample();
+      this.error = null;
+    } catch (e) {
+      this.data = null;
+      this.error = String(e?.message ?? e);
+    }
+  }
+
+  sample() {
     const { store } = this;
     const core = store.core;
     const kind = BASIS_OF[store.scene.kind];
@@ -65,35 +75,55 @@ export class Plots {
     }
     const a = store.animation;
     const d = a.duration;
+    const length = a.pathLength || 1;
     const dist = [], speed = [];
     for (let i = 0; i <= N; i++) {
       const t = (d * i) / N * (1 - 1e-12);
-      dist.push(a.distanceAt(t));
+      dist.push(a.distanceAt(t) / length);
       speed.push(a.speedAt(t));
     }
+    const vmax = Math.max(1e-9, ...speed);
     const ease = [...core.sampleEase(store.scene.ease, N + 1)];
-    this.data = {
-      blend, dist, speed, ease,
-      length: a.pathLength,
-      vmax: Math.max(1e-9, ...speed),
-      // The plots' vertical ranges: [0, 1] widened to whatever the curves overshoot.
-      blendRange: [Math.min(0, ...blend.flat()), Math.max(1, ...blend.flat())],
-      easeRange: [Math.min(0, ...ease), Math.max(1, ...ease)],
+    // Each plot's vertical range: [0, 1] widened to whatever its curves overshoot.
+    const range = (...ys) => [Math.min(0, ...ys), Math.max(1, ...ys)];
+    return {
+      blend, dist, ease,
+      speed: speed.map((v) => v / vmax),
+      blendRange: range(...blend.flat()),
+      motionRange: range(...dist),
+      easeRange: range(...ease),
     };
   }
 
-  draw(colors) {
-    if (!this.data) this.update();
+  /** Draw each plot through `part(name, f)`, so that one failing leaves the others drawn. */
+  draw(colors, part = (name, f) => f()) {
+    if (!this.data && !this.error) this.update();
     const { store, els, data } = this;
+    const failed = (canvas, message) => {
+      const box = setup(canvas);
+      box.ctx.fillStyle = colors.key;
+      box.ctx.font = "12px system-ui, sans-serif";
+      box.ctx.textBaseline = "top";
+      box.ctx.fillText(message.length > 60 ? message.slice(0, 59) + "…" : message, 6, 6);
+    };
+    const each = (name, canvas, f) => {
+      const message = part(name, () => {
+        if (this.error) throw new Error(this.error);
+        f();
+      });
+      if (message) failed(canvas, message);
+    };
     const d = store.scene.duration;
     const p = phase(store.scene, store.time) / d;
-    // The cursor of the blending functions is the object's local t in its segment.
-    const u = store.animation.uAt(store.time);
-    const m = store.curve.segmentCount;
-    const lt = Math.min(u * m - Math.min(Math.floor(u * m), m - 1), 1);
-    plot(setup(els.blend), data.blend, ["#2458d6", "#c93a24", "#1f8a4c", "#d08a00"], ...data.blendRange, lt, colors.fg);
-    const norm = (v, top) => v.map((x) => x / top);
-    plot(setup(els.motion), [norm(data.dist, data.length || 1), norm(data.speed, data.vmax)], [colors.curve, colors.key], 0, 1, p, colors.fg);
-    plot(setup(els.ease), [data.ease], [colors.object], ...data.easeRange, p, colors.fg);
+    each("blending functions plot", els.blend, () => {
+      // The cursor of the blending functions is the object's local t in its segment.
+      const u = store.animation.uAt(store.time);
+      const m = store.curve.segmentCount;
+      const lt = Math.min(u * m - Math.min(Math.floor(u * m), m - 1), 1);
+      plot(setup(els.blend), data.blend, ["#2458d6", "#c93a24", "#1f8a4c", "#d08a00"], ...data.blendRange, lt, colors.fg);
+    });
+    each("motion plot", els.motion, () =>
+      plot(setup(els.motion), [data.dist, data.speed], [colors.curve, colors.key], ...data.motionRange, p, colors.fg));
+    each("ease plot", els.ease, () => plot(setup(els.ease), [data.ease], [colors.object], ...data.easeRange, p, colors.fg));
   }
 }

@@ -148,36 +148,68 @@ export function fromDocument(doc, validate) {
 }
 
 /**
- * The scene as another kind with the same keys. Hermite's tangents and bezier's inner points
- * come from the Catmull-Rom spline through the keys, computed by the core.
+ * The scene as another kind. To Bézier and Hermite the curve is kept exactly where the core's
+ * Bézier form of the current curve gives it (every kind to Bézier; to Hermite wherever the
+ * curve is C1 in its segments' own t, else the mean of the two one-sided tangents); B-spline
+ * keys move to its joints, the points the new curve passes. Other switches keep the keys.
+ * Key times stay where the joints do.
  */
 export function withKind(scene, kind, core) {
-  const next = { ...scene, kind, tangents: null, handles: null, keyTimes: null };
-  if (kind === "hermite" || kind === "bezier") {
-    const cr = new core.Curve({
-      kind: "catmull-rom",
-      points: scene.keys.map((k) => [k.x, k.y]),
-      closed: scene.closed,
+  if (kind === scene.kind) return scene;
+  const next = { ...scene, kind, tangents: null, handles: null };
+  const exact = kind === "bezier" || kind === "hermite";
+  if (!exact) {
+    if (kind === "bspline" || scene.kind === "bspline") next.keyTimes = null;
+    return next;
+  }
+  const c = new core.Curve(pathSpec(scene));
+  const m = c.segmentCount;
+  const v = c.toBezier();
+  c.free();
+  const at = (k) => [v[2 * k], v[2 * k + 1]];
+  const joints = scene.closed ? m : m + 1;
+  if (scene.kind === "bspline") {
+    // The joints become the keys; each takes the angle and scale of the key nearest in order.
+    const n = scene.keys.length;
+    next.keys = Array.from({ length: joints }, (_, j) => {
+      const [x, y] = at(3 * j);
+      const near = scene.keys[Math.round((j * (n - 1)) / Math.max(1, joints - 1))];
+      return { ...near, x, y };
     });
-    if (kind === "hermite") {
-      const m = cr.segmentCount;
-      next.tangents = scene.keys.map((_, i) => [...cr.derivativeAt(i / m, 1)]);
-    } else {
-      const v = cr.toBezier();
-      next.handles = Array.from({ length: cr.segmentCount }, (_, i) => [
-        [v[6 * i + 2], v[6 * i + 3]],
-        [v[6 * i + 4], v[6 * i + 5]],
-      ]);
-    }
-    cr.free();
+  }
+  if (kind === "bezier") {
+    next.handles = Array.from({ length: m }, (_, i) => [at(3 * i + 1), at(3 * i + 2)]);
+  } else {
+    const out = (j) => (j < m ? [3 * (v[6 * j + 2] - v[6 * j]), 3 * (v[6 * j + 3] - v[6 * j + 1])] : null);
+    const inn = (j) => (j > 0 ? [3 * (v[6 * j] - v[6 * j - 2]), 3 * (v[6 * j + 1] - v[6 * j - 1])] : null);
+    next.tangents = Array.from({ length: joints }, (_, j) => {
+      const a = out(j) ?? inn(j);
+      const b = (scene.closed && j === 0 ? inn(m) : inn(j)) ?? a;
+      return [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2];
+    });
   }
   return next;
 }
 
-/** The scene with the closed flag changed, its extras re-derived where their count changes. */
+/** The scene with the closed flag changed; a Bézier's segments stay, the seam's is straight. */
 export function withClosed(scene, closed, core) {
   const next = { ...scene, closed, keyTimes: null };
-  return scene.kind === "bezier" ? withKind(next, "bezier", core) : next;
+  if (scene.kind !== "bezier" || closed === scene.closed) return next;
+  const keys = scene.keys;
+  if (!closed) {
+    next.handles = scene.handles.slice(0, keys.length - 1);
+    return next;
+  }
+  next.handles = [...scene.handles, straightHandles(keys[keys.length - 1], keys[0], core)];
+  return next;
+}
+
+/** Handles for a straight Bézier segment from key p to key q: the core's linear segment. */
+export function straightHandles(p, q, core) {
+  const c = new core.Curve({ kind: "linear", points: [[p.x, p.y], [q.x, q.y]] });
+  const v = c.toBezier();
+  c.free();
+  return [[v[2], v[3]], [v[4], v[5]]];
 }
 
 /** The fewest keys the scene's kind accepts. */

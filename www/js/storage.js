@@ -1,50 +1,153 @@
-// Keeping work: autosave to localStorage, files in and out, share links in the URL hash.
+// Keeping work: autosave to localStorage, files in and out, share links in the URL hash, and
+// a recovery slot for whatever something other than the person's own edit displaced.
 // Everything read from outside is parsed defensively and validated by the core before it
-// replaces the current scene.
+// replaces the current scene; nothing is written that the page could not read back.
 import { toDocument, fromDocument } from "./scene.js";
 
 export const STORAGE_KEY = "inbetween.scene";
-export const MAX_FILE_BYTES = 256 * 1024;
+export const RECOVERY_KEY = "inbetween.recovery";
+/** The one size limit: a scene document in its canonical form (compact JSON, UTF-8). */
+export const MAX_SCENE_BYTES = 256 * 1024;
+/** Raw text read from a file or link, before parsing: pretty files are larger than canonical. */
+export const MAX_TEXT_BYTES = 1024 * 1024;
 const HASH_PREFIX = "#scene=";
+const KB = (bytes) => `${Math.ceil(bytes / 1024)} KB`;
+
+const encoder = new TextEncoder();
+export const byteLength = (text) => encoder.encode(text).length;
+
+/** The canonical text of a scene: what autosave and share links hold. */
+export const canonicalText = (scene) => JSON.stringify(toDocument(scene));
+
+/** The exported file's text: the canonical document, pretty-printed. */
+export function sceneText(scene) {
+  return JSON.stringify(toDocument(scene), null, 2);
+}
+
+/** Null when `text` (a canonical scene text) fits the limit, else the reason it does not. */
+export function tooLarge(text) {
+  const n = byteLength(text);
+  return n > MAX_SCENE_BYTES ? `larger than ${KB(MAX_SCENE_BYTES)} (${KB(n)})` : null;
+}
 
 /** Parse a document's text into a scene, or throw an Error that says why not. */
 export function parseScene(text, validate) {
-  if (text.length > MAX_FILE_BYTES) throw new Error(`scene: larger than ${MAX_FILE_BYTES / 1024} KB`);
+  if (typeof text !== "string") throw new Error("scene: must be text");
+  if (text.length > MAX_TEXT_BYTES) throw new Error(`scene: larger than ${KB(MAX_TEXT_BYTES)} of text`);
   let doc;
   try {
     doc = JSON.parse(text);
   } catch (e) {
     throw new Error(`scene: not JSON (${e.message})`);
   }
-  return fromDocument(doc, validate);
+  const scene = fromDocument(doc, validate);
+  const big = tooLarge(canonicalText(scene));
+  if (big) throw new Error(`scene: ${big}`);
+  return scene;
 }
 
-export function sceneText(scene) {
-  return JSON.stringify(toDocument(scene), null, 2);
-}
-
-export function save(scene) {
+function read(key) {
   try {
-    localStorage.setItem(STORAGE_KEY, JSON.stringify(toDocument(scene)));
+    return localStorage.getItem(key);
+  } catch {
+    return null; // storage disabled: nothing saved to read
+  }
+}
+
+function write(key, text) {
+  try {
+    localStorage.setItem(key, text);
     return true;
   } catch {
-    return false; // storage full or disabled: the scene stays in memory
+    return false; // full or disabled
   }
 }
 
-/** The saved scene, null when there is none; throws when the saved entry is broken. */
+/** The saved scene's text, or null when there is none. */
+export const savedText = () => read(STORAGE_KEY);
+
+/**
+ * The saved scene, null when there is none. Throws when the saved entry is broken; the
+ * error's `text` is the entry, for the recovery slot.
+ */
 export function load(validate) {
-  let text = null;
+  const text = savedText();
+  if (text === null) return null;
   try {
-    text = localStorage.getItem(STORAGE_KEY);
-  } catch {
-    return null;
+    return parseScene(text, validate);
+  } catch (e) {
+    e.text = text;
+    throw e;
   }
-  return text === null ? null : parseScene(text, validate);
+}
+
+/** Keep `text` where the person can get it back: `reason` is "unreadable" or "link". */
+export function keepForRecovery(text, reason) {
+  return write(RECOVERY_KEY, JSON.stringify({ text, reason, at: new Date().toISOString() }));
+}
+
+/** The recovery slot `{ text, reason, at }`, or null. */
+export function recovery() {
+  const raw = read(RECOVERY_KEY);
+  if (raw === null) return null;
+  try {
+    const r = JSON.parse(raw);
+    if (r && typeof r.text === "string") return r;
+  } catch {
+    // an entry this page did not write: offer it as it is
+  }
+  return { text: raw, reason: "unreadable", at: "" };
+}
+
+export function clearRecovery() {
+  try {
+    localStorage.removeItem(RECOVERY_KEY);
+  } catch {
+    // nothing to clear
+  }
+}
+
+/**
+ * Autosave with retries: `save(text)` writes at once; when the write fails (storage full or
+ * disabled) it keeps the text and tries again every `retryMs` and on the next save, telling
+ * `onState(saved, error)` each time the state changes.
+ */
+export class Autosave {
+  constructor(onState = () => {}, retryMs = 5000) {
+    this.onState = onState;
+    this.retryMs = retryMs;
+    this.pending = null;
+    this.timer = null;
+    this.saved = true;
+    this.failed = false;
+  }
+
+  save(text) {
+    this.pending = text;
+    this.flush();
+  }
+
+  flush() {
+    if (this.pending === null) return;
+    const ok = write(STORAGE_KEY, this.pending);
+    if (ok) {
+      this.pending = null;
+      clearInterval(this.timer);
+      this.timer = null;
+    } else {
+      this.timer ??= setInterval(() => this.flush(), this.retryMs);
+    }
+    const recovered = ok && this.failed;
+    this.failed = !ok;
+    if (ok !== this.saved || recovered) {
+      this.saved = ok;
+      this.onState(ok, recovered);
+    }
+  }
 }
 
 function toBase64Url(text) {
-  const bytes = new TextEncoder().encode(text);
+  const bytes = encoder.encode(text);
   let bin = "";
   for (const b of bytes) bin += String.fromCharCode(b);
   return btoa(bin).replace(/\+/g, "-").replace(/\//g, "_").replace(/=+$/, "");
@@ -52,24 +155,29 @@ function toBase64Url(text) {
 
 function fromBase64Url(s) {
   const bin = atob(s.replace(/-/g, "+").replace(/_/g, "/"));
-  return new TextDecoder().decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
+  return new TextDecoder("utf-8", { fatal: true }).decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
 }
 
 /** The share link of a scene: this page with the scene in the hash. */
 export function shareUrl(scene, base = location.href) {
   const url = new URL(base);
-  url.hash = HASH_PREFIX.slice(1) + toBase64Url(JSON.stringify(toDocument(scene)));
+  url.hash = HASH_PREFIX.slice(1) + toBase64Url(canonicalText(scene));
   return url.href;
 }
 
+/** Whether a URL hash carries a scene. */
+export const hasScene = (hash) => hash.startsWith(HASH_PREFIX);
+
 /** The scene in a URL hash, null when there is none; throws when it is broken. */
 export function sceneFromHash(hash, validate) {
-  if (!hash.startsWith(HASH_PREFIX)) return null;
+  if (!hasScene(hash)) return null;
+  const data = hash.slice(HASH_PREFIX.length);
+  if (data.length > (MAX_TEXT_BYTES * 4) / 3 + 4) throw new Error(`share link: longer than ${KB(MAX_TEXT_BYTES)} of scene`);
   let text;
   try {
-    text = fromBase64Url(hash.slice(HASH_PREFIX.length));
+    text = fromBase64Url(data);
   } catch {
-    throw new Error("share link: the scene is not valid base64");
+    throw new Error("share link: not a scene link (its text is not base64url of UTF-8)");
   }
   return parseScene(text, validate);
 }

@@ -2,11 +2,13 @@
 // time, the selection. Views read it each frame; edits go through `commit` or a drag.
 import { animationSpec, pathSpec, defaultScene } from "./scene.js";
 import { History } from "./history.js";
-import { save } from "./storage.js";
+import { canonicalText, tooLarge } from "./storage.js";
 
 export class Store {
-  constructor(core, scene = defaultScene()) {
+  /** `autosave.save(text)` keeps each edit's canonical text; by default nothing is kept. */
+  constructor(core, scene = defaultScene(), { autosave = { save() {} } } = {}) {
     this.core = core;
+    this.autosave = autosave;
     this.history = new History();
     this.listeners = new Set();
     this.time = 0;
@@ -45,21 +47,30 @@ export class Store {
     if (this.selected >= this.scene.keys.length) this.selected = this.scene.keys.length - 1;
   }
 
-  /** Replace the scene; false (and nothing changed) when the core rejects it. */
+  /**
+   * Replace the scene; false (and nothing changed) when the core rejects it or, for an edit
+   * that is kept (`persist`), when its document would pass the size limit.
+   */
   set(next, { record = true, persist = true } = {}) {
     let built;
     const t0 = performance.now();
+    let text = null;
     try {
+      if (persist) {
+        text = canonicalText(next);
+        const big = tooLarge(text);
+        if (big) throw new Error(`That edit would make the scene ${big}; it was not applied.`);
+      }
       built = this.build(next);
     } catch (e) {
-      this.emit("error", e);
       this.pendingMs += performance.now() - t0;
+      this.emit("error", e);
       return false;
     }
     if (record) this.history.record(this.scene);
     this.scene = next;
     this.apply(built);
-    if (persist) save(next);
+    if (persist) this.autosave.save(text);
     this.emit("change"); // the views' own updates count as this edit's work too
     this.pendingMs += performance.now() - t0;
     return true;
@@ -79,12 +90,21 @@ export class Store {
     return this.set(next, { record: false, persist: false });
   }
 
+  /** The end of a drag: one undoable edit, kept; undone when it passes the size limit. */
   endDrag() {
-    if (this.dragStart !== null && this.dragStart !== JSON.stringify(this.scene)) {
-      this.history.record(JSON.parse(this.dragStart));
-      save(this.scene);
-    }
+    const start = this.dragStart;
     this.dragStart = null;
+    if (start === null || start === JSON.stringify(this.scene)) return;
+    const text = canonicalText(this.scene);
+    const big = tooLarge(text);
+    if (big) {
+      this.set(JSON.parse(start), { record: false, persist: false });
+      this.emit("error", new Error(`That edit would make the scene ${big}; it was not applied.`));
+      return;
+    }
+    this.history.record(JSON.parse(start));
+    this.autosave.save(text);
+    this.emit("change");
   }
 
   undo() {
@@ -101,7 +121,16 @@ export class Store {
     this.listeners.add([event, f]);
   }
 
+  /** Tell the listeners; one that throws is reported as an error, and the rest still run. */
   emit(event, data) {
-    for (const [e, f] of this.listeners) if (e === event) f(data);
+    for (const [e, f] of this.listeners) {
+      if (e !== event) continue;
+      try {
+        f(data);
+      } catch (err) {
+        if (event === "error") console.error(err);
+        else this.emit("error", err);
+      }
+    }
   }
 }

@@ -1,4 +1,6 @@
-// The timeline: play and pause, the scrubber, and the key times as marks to drag.
+// The timeline: play and pause, the scrubber, and the key times as marks to drag. One tab
+// stop: on the track, ←/→ scrub, [ and ] go to the previous/next key time (its mark becomes
+// current), Shift+←/→ retime the current mark, Escape lets it go.
 import { retime } from "./edits.js";
 
 /** The time within the cycle that the playhead shows for absolute time `t`. */
@@ -14,10 +16,15 @@ export class Timeline {
   constructor(store, els) {
     this.store = store;
     this.els = els; // { play, track, playhead, marks, readout }
-    this.marksFor = "";
+    /** The mark elements, reused while the key times change (a drag keeps its element). */
+    this.markEls = [];
+    /** The mark the keyboard retimes, or -1. */
+    this.current = -1;
     els.play.addEventListener("click", () => this.toggle());
     els.track.addEventListener("pointerdown", (e) => {
-      if (e.target.closest(".mark")) return;
+      if (e.button !== 0) return;
+      const mark = e.target.closest(".mark");
+      if (mark && !mark.disabled) return this.dragMark(e, Number(mark.dataset.index));
       this.scrubbing = true;
       els.track.setPointerCapture?.(e.pointerId);
       this.scrub(e);
@@ -26,18 +33,14 @@ export class Timeline {
     const stop = () => (this.scrubbing = false);
     els.track.addEventListener("pointerup", stop);
     els.track.addEventListener("pointercancel", stop);
-    els.track.addEventListener("keydown", (e) => {
-      const step = { ArrowLeft: -1, ArrowRight: 1 }[e.key];
-      if (!step || e.target.closest(".mark")) return;
-      this.pause();
-      const d = this.store.scene.duration;
-      this.store.time = Math.min(Math.max(phase(this.store.scene, this.store.time) + step * d * 0.01, 0), d);
-      e.preventDefault();
-    });
+    els.track.addEventListener("keydown", (e) => this.key(e));
   }
 
   toggle() {
-    this.store.playing = !this.store.playing;
+    const { store } = this;
+    // A single run that has ended starts again from the beginning.
+    if (!store.playing && store.scene.loop === "once" && store.time >= store.scene.duration) store.time = 0;
+    store.playing = !store.playing;
     this.render();
   }
 
@@ -57,45 +60,85 @@ export class Timeline {
     this.store.time = this.timeAt(e);
   }
 
-  /** Rebuild the key marks when the key times change. */
+  /** Drag key time `j` with the pointer: one undoable edit for the gesture. */
+  dragMark(e, j) {
+    const { store } = this;
+    const el = this.markEls[j];
+    this.current = j;
+    store.beginDrag();
+    el.setPointerCapture?.(e.pointerId);
+    const move = (ev) => store.drag(retime(store.scene, j, this.timeAt(ev)));
+    const up = () => {
+      el.removeEventListener("pointermove", move);
+      el.removeEventListener("pointerup", up);
+      el.removeEventListener("pointercancel", up);
+      store.endDrag();
+    };
+    el.addEventListener("pointermove", move);
+    el.addEventListener("pointerup", up);
+    el.addEventListener("pointercancel", up);
+    e.preventDefault();
+  }
+
+  key(e) {
+    const { store } = this;
+    const d = store.scene.duration;
+    const kt = store.animation.keyTimes;
+    const now = phase(store.scene, store.time);
+    const arrow = { ArrowLeft: -1, ArrowRight: 1 }[e.key];
+    if (arrow && e.shiftKey && this.current > 0 && this.current < kt.length - 1) {
+      store.commit(retime(store.scene, this.current, kt[this.current] + arrow * d * 0.01));
+    } else if (arrow) {
+      this.pause();
+      store.time = Math.min(Math.max(now + arrow * d * (e.shiftKey ? 0.1 : 0.01), 0), d);
+    } else if (e.key === "Home" || e.key === "End") {
+      this.pause();
+      store.time = e.key === "Home" ? 0 : d;
+    } else if (e.key === "[" || e.key === "]") {
+      // The previous or next key time from the playhead (a hair's width counts as on it).
+      const eps = d * 1e-9;
+      let j = -1;
+      if (e.key === "]") j = kt.findIndex((t) => t > now + eps);
+      else for (let i = kt.length - 1; i >= 0 && j < 0; i--) if (kt[i] < now - eps) j = i;
+      if (j < 0) j = e.key === "]" ? kt.length - 1 : 0;
+      this.pause();
+      this.current = j;
+      store.time = kt[j];
+    } else if (e.key === "Escape") {
+      this.current = -1;
+    } else return;
+    e.preventDefault();
+    this.render();
+  }
+
+  /** The key marks: one element per key time, moved (not rebuilt) as the times change. */
   marks() {
     const { store } = this;
     const kt = store.animation.keyTimes;
-    const sig = `${kt.join(",")}|${store.scene.duration}`;
-    if (sig === this.marksFor) return;
-    this.marksFor = sig;
     const d = store.scene.duration;
     const box = this.els.marks;
-    box.replaceChildren();
-    kt.forEach((t, j) => {
-      const fixed = j === 0 || j === kt.length - 1;
+    while (this.markEls.length > kt.length) this.markEls.pop().remove();
+    while (this.markEls.length < kt.length) {
       const b = document.createElement("button");
       b.type = "button";
-      b.className = fixed ? "mark fixed" : "mark";
-      b.style.left = `${(100 * t) / d}%`;
-      b.setAttribute("aria-label", `key time ${j + 1}: ${t.toFixed(2)} s${fixed ? "" : " (arrows to retime)"}`);
-      b.disabled = fixed;
-      if (!fixed) {
-        b.addEventListener("pointerdown", (e) => {
-          store.beginDrag();
-          b.setPointerCapture?.(e.pointerId);
-          const move = (ev) => store.drag(retime(store.scene, j, this.timeAt(ev)));
-          const up = () => {
-            b.removeEventListener("pointermove", move);
-            store.endDrag();
-          };
-          b.addEventListener("pointermove", move);
-          b.addEventListener("pointerup", up, { once: true });
-          e.stopPropagation();
-        });
-        b.addEventListener("keydown", (e) => {
-          const step = { ArrowLeft: -1, ArrowRight: 1 }[e.key];
-          if (!step) return;
-          store.commit(retime(store.scene, j, kt[j] + step * d * 0.01));
-          e.preventDefault();
-        });
-      }
+      b.tabIndex = -1; // the track is the one tab stop; its keys reach every mark
+      b.dataset.index = String(this.markEls.length);
       box.append(b);
+      this.markEls.push(b);
+    }
+    if (this.current >= kt.length) this.current = -1;
+    kt.forEach((t, j) => {
+      const b = this.markEls[j];
+      const fixed = j === 0 || j === kt.length - 1;
+      const cls = `mark${fixed ? " fixed" : ""}${j === this.current ? " current" : ""}`;
+      if (b.className !== cls) b.className = cls;
+      const left = `${(100 * t) / d}%`;
+      if (b.style.left !== left) b.style.left = left;
+      b.disabled = fixed;
+      const label = `key time ${j + 1}: ${t.toFixed(2)} s`;
+      if (b.getAttribute("aria-label") !== label) b.setAttribute("aria-label", label);
+      if (j === this.current) b.setAttribute("aria-current", "true");
+      else b.removeAttribute("aria-current");
     });
   }
 
@@ -107,6 +150,9 @@ export class Timeline {
     els.playhead.style.left = `${(100 * p) / d}%`;
     els.track.setAttribute("aria-valuenow", p.toFixed(2));
     els.track.setAttribute("aria-valuemax", String(d));
+    const kt = store.animation.keyTimes;
+    const mark = this.current >= 0 ? `, key time ${this.current + 1} of ${kt.length} current` : "";
+    els.track.setAttribute("aria-valuetext", `${p.toFixed(2)} s${mark}`);
     els.readout.textContent = `${p.toFixed(2)} / ${d.toFixed(2)} s`;
     els.play.textContent = store.playing ? "Pause" : "Play";
     els.play.setAttribute("aria-pressed", String(store.playing));

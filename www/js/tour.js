@@ -18,13 +18,13 @@ export const STEPS = [
   {
     title: "A Hermite segment",
     text: "A Hermite segment is fixed by two end points and the tangent (velocity) at each. Drag the square handles: they set the tangents, and the curve leaves and enters each key along them.",
-    scene: scene({ kind: "hermite", keys: [key(200, 400), key(760, 400)], tangents: [[600, -900], [600, 900]] }),
+    scene: scene({ kind: "hermite", keys: [key(200, 330), key(760, 330)], tangents: [[480, -720], [480, 720]] }),
     overlays: ["frenet"],
   },
   {
     title: "The same segment as a Bézier",
-    text: "The same cubic, written with four control points: the ends, and a third of each tangent along from them. The curve stays inside the polygon of its control points and touches only the ends.",
-    scene: scene({ kind: "bezier", keys: [key(200, 400), key(760, 400)], handles: [[[400, 100], [560, 100]]] }),
+    text: "The same cubic, written with four control points: the ends, and a third of each tangent along from them (P₀ + T₀/3 and P₁ − T₁/3). The curve stays inside the polygon of its control points and touches only the ends.",
+    scene: scene({ kind: "bezier", keys: [key(200, 330), key(760, 330)], handles: [[[360, 90], [600, 90]]] }),
     overlays: ["polygon"],
   },
   {
@@ -35,15 +35,15 @@ export const STEPS = [
   },
   {
     title: "B-splines and local control",
-    text: "A uniform cubic B-spline does not pass through its points (de Boor points); it is pulled towards them and is C2 everywhere. The dashed A-frames show how each segment's Bézier points come from thirds and midpoints of the legs. Moving one point changes only the four segments near it.",
+    text: "A cubic B-spline does not pass through its inner points (de Boor points); it is pulled towards them and is C2 everywhere, as the badges say. Clamped, as here (the end points repeated), it starts and ends at the first and last point. The dashed A-frames show how each segment's Bézier points come from thirds and midpoints of the legs. Moving one point changes only the four segments near it.",
     scene: scene({ kind: "bspline", keys: row([450, 150, 450, 150, 450, 150]), clamped: true }),
     overlays: ["polygon", "continuity"],
   },
   {
     title: "Catmull-Rom: through every key",
-    text: "Catmull-Rom splines pass through every key, with the tangent at each key parallel to the line joining its neighbours. They keep local control but are only C1. The dashed ghost is the B-spline on the same points, which does not interpolate.",
-    scene: scene({ kind: "catmull-rom", alpha: 0, keys: row([450, 150, 450, 150, 450, 150]) }),
-    overlays: ["ghost"],
+    text: "Catmull-Rom splines pass through every key, with the tangent at each key parallel to the line joining its neighbours. They keep local control but are in general only C1: the badges show the second derivative jumping at every joint (on evenly spaced, symmetric keys it can happen to match). The dashed ghost is the B-spline on the same points, which does not interpolate.",
+    scene: scene({ kind: "catmull-rom", alpha: 0, keys: [key(120, 420), key(250, 160), key(470, 450), key(580, 200), key(790, 380), key(860, 140)] }),
+    overlays: ["ghost", "continuity"],
     ghost: "bspline",
   },
   {
@@ -67,7 +67,7 @@ export const STEPS = [
   },
   {
     title: "Closed loops and wrap",
-    text: "A closed curve joins its last key back to the first with the same continuity as everywhere else, and the animation wraps around it seamlessly.",
+    text: "A closed curve joins its last key back to the first with the same continuity as at every other joint, and the animation wraps around it seamlessly. The badges say G1: with centripetal knots (α = 0.5) each segment has its own knot interval, so across a joint the tangent keeps its direction but not its length per unit of t. That is geometric continuity (G1), not parametric (C1): the curve is smooth, its parameter speed is not.",
     scene: { ...defaultScene(), orient: "path" },
     overlays: ["continuity"],
   },

@@ -44,4 +44,16 @@ export class View {
     ctx.clearRect(0, 0, this.canvas.width, this.canvas.height);
     ctx.setTransform(dpr * this.scale, 0, 0, dpr * this.scale, dpr * this.offset.x, dpr * this.offset.y);
   }
+
+  /** Lines of text at the stage's top-left, in screen pixels (the messages of failed parts). */
+  message(lines, color) {
+    const { ctx, dpr } = this;
+    ctx.save();
+    ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+    ctx.font = "600 13px system-ui, sans-serif";
+    ctx.textBaseline = "top";
+    ctx.fillStyle = color;
+    lines.forEach((l, i) => ctx.fillText(l.length > 140 ? l.slice(0, 139) + "…" : l, 8, 8 + 18 * i));
+    ctx.restore();
+  }
 }
