@@ -173,20 +173,22 @@ async function boot() {
   controls.render();
 
   // Time follows the clock from an anchor, so that long runs do not accumulate rounding.
+  // Paused, or moved by something else (a scrub, Play from the end), it re-anchors there.
   let anchor = clock.now();
   let base = store.time;
+  let shown = store.time;
   function frame() {
     requestAnimationFrame(frame); // first: nothing below can stop the loop
     const now = clock.now();
-    if (store.playing) store.time = base + (now - anchor) / 1000;
+    if (!store.playing || store.time !== shown) {
+      base = store.time;
+      anchor = now;
+    } else store.time = base + (now - anchor) / 1000;
     if (store.playing && store.scene.loop === "once" && store.time >= store.scene.duration) {
       store.time = store.scene.duration; // the end of a single run: Play starts it again
       store.playing = false;
     }
-    if (!store.playing) {
-      base = store.time;
-      anchor = now;
-    }
+    shown = store.time;
     const t0 = performance.now();
     // Each part draws on its own: one that throws shows its message in place, the rest draw.
     const errors = {};

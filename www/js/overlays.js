@@ -41,8 +41,8 @@ function dots(ctx, points, r, color) {
 }
 
 /** World units drawn per unit of dQ/du and of d²Q/du² by the tangent overlay. */
-export const TANGENT_SCALE = 0.04;
-export const ACCELERATION_SCALE = 0.004;
+export const TANGENT_SCALE = 0.08;
+export const ACCELERATION_SCALE = 0.008;
 
 /** Colour of a subdivision depth. */
 const depthColor = (d) => `hsl(${(d * 47) % 360} 70% 45%)`;

@@ -2,6 +2,7 @@
 // the current basis, distance and speed against time, and the ease. Samples come from the
 // core and are recomputed only when the scene changes.
 import { phase } from "./timeline.js";
+import { canvasMessage } from "./view.js";
 
 const BASIS_OF = { linear: "linear", hermite: "hermite", bezier: "bezier", bspline: "bspline", "catmull-rom": "catmull-rom", natural: "hermite" };
 const N = 120;
@@ -99,19 +100,12 @@ export class Plots {
   draw(colors, part = (name, f) => f()) {
     if (!this.data && !this.error) this.update();
     const { store, els, data } = this;
-    const failed = (canvas, message) => {
-      const box = setup(canvas);
-      box.ctx.fillStyle = colors.key;
-      box.ctx.font = "12px system-ui, sans-serif";
-      box.ctx.textBaseline = "top";
-      box.ctx.fillText(message.length > 60 ? message.slice(0, 59) + "…" : message, 6, 6);
-    };
     const each = (name, canvas, f) => {
       const message = part(name, () => {
         if (this.error) throw new Error(this.error);
         f();
       });
-      if (message) failed(canvas, message);
+      if (message) canvasMessage(canvas, message, colors.key);
     };
     const d = store.scene.duration;
     const p = phase(store.scene, store.time) / d;

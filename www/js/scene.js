@@ -214,6 +214,6 @@ export function straightHandles(p, q, core) {
 
 /** The fewest keys the scene's kind accepts. */
 export function minKeys(scene) {
-  if (scene.closed) return 3;
+  if (scene.closed) return scene.kind === "bezier" ? 2 : 3; // two Bézier segments make a lens
   return scene.kind === "bspline" && !scene.clamped ? 4 : 2;
 }

@@ -57,3 +57,19 @@ export class View {
     ctx.restore();
   }
 }
+
+/** A canvas cleared and showing one line of `message`: where a plot or view could not draw. */
+export function canvasMessage(canvas, message, color) {
+  const dpr = window.devicePixelRatio || 1;
+  const w = canvas.clientWidth, h = canvas.clientHeight;
+  canvas.width = Math.max(1, Math.round(w * dpr));
+  canvas.height = Math.max(1, Math.round(h * dpr));
+  const ctx = canvas.getContext("2d");
+  ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
+  ctx.clearRect(0, 0, w, h);
+  ctx.fillStyle = color;
+  ctx.font = "12px system-ui, sans-serif";
+  ctx.textBaseline = "top";
+  const max = Math.max(20, Math.floor(w / 6.5));
+  ctx.fillText(message.length > max ? message.slice(0, max - 1) + "…" : message, 6, 6);
+}

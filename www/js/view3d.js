@@ -2,6 +2,8 @@
 // 2D canvas, orbited by dragging. Three copies side by side carry the same quaternion keys,
 // interpolated by slerp, by the smooth quaternion spline (squad), and naively (lerp of the
 // components as given, which flips where a key comes in the other hemisphere).
+import { canvasMessage } from "./view.js";
+
 const MODES = [
   ["slerp", "slerp (C0)"],
   ["squad", "quaternion spline (C1)"],
@@ -30,16 +32,30 @@ export class View3D {
     canvas.addEventListener("pointercancel", up);
   }
 
-  /** The 3D path, its animation and its quaternion keys, from the scene (after a change). */
+  /** The 3D path, its animation and its quaternion keys, from the scene (after a change);
+   *  a failure is kept and shown where the view draws. */
   update() {
+    this.free();
+    try {
+      this.build();
+      this.error = null;
+    } catch (e) {
+      this.free();
+      this.error = String(e?.message ?? e);
+    }
+  }
+
+  build() {
     const { store } = this;
     const core = store.core;
-    this.free();
     const s = store.scene;
     const points = s.keys.map((k, i) => [k.x - 480, k.y - 300, 140 * Math.sin(1.7 * i)]);
-    const path = { kind: "catmull-rom", alpha: 0.5, points, closed: s.closed };
-    const animation = new core.Animation({ path, duration: s.duration, loop: "repeat", speed: s.speed, ease: s.ease });
+    // Two keys close into a lens as a Bézier, but the lifted path is a spline through keys.
+    const closed = s.closed && s.keys.length >= 3;
+    const path = { kind: "catmull-rom", alpha: 0.5, points, closed };
     const curve = new core.Curve(path);
+    this.built = { curve, animation: { free() {} } }; // freed if what follows throws
+    const animation = new core.Animation({ path, duration: s.duration, loop: "repeat", speed: s.speed, ease: s.ease });
     // One rotation per key: about a turning axis, by the key's angle plus a steady spin.
     // Every other key is given as −q, the same rotation from the other hemisphere.
     const keys = new Float64Array(4 * s.keys.length);
@@ -50,7 +66,7 @@ export class View3D {
       const sign = i % 2 ? -1 : 1;
       keys.set([(ax[0] / n) * Math.sin(a) * sign, (ax[1] / n) * Math.sin(a) * sign, (ax[2] / n) * Math.sin(a) * sign, Math.cos(a) * sign], 4 * i);
     });
-    this.built = { animation, curve, keys, samples: curve.sample(200), points, closed: s.closed };
+    this.built = { animation, curve, keys, samples: curve.sample(200), points, closed };
   }
 
   free() {
@@ -73,7 +89,11 @@ export class View3D {
   }
 
   draw(colors) {
-    if (!this.built) this.update();
+    if (!this.built && !this.error) this.update();
+    if (this.error) {
+      canvasMessage(this.canvas, this.error, colors.key);
+      throw new Error(this.error);
+    }
     const { canvas, store } = this;
     const { animation, keys, samples, points, closed } = this.built;
     const core = store.core;
