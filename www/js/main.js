@@ -132,6 +132,14 @@ async function boot() {
     }
   });
   const recovery = bindRecovery(store, validate, report);
+  autosave.onRecovery = () => recovery.render();
+  window.addEventListener("storage", (e) => {
+    if (e.key === storage.RECOVERY_KEY) recovery.render();
+    if (e.key === storage.STORAGE_KEY && e.newValue !== null && e.newValue !== autosave.known) {
+      report("Another tab saved its scene. This tab keeps its own on screen; at your next edit " +
+        "here the other tab's is kept for Recover.", false);
+    }
+  });
 
   /** A scene in the address: read once, then cleared from it; opening it is one undoable edit. */
   const openLink = () => {
@@ -236,9 +244,8 @@ function bindRecovery(store, validate, report) {
     const r = storage.recovery();
     button.hidden = dismiss.hidden = !r;
     if (!r) return;
-    button.textContent = readable(r)
-      ? (r.reason === "link" ? "Recover the scene from before the link" : "Recover the saved scene")
-      : "Download the unreadable saved scene";
+    const labels = { link: "Recover the scene from before the link", "other tab": "Recover the scene another tab saved" };
+    button.textContent = readable(r) ? labels[r.reason] ?? "Recover the saved scene" : "Download the unreadable saved scene";
   };
   button.addEventListener("click", () => {
     const r = storage.recovery();

@@ -81,7 +81,8 @@ export function load(validate) {
   }
 }
 
-/** Keep `text` where the person can get it back: `reason` is "unreadable" or "link". */
+/** Keep `text` where the person can get it back: `reason` is "unreadable", "link" or
+ *  "other tab" (a scene another tab saved, about to be overwritten by this one's). */
 export function keepForRecovery(text, reason) {
   return write(RECOVERY_KEY, JSON.stringify({ text, reason, at: new Date().toISOString() }));
 }
@@ -113,9 +114,13 @@ export function clearRecovery() {
  * `onState(saved, error)` each time the state changes.
  */
 export class Autosave {
-  constructor(onState = () => {}, retryMs = 5000) {
+  /** `known` is the saved text this page has seen (read at load, or written since). */
+  constructor(onState = () => {}, { retryMs = 5000, known = savedText() } = {}) {
     this.onState = onState;
+    /** Called when a text is put in the recovery slot. */
+    this.onRecovery = () => {};
     this.retryMs = retryMs;
+    this.known = known;
     this.pending = null;
     this.timer = null;
     this.saved = true;
@@ -129,8 +134,15 @@ export class Autosave {
 
   flush() {
     if (this.pending === null) return;
+    // Another tab's save, which this page never saw, is kept before it is overwritten.
+    const current = savedText();
+    if (current !== null && current !== this.known && current !== this.pending) {
+      keepForRecovery(current, "other tab");
+      this.onRecovery();
+    }
     const ok = write(STORAGE_KEY, this.pending);
     if (ok) {
+      this.known = this.pending;
       this.pending = null;
       clearInterval(this.timer);
       this.timer = null;
