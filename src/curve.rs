@@ -13,6 +13,7 @@ use crate::arclen::ArcTable;
 use crate::cubic::CubicBez;
 use crate::error::{finite, SpecError};
 use crate::kinds::{self, check_count};
+use crate::nearest::{self, nearest_on_cubic};
 use crate::number::Num;
 use crate::segment::Segment;
 use crate::spec::{CurveSpec, Kind};
@@ -455,93 +456,50 @@ impl Curve {
             .collect()
     }
 
-    /// The `u` of the curve point nearest to `p`, and the distance. `u` is exact to 1e-12
-    /// in each segment's `t` (so to 1e-12/m in `u`) wherever the nearest point is unique.
+    /// The `u` of the curve point nearest to `p`, and the distance: exact by construction,
+    /// each segment's candidates being the roots of the quintic `(Q − p)·Q′` and its ends
+    /// (see [`crate::nearest`]). The distance `d` returned is that of `Q(u)` and satisfies
+    /// `d² ≤ d_min² + NEAREST_ACCURACY · S²` with `NEAREST_ACCURACY = 2⁻⁴⁰` and `S` the
+    /// farthest Bézier control point, from `p`, of the segment holding the nearest point
+    /// (`S ≤ d_min + size()`): so `d − d_min ≤ 2⁻⁴⁰ S² / (d + d_min)`. Any finite `p` is
+    /// computed without overflow (the problem is scaled); a non-finite `p` gives `u = 0`
+    /// and a distance of ∞ (NaN for NaN). Of points equally near, the least `u` is returned.
     pub fn nearest(&self, p: DVec3) -> (f64, f64) {
-        let mut best = (0.0, f64::INFINITY);
-        for (i, seg) in self.segments.iter().enumerate() {
-            // The control polygon's bounding box holds the segment: skip it when even the
-            // box is farther than the best point found so far.
+        if !p.is_finite() {
+            return (0.0, if p.is_nan() { f64::NAN } else { f64::INFINITY });
+        }
+        // The control polygon's bounding box holds the segment: a segment whose box is
+        // farther than the best point found so far is skipped. The nearest box goes first.
+        let box_distance = |seg: &Segment| {
             let b = seg.bez.to_array();
             let lo = b[1..].iter().fold(b[0], |a, q| a.min(*q));
             let hi = b[1..].iter().fold(b[0], |a, q| a.max(*q));
-            if p.clamp(lo, hi).distance(p) >= best.1 {
+            nearest::length(p.clamp(lo, hi) - p)
+        };
+        let (first, _) =
+            self.segments
+                .iter()
+                .enumerate()
+                .fold((0, f64::INFINITY), |(bi, bd), (i, seg)| {
+                    let d = box_distance(seg);
+                    if d < bd {
+                        (i, d)
+                    } else {
+                        (bi, bd)
+                    }
+                });
+        let (t, d) = nearest_on_cubic(&self.segments[first].bez, p);
+        let mut best = (self.u_of(first, t), d);
+        for (i, seg) in self.segments.iter().enumerate() {
+            if i == first || box_distance(seg) > best.1 {
                 continue;
             }
-            let (t, d) = nearest_on_segment(seg, p);
-            if d < best.1 {
-                best = (self.u_of(i, t), d);
+            let (t, d) = nearest_on_cubic(&seg.bez, p);
+            let u = self.u_of(i, t);
+            if d < best.1 || (d == best.1 && u < best.0) {
+                best = (u, d);
             }
         }
         best
     }
-}
-
-/// Samples per segment for the coarse search of [`nearest_on_segment`]: enough that each
-/// interval holds at most one local minimum of the distance for the cubics drawn by hand.
-const NEAREST_SAMPLES: usize = 24;
-
-/// The nearest point of one segment: coarse samples, then a safeguarded Newton iteration on
-/// `f(t) = (Q(t) − p) · Q′(t) = 0` in each bracket around a sampled local minimum.
-fn nearest_on_segment(seg: &Segment, p: DVec3) -> (f64, f64) {
-    let dist2 = |t: f64| seg.eval(t).distance_squared(p);
-    let n = NEAREST_SAMPLES;
-    let d: Vec<f64> = (0..=n).map(|k| dist2(k as f64 / n as f64)).collect();
-    let mut best = if d[n] < d[0] {
-        (1.0, d[n])
-    } else {
-        (0.0, d[0])
-    };
-    for k in 0..=n {
-        let left = if k == 0 { f64::INFINITY } else { d[k - 1] };
-        let right = if k == n { f64::INFINITY } else { d[k + 1] };
-        if d[k] > left || d[k] > right {
-            continue;
-        }
-        let lo = k.saturating_sub(1) as f64 / n as f64;
-        let hi = (k + 1).min(n) as f64 / n as f64;
-        let t = refine(seg, p, lo, hi, k as f64 / n as f64);
-        let dt = dist2(t);
-        if dt < best.1 {
-            best = (t, dt);
-        }
-    }
-    (best.0, best.1.sqrt())
-}
-
-/// A zero of `f(t) = (Q(t) − p)·Q′(t)` in `[lo, hi]` (or the better end when `f` keeps its
-/// sign there): Newton steps, falling back to bisection when a step leaves the bracket.
-fn refine(seg: &Segment, p: DVec3, mut lo: f64, mut hi: f64, mut t: f64) -> f64 {
-    let f = |t: f64| (seg.eval(t) - p).dot(seg.deriv(t));
-    let (flo, fhi) = (f(lo), f(hi));
-    if flo > 0.0 && fhi > 0.0 {
-        return lo;
-    }
-    if flo < 0.0 && fhi < 0.0 {
-        return hi;
-    }
-    if flo > 0.0 {
-        return lo; // a local maximum bracket: the minimum is elsewhere
-    }
-    for _ in 0..100 {
-        let (q, d1, d2) = (seg.eval(t) - p, seg.deriv(t), seg.deriv2(t));
-        let ft = q.dot(d1);
-        if ft < 0.0 {
-            lo = t;
-        } else {
-            hi = t;
-        }
-        let fp = d1.length_squared() + q.dot(d2);
-        let newton = t - ft / fp;
-        let next = if fp > 0.0 && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if (next - t).abs() <= 1e-15 || hi - lo <= 1e-15 {
-            return next;
-        }
-        t = next;
-    }
-    t
 }

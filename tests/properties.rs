@@ -3,8 +3,9 @@
 
 mod common;
 
-use common::close;
+use common::{close, nearest_reference};
 use glam::DVec3;
+use inbetween::nearest::NEAREST_ACCURACY;
 use inbetween::{Continuity, Curve, CurveSpec, Kind};
 use proptest::prelude::*;
 
@@ -150,15 +151,48 @@ proptest! {
         }
     }
 
+    /// The curve's bound: `d² ≤ d_min² + NEAREST_ACCURACY · S²` with `S ≤ d_min + size`; any
+    /// sample's distance is an upper bound of `d_min` (to the rounding of its coordinates).
     #[test]
     fn nearest_is_never_beaten_by_dense_sampling(p in keys(2, 8), q in prop::collection::vec(-1200.0..1200.0f64, 2)) {
         let c = build(Kind::CatmullRom, &p, false, 0.5);
         let target = v(&q);
         let (u, d) = c.nearest(target);
-        prop_assert!((c.point_at(u).distance(target) - d).abs() <= 1e-9 * c.size().max(1.0));
+        let round = 16.0 * f64::EPSILON * (target.length() + c.size());
+        prop_assert!((c.point_at(u).distance(target) - d).abs() <= round);
+        let reach = d + c.size();
         for k in 0..=4000 {
-            let s = c.point_at(k as f64 / 4000.0).distance(target);
-            prop_assert!(s >= d - 1e-9 * c.size().max(1.0), "sample {} beats nearest {} by {}", k, d, d - s);
+            let s = c.point_at(k as f64 / 4000.0).distance(target) + round;
+            prop_assert!(d * d <= s * s + NEAREST_ACCURACY * reach * reach, "sample {} beats nearest {} by {}", k, d, d - s);
+        }
+    }
+
+    /// Random cubics, a control point sometimes repeated (zero speed at an end, or a cusp),
+    /// and random points near them and on them, against the reference.
+    #[test]
+    fn nearest_on_random_cubics_is_exact_within_its_bound(
+        p in keys3(4, 5), q in prop::collection::vec(-1200.0..1200.0f64, 3), dup in 0usize..6,
+        on in 0.0..=1.0f64, flat: bool,
+    ) {
+        let mut pts = p.clone();
+        if dup < 3 {
+            pts[dup + 1] = pts[dup].clone();
+        }
+        if flat {
+            for r in &mut pts {
+                r[2] = 0.0;
+            }
+        }
+        let c = build(Kind::Bezier, &pts, false, 0.0);
+        let bez = c.segments()[0].bez;
+        for target in [v(&q), bez.eval(on)] {
+            let target = if flat { DVec3::new(target.x, target.y, 0.0) } else { target };
+            let (u, d) = c.nearest(target);
+            let s = bez.to_array().iter().map(|v| v.distance(target)).fold(0.0, f64::max);
+            let round = 16.0 * f64::EPSILON * (target.length() + s);
+            prop_assert!((c.point_at(u).distance(target) - d).abs() <= round);
+            let r = nearest_reference(&bez, target) + round;
+            prop_assert!(d * d <= r * r + NEAREST_ACCURACY * s * s, "{} on {:?}: {} vs {}", target, bez, d, r);
         }
     }
 }
