@@ -148,9 +148,9 @@ impl Curve {
             let mut total = 0.0;
             for seg in self.segments() {
                 density_table(seg, tol, &mut table);
-                total += estimate(&table, tol);
+                total += estimate(&table, tol).ceil().max(1.0);
             }
-            if total >= MAX_FLATTEN_POINTS as f64 {
+            if total.ceil() >= MAX_FLATTEN_POINTS as f64 {
                 return Err(too_many("tolerance"));
             }
         }
@@ -265,10 +265,11 @@ fn refine_density(
     right
 }
 
-/// The estimated number of chords, `⌈∫ density / √(8τ)⌉ ≥ 1`.
+/// The estimated number of chords, `∫ density / √(8τ)` (not rounded: 0 for a straight
+/// segment).
 fn estimate(table: &[Node], tol: f64) -> f64 {
     let total = table.last().map_or(0.0, |e| e.cum);
-    (total / (8.0 * tol).sqrt()).ceil().max(1.0)
+    total / (8.0 * tol).sqrt()
 }
 
 /// The parameters `0 = t0 < … < tn = 1` at equal steps of the density's integral. Between
@@ -325,7 +326,9 @@ fn candidate_at_least(n: usize) -> usize {
 /// Append the polyline of one segment after its first point: the fewest `n`, from the
 /// density's estimate upwards, whose placement keeps every chord within `tol`. Taking the
 /// least passing `n` makes the count monotone: a placement that passes at one tolerance
-/// passes at every larger one, and the estimate only grows as the tolerance shrinks.
+/// passes at every larger one, and the estimate only grows as the tolerance shrinks. The
+/// count starts at one chord: a straight segment (estimate 0) is its own chord, and where
+/// the estimate is below 2 the single chord is tried first (one check of its bound).
 fn segment_polyline(
     seg: &Segment,
     table: &[Node],
@@ -336,11 +339,15 @@ fn segment_polyline(
 ) -> Result<(), SpecError> {
     // Start a little above the estimate: the κL²/8 model is asymptotic, and a first try
     // that passes saves a second pass over the segment.
-    let first = (estimate(table, tol) * START_MARGIN).ceil();
+    let first = (estimate(table, tol) * START_MARGIN).ceil().max(1.0);
     if first.is_nan() || first > budget as f64 {
         return Err(too_many("tolerance")); // also where the estimate is not finite
     }
-    let mut n = candidate_at_least(first as usize);
+    let mut n = if first <= 2.0 {
+        1
+    } else {
+        candidate_at_least(first as usize)
+    };
     let mut ts = Vec::with_capacity(n + 1);
     let start = out.len();
     let at = |t: f64| {

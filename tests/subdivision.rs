@@ -182,3 +182,25 @@ fn bad_epsilon_and_tolerance_are_errors() {
         .unwrap_err();
     assert!(e.rule.contains("exceed"), "{e}");
 }
+
+#[test]
+fn straight_and_gentle_segments_take_one_chord() {
+    // A straight two-point line, and four collinear keys: one chord a segment.
+    let line = curve(Kind::Linear, &[[0.0, 0.0], [100.0, 50.0]], false);
+    assert_eq!(line.flatten_tolerance(0.1).unwrap().len(), 2);
+    let keys = [[0.0, 0.0], [10.0, 5.0], [30.0, 15.0], [35.0, 17.5]];
+    for kind in [Kind::Linear, Kind::CatmullRom, Kind::Natural] {
+        let poly = curve(kind, &keys, false).flatten_tolerance(0.1).unwrap();
+        assert_eq!(poly.len(), 4, "{kind:?}: {poly:?}");
+    }
+    // A gentle arc: 3(1 − s)s·1 strays at most ¾ from its chord, so at tolerance ¾ and above
+    // one chord holds the bound, and below it one does not.
+    let gentle = bezier([[0.0, 0.0], [33.0, 1.0], [66.0, 1.0], [100.0, 0.0]]);
+    for tol in [0.75, 0.8, 1.0, 5.0] {
+        assert_eq!(gentle.flatten_tolerance(tol).unwrap().len(), 2, "at {tol}");
+    }
+    assert!(gentle.flatten_tolerance(0.7).unwrap().len() > 2);
+    // A point: one chord of length zero.
+    let point = bezier([[5.0, 5.0]; 4]);
+    assert_eq!(point.flatten_tolerance(0.1).unwrap().len(), 2);
+}
