@@ -699,7 +699,8 @@ impl Animation {
     /// CSS `@keyframes` named `name` that move an element along one cycle: `translate`
     /// (and `rotate`) keyframes, linear between them, placed by halving the cycle until the
     /// straight moves between keyframes stay within [`CSS_POSITION_TOLERANCE`] of the
-    /// path's size of the animation (checked at 8 points of every piece). A comment gives
+    /// path's size of the animation (checked at 8 points of every piece), and at least
+    /// the path's [`Curve::resolution`] (a path of size 0 gets two keyframes). A comment gives
     /// the `animation` declaration that plays it with this loop mode.
     pub fn to_css_keyframes(&self, name: &str) -> Result<String, SpecError> {
         let ident = name.len() <= 100
@@ -716,7 +717,7 @@ impl Animation {
             return Err(SpecError::new("name", rule));
         }
         let d = self.duration;
-        let tol = CSS_POSITION_TOLERANCE * self.path.size().max(f64::MIN_POSITIVE);
+        let tol = self.path.relative_tolerance(CSS_POSITION_TOLERANCE);
         let times = self.sample_times(d * (1.0 - 1e-12), tol);
         let count = match self.looping {
             LoopMode::Once => "1 forwards",
@@ -762,8 +763,10 @@ impl Animation {
 
     /// Times from 0 to `end`, halving until the straight moves between consecutive times stay
     /// within `tol` of the animation (checked at 8 points of every piece): the keyframes of
-    /// the CSS and glTF exports.
+    /// the CSS and glTF exports. At most `2¹⁸ + 1` times; `tol` is floored at the path's
+    /// resolution, below which rounding alone would send every piece to that depth.
     pub(crate) fn sample_times(&self, end: f64, tol: f64) -> Vec<f64> {
+        let tol = tol.max(self.path.resolution());
         let mut out = vec![0.0];
         self.halve(0.0, end, tol, 0, &mut out);
         out

@@ -28,6 +28,15 @@ pub const MAX_COORDINATE: f64 = 1e100;
 /// ulps (~1e-15); any real break is far larger.
 pub const CONTINUITY_TOLERANCE: f64 = 1e-9;
 
+/// The finest distance a tolerance may ask for, relative to the largest coordinate magnitude
+/// of the curve's control points. The curve's points are computed to a few ulps (2.2e-16
+/// each) of that magnitude, so a tolerance below about 1e-15 of it can never be met and
+/// halving against it runs to its depth limit everywhere (a path of size 0 at
+/// `[123.456, 0]` once gave 2¹⁸ CSS keyframes, 17 MB). Every tolerance given relative to the
+/// curve's size is floored here ([`Curve::relative_tolerance`]); 1e-12 keeps a margin of a
+/// thousand over the rounding.
+pub const ROUNDING_FLOOR: f64 = 1e-12;
+
 /// A spline curve, built and validated from a [`CurveSpec`].
 #[derive(Clone, Debug)]
 pub struct Curve {
@@ -36,6 +45,8 @@ pub struct Curve {
     closed: bool,
     segments: Vec<Segment>,
     size: f64,
+    /// The largest coordinate magnitude of the control points.
+    magnitude: f64,
     /// The arc-length table, built on first use (see [`crate::arclen`]).
     pub(crate) arc: OnceCell<ArcTable>,
 }
@@ -223,10 +234,10 @@ impl Curve {
             .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| {
                 (lo.min(p), hi.max(p))
             });
-        let size = if segments.is_empty() {
-            0.0
+        let (size, magnitude) = if segments.is_empty() {
+            (0.0, 0.0)
         } else {
-            lo.distance(hi)
+            (lo.distance(hi), lo.abs().max(hi.abs()).max_element())
         };
         Curve {
             kind,
@@ -234,6 +245,7 @@ impl Curve {
             closed,
             segments,
             size,
+            magnitude,
             arc: OnceCell::new(),
         }
     }
@@ -263,6 +275,19 @@ impl Curve {
     /// which relative tolerances are judged.
     pub fn size(&self) -> f64 {
         self.size
+    }
+
+    /// The finest distance f64 resolves at this curve's coordinates:
+    /// [`ROUNDING_FLOOR`] times their largest magnitude, and at least the smallest positive
+    /// normal `f64`.
+    pub fn resolution(&self) -> f64 {
+        (ROUNDING_FLOOR * self.magnitude).max(f64::MIN_POSITIVE)
+    }
+
+    /// `relative · size()`, floored at [`Curve::resolution`]: the tolerance the exports
+    /// halve against, which a path of size 0 must also have.
+    pub fn relative_tolerance(&self, relative: f64) -> f64 {
+        (relative * self.size).max(self.resolution())
     }
 
     /// `u` clamped (open) or wrapped (closed) into `[0, 1]`.

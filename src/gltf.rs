@@ -6,7 +6,8 @@
 //! segment is a cubic in time, with glTF's tangents the segment's derivatives per second
 //! (`Q′(0)/Δ` out of a key, `Q′(1)/Δ` into the next). Everything else is sampled for a
 //! `LINEAR` sampler at times placed by halving until the straight moves stay within
-//! [`GLTF_TOLERANCE`] of the path's size. Rotations are always sampled, 32 per segment
+//! [`GLTF_TOLERANCE`] of the path's size (floored at its
+//! [`crate::Curve::resolution`]). Rotations are always sampled, 32 per segment
 //! (glTF slerps between them). Numbers are f32, as glTF requires: about 6e-8 relative.
 
 use crate::animation::Animation;
@@ -120,7 +121,7 @@ impl Animation {
                 "CUBICSPLINE",
             )
         } else {
-            let tol = GLTF_TOLERANCE * path.size().max(f64::MIN_POSITIVE);
+            let tol = path.relative_tolerance(GLTF_TOLERANCE);
             let times = self.sample_times(self.duration(), tol);
             let values: Vec<f32> = times
                 .iter()

@@ -505,3 +505,37 @@ fn css_keyframes_follow_the_animation_within_half_a_percent() {
     assert_eq!(a.to_css_keyframes("9lives").unwrap_err().field, "name");
     assert_eq!(a.to_css_keyframes("a b").unwrap_err().field, "name");
 }
+
+/// Exports sample until straight moves stay within a tolerance relative to the path's size;
+/// a path of size 0 (or below what f64 resolves at its coordinates) still has a floor, so a
+/// few keyframes are enough rather than 2¹⁸.
+#[test]
+fn exports_of_a_degenerate_path_stay_small() {
+    let paths = [
+        r#"{"kind":"linear","points":[[123.456,0],[123.456,0]]}"#,
+        r#"{"kind":"catmull-rom","points":[[1e90,-1e90],[1e90,-1e90],[1e90,-1e90]]}"#,
+        r#"{"kind":"natural","points":[[1e6,0,5],[1e6,1e-12,5],[1e6,0,5]]}"#,
+        r#"{"kind":"linear","points":[[0,0],[1e-300,0]]}"#,
+    ];
+    for path in paths {
+        for ease in ["linear", "bounce-in", "elastic-out"] {
+            for speed in ["keyed", "constant"] {
+                let a = anim(&format!(
+                    r#"{{"path":{path},"duration":1,"ease":"{ease}","speed":"{speed}"}}"#
+                ))
+                .unwrap();
+                let css = a.to_css_keyframes("k").unwrap();
+                let frames = css.lines().filter(|l| l.contains("% {")).count();
+                assert!(frames <= 3, "{path} {ease} {speed}: {frames} CSS keyframes");
+                if !path.contains("1e90") {
+                    let gltf = a.to_gltf();
+                    assert!(
+                        gltf.len() < 2000,
+                        "{path} {ease} {speed}: {} bytes",
+                        gltf.len()
+                    );
+                }
+            }
+        }
+    }
+}
