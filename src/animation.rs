@@ -12,13 +12,13 @@
 //! path and carries it on around a closed one. Rotations and channels are evaluated at the
 //! same segment and local `t` as the position, so they share the path's kind and timing.
 
-use crate::curve::{coordinate, Curve};
+use crate::curve::{coordinate, Curve, MAX_COORDINATE};
 use crate::data::{self, Data, Fields};
 use crate::ease::Ease;
 use crate::error::{finite, SpecError};
 use crate::number::Num;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
-use crate::spec::{CurveSpec, Kind};
+use crate::spec::{at_most, CurveSpec, Kind, MAX_POINTS};
 use glam::{DQuat, DVec3};
 
 /// How the object's progress maps onto the path.
@@ -140,6 +140,19 @@ impl AnimationSpec {
     fn read(d: Data) -> Result<Self, SpecError> {
         let what = "an animation spec object { path, duration, … }";
         let mut f = Fields::new(d, Self::FIELDS, what)?;
+        // Every list is counted before any is read (reading copies them, rotations and
+        // channels one value at a time). A closed path of MAX_POINTS points has one key time
+        // more.
+        let key_times = f.take("keyTimes");
+        at_most("keyTimes", &key_times, MAX_POINTS + 1, "times")?;
+        let rotations = f.take("rotations");
+        at_most("rotations", &rotations, MAX_POINTS, "rotations")?;
+        let channels = f.take("channels");
+        if let Data::Object(fields) = &channels {
+            for (name, values) in fields {
+                at_most(&format!("channels.{name}"), values, MAX_POINTS, "values")?;
+            }
+        }
         let path = CurveSpec::read(f.require("path")?).map_err(|e| e.within("path"))?;
         let duration = data::number("duration", f.require("duration")?)?.unwrap_or(f64::NAN);
         let speeds = [("keyed", Speed::Keyed), ("constant", Speed::Constant)];
@@ -153,7 +166,7 @@ impl AnimationSpec {
             Data::Null => None,
             d => Some(Ease::from_data(d)?),
         };
-        let channels = match f.take("channels") {
+        let channels = match channels {
             Data::Null => None,
             Data::Object(fields) => {
                 let mut out = Vec::with_capacity(fields.len());
@@ -169,12 +182,12 @@ impl AnimationSpec {
         Ok(AnimationSpec {
             path,
             duration,
-            key_times: data::numbers("keyTimes", f.take("keyTimes"))?,
+            key_times: data::numbers("keyTimes", key_times)?,
             speed: data::choice("speed", f.take("speed"), &speeds)?.unwrap_or_default(),
             ease,
             looping: data::choice("loop", f.take("loop"), &loops)?.unwrap_or_default(),
             orient: data::choice("orient", f.take("orient"), &orients)?.unwrap_or_default(),
-            rotations: Value::read_all("rotations", f.take("rotations"))?,
+            rotations: Value::read_all("rotations", rotations)?,
             channels,
         })
     }
@@ -252,8 +265,9 @@ pub struct Animation {
 }
 
 fn increasing(field: &str, v: &[f64], first: f64, last: f64) -> Result<(), SpecError> {
-    for (i, x) in v.iter().enumerate() {
-        finite(&format!("{field}[{i}]"), *x)?;
+    // Named only on failure: a name for each of a million times is slow to build.
+    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        finite(&format!("{field}[{i}]"), v[i])?;
     }
     if v[0] != first {
         return Err(SpecError::new(
@@ -377,7 +391,12 @@ impl Animation {
             let mut angles = Vec::with_capacity(n);
             for (i, k) in keys.iter().enumerate() {
                 match k {
-                    Value::Scalar(a) => angles.push(coordinate(&format!("rotations[{i}]"), *a)?),
+                    Value::Scalar(a) if a.is_finite() && a.abs() <= MAX_COORDINATE => {
+                        angles.push(*a)
+                    }
+                    Value::Scalar(a) => {
+                        coordinate(&format!("rotations[{i}]"), *a)?;
+                    }
                     Value::Vector(_) => {
                         let rule = "a 2D rotation is an angle in radians";
                         return Err(SpecError::new(format!("rotations[{i}]"), rule));
@@ -409,18 +428,19 @@ impl Animation {
         let smooth = spec.path.kind != Kind::Linear;
         let mut quats = Vec::with_capacity(n);
         for (i, k) in keys.iter().enumerate() {
-            let field = format!("rotations[{i}]");
+            // Named only on failure.
+            let field = || format!("rotations[{i}]");
             let v = match k {
                 Value::Vector(v) if v.len() == 4 => v,
                 _ => {
                     return Err(SpecError::new(
-                        field,
+                        field(),
                         "a 3D rotation is a unit quaternion [x, y, z, w]",
                     ))
                 }
             };
-            for (j, x) in v.iter().enumerate() {
-                finite(&format!("{field}[{j}]"), *x)?;
+            if let Some(j) = v.iter().position(|x| !x.is_finite()) {
+                finite(&format!("{}[{j}]", field()), v[j])?;
             }
             let q = DQuat::from_xyzw(v[0], v[1], v[2], v[3]);
             if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
@@ -429,7 +449,7 @@ impl Animation {
                     Num(UNIT_TOLERANCE),
                     Num(q.length())
                 );
-                return Err(SpecError::new(field, rule));
+                return Err(SpecError::new(field(), rule));
             }
             quats.push(q.normalize());
         }
@@ -465,8 +485,13 @@ impl Animation {
                 ));
             }
             let mut p = [0.0; 3];
-            for (j, x) in s.iter().enumerate() {
-                p[j] = coordinate(&format!("{field}[{i}]"), *x)?;
+            for (j, &x) in s.iter().enumerate() {
+                // Named only on failure.
+                p[j] = if x.is_finite() && x.abs() <= MAX_COORDINATE {
+                    x
+                } else {
+                    coordinate(&format!("{field}[{i}]"), x)?
+                };
             }
             pts.push(DVec3::from_array(p));
         }

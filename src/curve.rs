@@ -16,7 +16,7 @@ use crate::kinds::{self, check_count};
 use crate::nearest::{self, nearest_on_cubic};
 use crate::number::Num;
 use crate::segment::Segment;
-use crate::spec::{CurveSpec, Kind};
+use crate::spec::{CurveSpec, Kind, MAX_POINTS};
 use glam::DVec3;
 use std::cell::OnceCell;
 
@@ -132,8 +132,13 @@ impl Curve {
             let rule = format!("must have 2 or 3 coordinates, got {dim}");
             return Err(SpecError::new("points[0]", rule));
         }
+        // A spec built in Rust rather than read: counted here, before anything is built.
+        let n = spec.points.len() / dim;
+        if n > MAX_POINTS {
+            let rule = format!("at most {MAX_POINTS} points, got {n}");
+            return Err(SpecError::new("points", rule));
+        }
         let points = vectors("points", &spec.points, dim)?;
-        let n = points.len();
         let tangents = match (spec.kind, &spec.tangents) {
             (Kind::Hermite, None) => {
                 return Err(SpecError::new(

@@ -48,5 +48,5 @@ pub use cubic::CubicBez;
 pub use curve::{Continuity, Curve, Joint};
 pub use error::SpecError;
 pub use segment::Segment;
-pub use spec::{CurveSpec, Kind};
+pub use spec::{CurveSpec, Kind, MAX_POINTS};
 pub use subdivision::Leaf;

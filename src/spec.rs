@@ -7,6 +7,37 @@
 use crate::data::{self, Data, Fields};
 use crate::error::SpecError;
 
+/// The most points a spec may have, and likewise tangents, rotations and the values of a
+/// channel (key times: one more, for a closed path's return). Ten times what the page's
+/// editor can show, and about 190 MB of segments natively; beyond it the wasm heap (2 GB of
+/// 32-bit address space) runs out. Counted where a list is read, before anything
+/// proportional to it is built.
+pub const MAX_POINTS: usize = 1_000_000;
+
+/// How many items the array `d` holds, without looking inside them (rows count as one
+/// each); `None` for anything that is not an array.
+fn array_len(d: &Data) -> Option<usize> {
+    match d {
+        Data::Numbers(v) => Some(v.len()),
+        Data::Rows { width, values } => Some(values.len() / (*width).max(1)),
+        Data::Array(items) => Some(items.len()),
+        _ => None,
+    }
+}
+
+/// An error naming `field` when the array `d` holds more than `max` items: `"points: at
+/// most 1000000 points, got 1000001"`. Only counts (nothing is copied), so it goes before
+/// anything is built from `d`.
+pub(crate) fn at_most(field: &str, d: &Data, max: usize, what: &str) -> Result<(), SpecError> {
+    match array_len(d) {
+        Some(n) if n > max => Err(SpecError::new(
+            field,
+            format!("at most {max} {what}, got {n}"),
+        )),
+        _ => Ok(()),
+    }
+}
+
 /// The interpolation kinds.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Kind {
@@ -120,12 +151,17 @@ impl CurveSpec {
         let kinds = Kind::ALL.map(|k| (k.name(), k));
         // `require` leaves no null for `choice` to pass over.
         let kind = data::choice("kind", f.require("kind")?, &kinds)?.unwrap_or(Kind::Linear);
+        // Counted first: reading irregular rows copies them.
+        let points = f.take("points");
+        at_most("points", &points, MAX_POINTS, "points")?;
+        let tangents = f.take("tangents");
+        at_most("tangents", &tangents, MAX_POINTS, "tangents")?;
         // Missing points are no points (and building says how many the kind needs).
-        let (dim, points) = match data::vectors("points", f.take("points"))? {
+        let (dim, points) = match data::vectors("points", points)? {
             Some((dim, points)) if !points.is_empty() => (dim, points),
             _ => (2, Vec::new()),
         };
-        let tangents = match data::vectors("tangents", f.take("tangents"))? {
+        let tangents = match data::vectors("tangents", tangents)? {
             Some((d, t)) if d != dim && !t.is_empty() => {
                 let rule = format!("must have {dim} coordinates like points[0], got {d}");
                 return Err(SpecError::new("tangents[0]", rule));
