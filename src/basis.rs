@@ -135,8 +135,12 @@ impl Basis {
         }
     }
 
-    /// The blending functions `B(t) = T · M`: the weight of each geometry row at `t`.
+    /// The blending functions `B(t) = T · M`: the weight of each geometry row at `t`. They
+    /// are defined on the segment, so `t` is clamped to `[0, 1]` (as `Curve` clamps `u`);
+    /// outside it the cubics grow like `t³` and overflow (`blend(1e200)` would be NaN).
+    /// NaN counts as 0.
     pub fn blend(self, t: f64) -> [f64; 4] {
+        let t = t.max(0.0).min(1.0);
         let m = self.matrix();
         let tt = [t * t * t, t * t, t, 1.0];
         let mut w = [0.0; 4];
@@ -267,6 +271,16 @@ mod tests {
             assert!((b[k] - want[k]).abs() < 1e-15);
             assert!((h[k] - want_h[k]).abs() < 1e-15);
             assert!((s[k] - want_s[k]).abs() < 1e-15);
+        }
+    }
+
+    #[test]
+    fn blend_clamps_t_to_the_segment() {
+        for basis in all() {
+            assert_eq!(basis.blend(1e200), basis.blend(1.0), "{basis:?}");
+            assert_eq!(basis.blend(1.5), basis.blend(1.0), "{basis:?}");
+            assert_eq!(basis.blend(-1e300), basis.blend(0.0), "{basis:?}");
+            assert!(basis.blend(f64::MAX).iter().all(|w| w.is_finite()));
         }
     }
 }

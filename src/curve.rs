@@ -13,8 +13,9 @@ use crate::arclen::ArcTable;
 use crate::cubic::CubicBez;
 use crate::error::{finite, SpecError};
 use crate::kinds::{self, check_count};
-use crate::nearest::{self, nearest_on_cubic};
+use crate::nearest::nearest_on_cubic;
 use crate::number::Num;
+use crate::scale::{self, exponent, ldexp, ldexp3};
 use crate::segment::Segment;
 use crate::spec::{CurveSpec, Kind, MAX_POINTS};
 use glam::DVec3;
@@ -334,33 +335,52 @@ impl Curve {
 
     /// The curvature vector `κ N = (Q′ × Q″) × Q′ / |Q′|⁴` at `u` (zero where the speed is).
     /// Its length is the curvature `κ = |Q′ × Q″| / |Q′|³`, the inverse of the radius of
-    /// the osculating circle; it points to that circle's centre.
+    /// the osculating circle; it points to that circle's centre. Computed without overflow
+    /// or underflow at any scale (see [`Curve::curvature_at`]).
     pub fn curvature_vector(&self, u: f64) -> DVec3 {
-        let (i, t) = self.locate(u);
-        let (d1, d2) = (self.segments[i].deriv(t), self.segments[i].deriv2(t));
-        let s2 = d1.length_squared();
-        if s2 == 0.0 {
+        let Some((d1, d2, k)) = self.scaled_derivatives(u) else {
             return DVec3::ZERO;
-        }
-        d1.cross(d2).cross(d1) / (s2 * s2)
+        };
+        let s2 = d1.length_squared();
+        ldexp3(d1.cross(d2).cross(d1) / (s2 * s2), k)
     }
 
     /// The signed curvature at `u`: in 2D positive where the curve turns counter-clockwise
-    /// (in y-up axes), in 3D the curvature `κ ≥ 0`.
+    /// (in y-up axes), in 3D the curvature `κ ≥ 0`; 0 where the speed is.
+    ///
+    /// `Q′` and `Q″` are first scaled by powers of two to magnitudes in `[1, 2)`,
+    /// `Q′ = 2ᵃ A`, `Q″ = 2ᵇ B`, so that neither `|Q′ × Q″|` nor `|Q′|³` overflows or
+    /// underflows at any scale (coordinates of 1e100 have squared cross products of 1e400);
+    /// then `κ = |A × B| / |A|³ · 2^(b − 2a)`, exactly as scaled. Only a curvature itself
+    /// beyond the range of `f64` is ±∞ (or 0).
     pub fn curvature_at(&self, u: f64) -> f64 {
+        let Some((d1, d2, k)) = self.scaled_derivatives(u) else {
+            return 0.0;
+        };
+        let speed = d1.length();
+        let c = d1.cross(d2);
+        let kappa = ldexp(c.length() / (speed * speed * speed), k);
+        if self.dim == 2 && c.z < 0.0 {
+            -kappa
+        } else {
+            kappa
+        }
+    }
+
+    /// `Q′(u) = 2ᵃ A` and `Q″(u) = 2ᵇ B` scaled to largest coordinates in `[1, 2)` (a zero
+    /// `Q″` stays zero), and `b − 2a`, the power of two the curvature is scaled by; `None`
+    /// where the speed is zero.
+    fn scaled_derivatives(&self, u: f64) -> Option<(DVec3, DVec3, i32)> {
         let (i, t) = self.locate(u);
         let (d1, d2) = (self.segments[i].deriv(t), self.segments[i].deriv2(t));
-        let speed = d1.length();
-        if speed == 0.0 {
-            return 0.0;
+        let m1 = d1.abs().max_element();
+        if m1 == 0.0 || !m1.is_finite() {
+            return None;
         }
-        let c = d1.cross(d2);
-        let k = c.length() / (speed * speed * speed);
-        if self.dim == 2 && c.z < 0.0 {
-            -k
-        } else {
-            k
-        }
+        let a = exponent(m1);
+        let m2 = d2.abs().max_element();
+        let b = if m2 > 0.0 { exponent(m2) } else { 0 };
+        Some((ldexp3(d1, -a), ldexp3(d2, -b), b - 2 * a))
     }
 
     /// `count` points at `u = k / (count − 1)`, interleaved with `dim` coordinates each,
@@ -504,7 +524,7 @@ impl Curve {
             let b = seg.bez.to_array();
             let lo = b[1..].iter().fold(b[0], |a, q| a.min(*q));
             let hi = b[1..].iter().fold(b[0], |a, q| a.max(*q));
-            nearest::length(p.clamp(lo, hi) - p)
+            scale::length(p.clamp(lo, hi) - p)
         };
         let (first, _) =
             self.segments

@@ -12,6 +12,7 @@
 
 use crate::animation::Animation;
 use crate::ease::Ease;
+use crate::error::SpecError;
 use crate::number::Num;
 use glam::{DQuat, DVec3};
 
@@ -92,8 +93,11 @@ impl Animation {
         })
     }
 
-    /// The animation as a glTF 2.0 JSON document.
-    pub fn to_gltf(&self) -> String {
+    /// The animation as a glTF 2.0 JSON document, or an error naming `path` when a
+    /// translation (or, for `CUBICSPLINE`, a tangent: a speed per second) lies beyond
+    /// float32's range (±3.4e38), which glTF's buffers hold; paths accept coordinates up to
+    /// ±1e100.
+    pub fn try_to_gltf(&self) -> Result<String, SpecError> {
         let path = self.path();
         let m = path.segment_count();
         let kt = self.key_times();
@@ -102,9 +106,19 @@ impl Animation {
             blocks: Vec::new(),
         };
         let v3 = |p: DVec3| [p.x as f32, p.y as f32, p.z as f32];
+        let fits = |p: DVec3| v3(p).iter().all(|x| x.is_finite());
+        let beyond = |what: &str| {
+            let rule = format!("{what} beyond ±3.4e38 cannot be written as glTF float32");
+            SpecError::new("path", rule)
+        };
         let exact = self.is_keyed() && self.ease() == Ease::Linear;
         let (t_acc, v_acc, interpolation) = if exact {
-            // CUBICSPLINE: per key, in-tangent, value, out-tangent (per second).
+            // CUBICSPLINE: per key, in-tangent, value, out-tangent (per second). The keys'
+            // coordinates are checked first: out of range, the tangents are too.
+            let keys = path.segments().iter().map(|s| s.bez.p0);
+            if !keys.chain([path.segments()[m - 1].bez.p3]).all(fits) {
+                return Err(beyond("coordinates"));
+            }
             let mut out = Vec::with_capacity((m + 1) * 9);
             for k in 0..=m {
                 let seg_in = (k > 0).then(|| &path.segments()[k - 1]);
@@ -112,6 +126,9 @@ impl Animation {
                 let a = seg_in.map_or(DVec3::ZERO, |s| s.deriv(1.0) / (kt[k] - kt[k - 1]));
                 let b = seg_out.map_or(DVec3::ZERO, |s| s.deriv(0.0) / (kt[k + 1] - kt[k]));
                 let v = seg_out.map_or_else(|| path.segments()[m - 1].bez.p3, |s| s.bez.p0);
+                if !(fits(a) && fits(b)) {
+                    return Err(beyond("speeds (CUBICSPLINE tangents, per second)"));
+                }
                 out.extend(v3(a).into_iter().chain(v3(v)).chain(v3(b)));
             }
             let times: Vec<f32> = kt.iter().map(|&t| t as f32).collect();
@@ -123,10 +140,14 @@ impl Animation {
         } else {
             let tol = path.relative_tolerance(GLTF_TOLERANCE);
             let times = self.sample_times(self.duration(), tol);
-            let values: Vec<f32> = times
-                .iter()
-                .flat_map(|&t| v3(self.position_at(t)))
-                .collect();
+            let mut values: Vec<f32> = Vec::with_capacity(3 * times.len());
+            for &t in &times {
+                let p = self.position_at(t);
+                if !fits(p) {
+                    return Err(beyond("coordinates"));
+                }
+                values.extend(v3(p));
+            }
             let t32: Vec<f32> = times.iter().map(|&t| t as f32).collect();
             (
                 buf.push(&t32, "SCALAR", 1, true),
@@ -208,7 +229,7 @@ impl Animation {
             ));
             channels.push(r#"{"sampler":1,"target":{"node":0,"path":"rotation"}}"#.to_string());
         }
-        format!(
+        Ok(format!(
             concat!(
                 r#"{{"asset":{{"version":"2.0","generator":"inbetween"}},"scene":0,"scenes":[{{"nodes":[0]}}],"#,
                 r#""nodes":[{{"name":"object"}}],"buffers":[{{"byteLength":{},"uri":"data:application/octet-stream;base64,{}"}}],"#,
@@ -220,7 +241,16 @@ impl Animation {
             accessors.join(","),
             samplers.join(","),
             channels.join(",")
-        )
+        ))
+    }
+
+    /// [`Animation::try_to_gltf`]'s document, or its error's message (not JSON, so that a
+    /// reader fails rather than taking ±Infinity): kept only for the wasm binding, whose
+    /// `toGltf` calls it, until the binding calls `try_to_gltf` and throws the error.
+    #[cfg(target_arch = "wasm32")]
+    #[doc(hidden)]
+    pub fn to_gltf(&self) -> String {
+        self.try_to_gltf().unwrap_or_else(|e| e.to_string())
     }
 }
 

@@ -36,6 +36,7 @@ pub mod kinds;
 pub mod nearest;
 pub mod number;
 pub mod rotation;
+pub mod scale;
 pub mod segment;
 pub mod spec;
 pub mod subdivision;

@@ -52,6 +52,7 @@
 //! points on the curve measures below 1e-12 S).
 
 use crate::cubic::CubicBez;
+use crate::scale::{exponent, ldexp, ldexp3};
 use glam::DVec3;
 
 /// The narrowest interval of `t` the root isolation halves.
@@ -59,52 +60,6 @@ pub const WIDTH: f64 = 1.0 / (1u64 << 46) as f64;
 
 /// The bound on [`nearest_on_cubic`]'s squared distance, relative to `S²` (module docs).
 pub const NEAREST_ACCURACY: f64 = 1.0 / (1u64 << 40) as f64;
-
-/// `2ᵏ` for `−1022 ≤ k ≤ 1023` (normal numbers only).
-fn pow2(k: i32) -> f64 {
-    f64::from_bits(((k + 1023) as u64) << 52)
-}
-
-/// `x · 2ᵏ`, exact while the result is a normal number, for `|k| ≤ 2100`.
-fn ldexp(x: f64, k: i32) -> f64 {
-    if k > 1000 {
-        x * pow2(1000) * pow2(k - 1000)
-    } else if k < -1000 {
-        x * pow2(-1000) * pow2(k + 1000)
-    } else {
-        x * pow2(k)
-    }
-}
-
-/// `⌊log₂ s⌋` of a finite `s > 0`, subnormals included.
-fn exponent(s: f64) -> i32 {
-    let bits = s.to_bits();
-    let field = ((bits >> 52) & 0x7ff) as i32;
-    if field == 0 {
-        (63 - bits.leading_zeros() as i32) - 1074
-    } else {
-        field - 1023
-    }
-}
-
-/// `v · 2ᵏ`, each coordinate by [`ldexp`].
-fn ldexp3(v: DVec3, k: i32) -> DVec3 {
-    DVec3::new(ldexp(v.x, k), ldexp(v.y, k), ldexp(v.z, k))
-}
-
-/// `|v|` without overflow or underflow in the squares: scaled by a power of two first
-/// when its largest coordinate is outside `[1e-150, 1e150]`.
-pub fn length(v: DVec3) -> f64 {
-    let m = v.abs().max_element();
-    if (1e-150..=1e150).contains(&m) {
-        v.length()
-    } else if m > 0.0 && m.is_finite() {
-        let e = exponent(m);
-        ldexp(ldexp3(v, -e).length(), e)
-    } else {
-        m
-    }
-}
 
 /// The scaled problem: the control points relative to `p`, their differences, and `f`'s
 /// Bernstein coefficients.
@@ -618,8 +573,8 @@ mod tests {
             v2(1e200, -3.0),
         ] {
             let (u, d) = c.nearest(p);
-            let at = crate::nearest::length(c.point_at(u) - p);
-            let far = crate::nearest::length(p);
+            let at = crate::scale::length(c.point_at(u) - p);
+            let far = crate::scale::length(p);
             assert!(
                 d.is_finite() && (d - at).abs() <= 4.0 * f64::EPSILON * d,
                 "{p}: {d}"

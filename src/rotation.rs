@@ -9,7 +9,7 @@
 //! `squad(q_i, q_{i+1}, s_i, s_{i+1}, t) = slerp(slerp(q_i, q_{i+1}, t), slerp(s_i, s_{i+1}, t), 2t(1 − t))`
 //! with `s_i = q_i · exp(−(log(q_i⁻¹ q_{i+1}) + log(q_i⁻¹ q_{i−1})) / 4)`.
 
-use glam::{DMat3, DQuat, DVec3};
+use glam::{DMat3, DQuat, DVec3, DVec4};
 use std::f64::consts::{PI, TAU};
 
 /// `a` wrapped into `(−π, π]`.
@@ -33,6 +33,28 @@ pub fn unwrap_angles(angles: &[f64]) -> Vec<f64> {
         out.push(next);
     }
     out
+}
+
+/// `q / |q|`, for any finite non-zero `q`: scaled by a power of two to a largest component in
+/// `[1, 2)` first, so that `|q|²` neither underflows (`[1e-200, 0, 0, 0]`) nor overflows
+/// (`[1e200, 1e200, 0, 0]`). `None` for the zero quaternion (no rotation) and for a
+/// non-finite one.
+pub fn try_unit(q: DQuat) -> Option<DQuat> {
+    let v = DVec4::from(q);
+    let m = v.abs().max_element();
+    if !(v.is_finite() && m > 0.0) {
+        return None;
+    }
+    let e = crate::scale::exponent(m);
+    let s = v.to_array().map(|x| crate::scale::ldexp(x, -e));
+    let s = DVec4::from_array(s);
+    Some(DQuat::from_vec4(s / s.length()))
+}
+
+/// The rotation matrix of `q` (any finite non-zero quaternion, normalized by [`try_unit`]):
+/// its columns are the images of the x, y and z axes. `None` for the zero quaternion.
+pub fn try_axes(q: DQuat) -> Option<DMat3> {
+    try_unit(q).map(DMat3::from_quat)
 }
 
 /// `log q` of a unit quaternion: the pure quaternion `axis · angle/2`, as a vector.
@@ -334,5 +356,35 @@ mod tests {
             // A planar curve's RMF keeps its normal in the plane's normal direction or in the plane.
         }
         assert!(f[0].dot(f[n - 1]).abs() > 1.0 - 1e-9, "the loop closes");
+    }
+
+    #[test]
+    fn axes_of_any_nonzero_quaternion_and_none_for_zero() {
+        let half = std::f64::consts::FRAC_1_SQRT_2;
+        // A half turn about x, at every scale a finite quaternion can have.
+        for x in [1.0, 1e-200, 5e-324, 1e200, f64::MAX] {
+            let m = try_axes(DQuat::from_xyzw(x, 0.0, 0.0, 0.0)).unwrap();
+            assert_eq!(m, DMat3::from_cols(DVec3::X, -DVec3::Y, -DVec3::Z), "{x:e}");
+        }
+        // A quarter turn about z, from a quaternion whose squared length overflows.
+        let m = try_axes(DQuat::from_xyzw(0.0, 0.0, 1e200, 1e200)).unwrap();
+        let want = DMat3::from_cols(DVec3::Y, -DVec3::X, DVec3::Z);
+        assert!((m - want).to_cols_array().iter().all(|e| e.abs() < 1e-15));
+        assert!(
+            (try_unit(DQuat::from_xyzw(0.0, 0.0, 3e-300, 3e-300))
+                .unwrap()
+                .w
+                - half)
+                .abs()
+                < 1e-16
+        );
+        for q in [
+            DQuat::from_xyzw(0.0, 0.0, 0.0, 0.0),
+            DQuat::from_xyzw(-0.0, 0.0, 0.0, -0.0),
+            DQuat::from_xyzw(f64::NAN, 0.0, 0.0, 1.0),
+            DQuat::from_xyzw(f64::INFINITY, 0.0, 0.0, 1.0),
+        ] {
+            assert_eq!(try_axes(q), None, "{q}");
+        }
     }
 }

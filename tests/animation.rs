@@ -528,7 +528,7 @@ fn exports_of_a_degenerate_path_stay_small() {
                 let frames = css.lines().filter(|l| l.contains("% {")).count();
                 assert!(frames <= 3, "{path} {ease} {speed}: {frames} CSS keyframes");
                 if !path.contains("1e90") {
-                    let gltf = a.to_gltf();
+                    let gltf = a.try_to_gltf().unwrap();
                     assert!(
                         gltf.len() < 2000,
                         "{path} {ease} {speed}: {} bytes",
@@ -538,4 +538,37 @@ fn exports_of_a_degenerate_path_stay_small() {
             }
         }
     }
+}
+
+/// glTF stores float32: coordinates beyond its range (±3.4e38, while paths accept ±1e100)
+/// are an error naming the path, not ±Infinity in the buffer.
+#[test]
+fn gltf_refuses_what_float32_cannot_hold() {
+    let ok =
+        anim(r#"{"path":{"kind":"linear","points":[[0,0],[3e38,-3e38]]},"duration":1}"#).unwrap();
+    assert!(ok.try_to_gltf().is_ok());
+    for (path, ease) in [
+        (r#"{"kind":"linear","points":[[0,0],[1e39,0]]}"#, "linear"),
+        (
+            r#"{"kind":"catmull-rom","points":[[0,0],[1,1],[0,-1e100]]}"#,
+            "sine",
+        ),
+    ] {
+        let a = anim(&format!(
+            r#"{{"path":{path},"duration":1,"ease":"{ease}"}}"#
+        ))
+        .unwrap();
+        let e = a.try_to_gltf().unwrap_err();
+        assert_eq!(
+            e.to_string(),
+            "path: coordinates beyond ±3.4e38 cannot be written as glTF float32"
+        );
+    }
+    // Within range, but moving faster than float32 holds in a CUBICSPLINE tangent.
+    let fast =
+        anim(r#"{"path":{"kind":"linear","points":[[0,0],[3e38,0],[0,0]]},"duration":1e-6}"#)
+            .unwrap();
+    let e = fast.try_to_gltf().unwrap_err();
+    assert_eq!(e.field, "path");
+    assert!(e.rule.contains("per second"), "{e}");
 }

@@ -474,6 +474,34 @@ fn curvature_matches_the_parabolas_closed_form() {
     assert!(cw.curvature_at(0.5) < 0.0, "turning clockwise is negative");
 }
 
+/// The parabola `λ(t, t²)` has `κ = 2 / (λ (1 + 4t²)^{3/2})`: computed without overflow or
+/// underflow at λ = 5e99 (tangents of 1e100, the largest accepted), 1e-100 and 1e-300, to the same
+/// relative accuracy as at λ = 1 (scaling the derivatives by powers of two is exact).
+#[test]
+fn curvature_at_any_scale() {
+    for lambda in [5e99, 1e-100, 1e-300, 1.0] {
+        let mut s = CurveSpec::from_2d(Kind::Hermite, &[[0.0, 0.0], [lambda, lambda]]);
+        s.tangents = Some(pts(&[[lambda, 0.0], [lambda, 2.0 * lambda]]));
+        let c = Curve::new(&s).unwrap();
+        for j in 0..=10 {
+            let t = j as f64 / 10.0;
+            let exact = 2.0 / (lambda * (1.0 + 4.0 * t * t).powf(1.5));
+            let k = c.curvature_at(t);
+            assert!(
+                (k - exact).abs() <= 1e-14 * exact,
+                "λ {lambda:e}: κ {k:e} vs {exact:e}"
+            );
+            let v = c.curvature_vector(t);
+            let len = v.x.hypot(v.y);
+            assert!(
+                (len - exact).abs() <= 1e-14 * exact,
+                "λ {lambda:e}: |κN| {len:e}"
+            );
+            assert!(v.y > 0.0);
+        }
+    }
+}
+
 #[test]
 fn svg_path_reads_back_as_the_bezier_points() {
     for closed in [false, true] {
