@@ -391,24 +391,45 @@ impl Json<'_> {
         String::from_utf8(out).map_err(|_| self.error("invalid UTF-8"))
     }
 
-    /// The character of a `\uXXXX` escape (a surrogate pair takes two).
+    /// The character of a `\uXXXX` escape, `self.at` just past the `\u`. Characters beyond
+    /// U+FFFF are written as a UTF-16 surrogate pair, two escapes: a high surrogate
+    /// `\uD800–\uDBFF` then a low one `\uDC00–\uDFFF`, for `0x10000 + (hi − 0xD800)·2¹⁰ +
+    /// (lo − 0xDC00)` (RFC 8259 §7). A surrogate that is not part of such a pair is an error
+    /// at the byte of its escape.
     fn unicode(&mut self) -> Result<char, SpecError> {
+        let start = self.at - 2;
         let hex = |p: &mut Self| -> Result<u32, SpecError> {
             let h =
                 p.s.get(p.at..p.at + 4)
                     .and_then(|h| std::str::from_utf8(h).ok())
+                    .filter(|h| h.bytes().all(|b| b.is_ascii_hexdigit()))
                     .and_then(|h| u32::from_str_radix(h, 16).ok())
                     .ok_or_else(|| p.error("malformed \\u escape"))?;
             p.at += 4;
             Ok(h)
         };
+        let lone = |code: u32| {
+            let rule = format!(
+                "lone surrogate \\u{code:04X} (a high surrogate \\uD800–\\uDBFF must be \
+                 followed by a low one, \\uDC00–\\uDFFF) at byte {start}"
+            );
+            SpecError::new("json", rule)
+        };
         let hi = hex(self)?;
-        let code = if (0xD800..0xDC00).contains(&hi) && self.s[self.at..].starts_with(b"\\u") {
-            self.at += 2;
-            let lo = hex(self)?;
-            0x10000 + ((hi - 0xD800) << 10) + lo.wrapping_sub(0xDC00)
-        } else {
-            hi
+        let code = match hi {
+            0xD800..=0xDBFF => {
+                if !self.s[self.at..].starts_with(b"\\u") {
+                    return Err(lone(hi));
+                }
+                self.at += 2;
+                let lo = hex(self)?;
+                if !(0xDC00..=0xDFFF).contains(&lo) {
+                    return Err(lone(hi));
+                }
+                0x10000 + ((hi - 0xD800) << 10) + (lo - 0xDC00)
+            }
+            0xDC00..=0xDFFF => return Err(lone(hi)),
+            _ => hi,
         };
         char::from_u32(code).ok_or_else(|| self.error("malformed \\u escape"))
     }
@@ -520,5 +541,43 @@ mod tests {
         assert_eq!(f.take("b"), Data::Null);
         assert_eq!(f.require("a"), Ok(Data::Number(1.0)));
         assert_eq!(f.require("a").unwrap_err().rule, "missing field `a`");
+    }
+
+    #[test]
+    fn surrogates_come_in_pairs() {
+        // A pair is one character; 😀 is U+1F600 = \uD83D\uDE00, 𐀀 U+10000 the first.
+        assert_eq!(json(r#""\uD83D\uDE00""#), Data::String("😀".into()));
+        assert_eq!(
+            json(r#""\ud800\udc00x""#),
+            Data::String("\u{10000}x".into())
+        );
+        assert_eq!(json(r#""\uDBFF\uDFFF""#), Data::String("\u{10FFFF}".into()));
+        // Anything else is an error at the byte of the lone surrogate's escape.
+        for (text, at) in [
+            (r#""\uD800""#, 1),        // a high surrogate at the end
+            (r#""\uD800\u0041""#, 1),  // followed by an escape that is not a low one
+            (r#""\uD800\uD800""#, 1),  // followed by another high one
+            (r#""\uD800\n""#, 1),      // followed by another escape
+            (r#""\uD800A""#, 1),       // followed by a plain character
+            (r#"["a", "\uDC00"]"#, 7), // a low surrogate alone
+            (r#""x\uDFFF\uD800""#, 2), // low then high: the low one is alone
+        ] {
+            let e = Data::from_json(text).unwrap_err();
+            assert_eq!(e.field, "json", "{text}");
+            assert!(
+                e.rule.starts_with("lone surrogate") && e.rule.ends_with(&format!(" at byte {at}")),
+                "{text}: {e}"
+            );
+        }
+        assert_eq!(
+            Data::from_json(r#""\uD800""#).unwrap_err().rule,
+            "lone surrogate \\uD800 (a high surrogate \\uD800–\\uDBFF must be followed by a \
+             low one, \\uDC00–\\uDFFF) at byte 1"
+        );
+        // A pair whose second escape is malformed: that escape's error, at its digits.
+        let e = Data::from_json(r#""\uD800\u00""#).unwrap_err();
+        assert_eq!(e.rule, "malformed \\u escape at byte 9");
+        let e = Data::from_json(r#""\u+0041""#).unwrap_err();
+        assert_eq!(e.rule, "malformed \\u escape at byte 3");
     }
 }

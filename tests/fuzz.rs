@@ -168,6 +168,10 @@ proptest! {
             Just("\"points\"".to_string()), Just("\"natural\"".to_string()), Just("null".to_string()),
             Just("true".to_string()), Just("-0.5e3".to_string()), Just("1e999".to_string()),
             Just("\"\\u00e9\\ud800\"".to_string()), any::<String>(), "[0-9.eE+-]{1,8}",
+            // String escapes: pairs, lone halves of pairs, truncated and malformed ones.
+            Just("\"".to_string()), Just("\\".to_string()), Just("\\uD83D\\uDE00".to_string()),
+            Just("\\uD800".to_string()), Just("\\uDC00".to_string()), Just("\\u".to_string()),
+            "\\\\[\"\\\\/bfnrtux]", "\\\\u[0-9a-fA-FdD+-]{0,5}",
         ], 0..24),
     ) {
         let text = parts.concat();
@@ -181,6 +185,61 @@ proptest! {
                 }
             }
         }
+    }
+
+    /// Any UTF-16 code units written as `\\u` escapes (sometimes between plain text) read back
+    /// as the standard library decodes them, or, where it finds a lone surrogate, as an error
+    /// naming `json` and a byte.
+    #[test]
+    fn unicode_escapes_decode_as_utf16_does(
+        units in prop::collection::vec(prop_oneof![
+            4 => any::<u16>(),
+            2 => 0xD800u16..0xE000,
+            1 => Just(0xD83Du16),
+            1 => Just(0xDE00u16),
+        ], 0..12),
+        plain in prop::collection::vec(any::<bool>(), 12),
+    ) {
+        let mut text = String::from("\"");
+        for (i, u) in units.iter().enumerate() {
+            text += &format!("\\u{u:04x}");
+            if plain[i] {
+                text.push('é');
+            }
+        }
+        text.push('"');
+        let mut expected = Vec::new();
+        for (i, u) in units.iter().enumerate() {
+            expected.push(*u);
+            if plain[i] {
+                expected.push(0xE9); // é
+            }
+        }
+        let decoded: Result<String, _> = char::decode_utf16(expected.iter().copied()).collect();
+        match (Data::from_json(&text), decoded) {
+            (Ok(d), Ok(want)) => prop_assert_eq!(d, Data::String(want)),
+            (Err(e), Err(_)) => prop_assert!(e.field == "json" && e.rule.contains(" at byte "), "{}", e),
+            (got, want) => prop_assert!(false, "{}: {:?} but UTF-16 says {:?}", text, got, want),
+        }
+    }
+
+    /// Any string, written with every character escaped or not at random (escapes as
+    /// UTF-16, pairs beyond U+FFFF), reads back as itself.
+    #[test]
+    fn strings_round_trip_through_json_escapes(s in any::<String>(), pick in any::<u64>()) {
+        let mut text = String::from("\"");
+        for (i, c) in s.chars().enumerate() {
+            let escape = (pick >> (i % 64)) & 1 == 1 || c == '"' || c == '\\' || c < ' ';
+            if escape {
+                for u in c.encode_utf16(&mut [0; 2]) {
+                    text += &format!("\\u{u:04X}");
+                }
+            } else {
+                text.push(c);
+            }
+        }
+        text.push('"');
+        prop_assert_eq!(Data::from_json(&text), Ok(Data::String(s)));
     }
 
     #[test]
