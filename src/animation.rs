@@ -204,6 +204,14 @@ pub const MIN_KEY_GAP: f64 = 1e-9;
 /// How far CSS keyframes may stray from the animation, relative to the path's size.
 pub const CSS_POSITION_TOLERANCE: f64 = 0.005;
 
+/// The steps of `τ` on which [`Animation::joint_times`] looks for each joint's first
+/// arrival before bisecting.
+pub const JOINT_GRID: usize = 1024;
+
+/// How closely [`Animation::joint_times`] brackets each time, as a fraction of the cycle:
+/// 2⁻⁴⁴ ≈ 5.7e-14 (the grid's 2⁻¹⁰, halved 34 times).
+pub const JOINT_TIME_ACCURACY: f64 = 1.0 / (1u64 << 44) as f64;
+
 /// The most frames `inbetweens` returns.
 pub const MAX_FRAMES: usize = 1 << 20;
 
@@ -546,6 +554,90 @@ impl Animation {
 
     pub fn ease(&self) -> Ease {
         self.ease
+    }
+
+    /// The times within one cycle, `0 ≤ t ≤ duration`, at which the object first reaches
+    /// each joint `j = 0 … m` of the path (`u = j/m`), after the speed mode and the ease.
+    ///
+    /// Joint `j` lies at the progress `e_j` the timing gives it: `keyTimes[j] / duration`
+    /// (keyed), or the arc length to it over the whole length (constant). Its time is the
+    /// first `τ` at which `ease(τ) ≥ e_j`: for an ease that overshoots (back, elastic) the
+    /// first arrival, for `steps` the jump that takes the object there or beyond; on a closed
+    /// path also the first `τ` at which `ease(τ) ≤ e_j − 1`, where an ease that undershoots
+    /// carries the object backwards over the seam to the joint. Joint 0 is at time 0.
+    ///
+    /// The ease is inverted by bracketing, so any ease works, monotone or not: its values at
+    /// [`JOINT_GRID`] equal steps of `τ` find the first step in which it reaches the joint's
+    /// progress, and bisection narrows that step to [`JOINT_TIME_ACCURACY`] of the cycle.
+    /// The time returned is the end of the final bracket at which the joint is reached, so
+    /// the object is at or just past it then and short of it the tolerance before. An
+    /// excursion past the joint and back within one grid step (narrower than any ease's own
+    /// features: elastic's half-period is 0.15, bounce's last arc 0.09) could be missed.
+    /// A path of length 0 at constant speed never moves: all its joint times are 0.
+    pub fn joint_times(&self) -> Vec<f64> {
+        let m = self.path.segment_count();
+        let len = self.path.length();
+        let progress = |j: usize| match self.speed {
+            Speed::Keyed => self.key_times[j] / self.duration,
+            Speed::Constant if len > 0.0 => {
+                let table = self.path.arc_table();
+                let s = if j == m {
+                    len
+                } else {
+                    table.distance_at(self.path.segments(), j, 0.0)
+                };
+                s / len
+            }
+            Speed::Constant => 0.0,
+        };
+        // The ease on the grid, with its running maximum and minimum: the first step at which
+        // the ease reaches a level is a binary search in them.
+        let n = JOINT_GRID;
+        let grid: Vec<f64> = (0..=n)
+            .map(|k| self.ease.eval(k as f64 / n as f64))
+            .collect();
+        let mut high = grid.clone();
+        let mut low = grid.clone();
+        for k in 1..=n {
+            high[k] = high[k].max(high[k - 1]);
+            low[k] = low[k].min(low[k - 1]);
+        }
+        let closed = self.path.is_closed();
+        let mut out = Vec::with_capacity(m + 1);
+        out.push(0.0);
+        for j in 1..=m {
+            let e = progress(j);
+            let back = closed && j < m;
+            if e <= 0.0 && !(closed && j == m) {
+                out.push(0.0);
+                continue;
+            }
+            let reached = |v: f64| v >= e || (back && v <= e - 1.0);
+            // The first grid point at which the level is reached (there is one: ease(1) = 1).
+            let up = high.partition_point(|&v| v < e);
+            let down = if back {
+                low.partition_point(|&v| v > e - 1.0)
+            } else {
+                n + 1
+            };
+            let k = up.min(down).min(n);
+            if k == 0 {
+                out.push(0.0);
+                continue;
+            }
+            // Bisection over [τ_{k−1}, τ_k]: reached at hi, not at lo.
+            let (mut lo, mut hi) = ((k - 1) as f64 / n as f64, k as f64 / n as f64);
+            while hi - lo > JOINT_TIME_ACCURACY {
+                let mid = 0.5 * (lo + hi);
+                if reached(self.ease.eval(mid)) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            out.push(hi * self.duration);
+        }
+        out
     }
 
     /// Whether segment `i` is traversed by its own `t` over `[keyTimes[i], keyTimes[i+1]]`.

@@ -572,3 +572,101 @@ fn gltf_refuses_what_float32_cannot_hold() {
     assert_eq!(e.field, "path");
     assert!(e.rule.contains("per second"), "{e}");
 }
+
+/// At each joint time the object has reached its joint (`u = j/m`, or past it), and a
+/// moment earlier (the solver's tolerance, 2⁻⁴⁴ of the cycle) it had not: the first
+/// arrival, for keyed and constant speed, open and closed paths, and eases that are
+/// monotone, that overshoot (back) and that jump (steps).
+#[test]
+fn joint_times_are_when_the_object_first_reaches_each_joint() {
+    let eases = [
+        r#""linear""#,
+        r#""sine""#,
+        r#"{"cubicBezier":[0.25,0.1,0.25,1]}"#,
+        r#"{"cubicBezier":[0.68,-0.55,0.27,1.55]}"#,
+        // Down to −0.69 first: round a loop backwards, through its last joints.
+        r#"{"cubicBezier":[0.3,-2,0.7,1]}"#,
+        r#""back-in""#,
+        r#""back-out""#,
+        r#""elastic-in-out""#,
+        r#"{"steps":3}"#,
+    ];
+    let key_times = r#","keyTimes":[0,0.2,1.5,2,3.6,4]"#;
+    for path in [PATH, LOOP] {
+        for (speed, kt) in [("keyed", ""), ("keyed", key_times), ("constant", "")] {
+            for ease in eases {
+                if kt == key_times && path == PATH {
+                    continue; // five points: five key times for an open path
+                }
+                let json = format!(
+                    r#"{{"path":{path},"duration":4,"speed":"{speed}","ease":{ease}{kt}}}"#
+                );
+                let a = anim(&json).unwrap();
+                let times = a.joint_times();
+                let m = a.path().segment_count();
+                assert_eq!(times.len(), m + 1);
+                assert_eq!(times[0], 0.0);
+                let len = a.path().length();
+                // Arc length to joint j (u = 1 wraps to 0 on a closed path: the length).
+                let to = |j: usize| {
+                    if j == m {
+                        len
+                    } else {
+                        a.path().distance_at(j as f64 / m as f64)
+                    }
+                };
+                let shortest = (0..m)
+                    .map(|i| to(i + 1) - to(i))
+                    .fold(f64::INFINITY, f64::min);
+                // u from the arc-length table is exact to 1e-12 of the length (arclen.rs).
+                let eta = if speed == "constant" {
+                    1e-12 * len / shortest / m as f64
+                } else {
+                    4.0 * f64::EPSILON
+                };
+                let closed = a.path().is_closed();
+                // Progress along the path in units of u, unwrapped over a closed path's seam
+                // (below 0 backwards, above 1 after a whole lap), step by step.
+                let step = |p: f64, from: f64, to: f64| {
+                    let (u0, u1) = (a.place(from).u, a.place(to).u);
+                    let mut d = u1 - u0;
+                    if closed && d > 0.5 {
+                        d -= 1.0;
+                    } else if closed && d < -0.5 {
+                        d += 1.0;
+                    }
+                    p + d
+                };
+                for (j, &t) in times.iter().enumerate().skip(1) {
+                    assert!((0.0..=4.0).contains(&t), "{json}: joint {j} at {t}");
+                    let goal = j as f64 / m as f64;
+                    let back = closed && j < m;
+                    let past = |p: f64| p > goal + eta || (back && p < goal - 1.0 - eta);
+                    // Not past the joint at any earlier time sampled, nor a tolerance earlier.
+                    let n = 1000;
+                    let grid = |k: usize| t * k as f64 / n as f64;
+                    let mut p = 0.0;
+                    for k in 1..n {
+                        p = step(p, grid(k - 1), grid(k));
+                        assert!(
+                            !past(p),
+                            "{json}: joint {j} passed at {} before {t}",
+                            grid(k)
+                        );
+                    }
+                    let before = (t - 4.0 * 2f64.powi(-44)).max(grid(n - 1));
+                    let p_before = step(p, grid(n - 1), before);
+                    assert!(
+                        t == 0.0 || !past(p_before),
+                        "{json}: joint {j} passed before {t}"
+                    );
+                    let p = step(p_before, before, t);
+                    assert!(
+                        p >= goal - eta || (back && p <= goal - 1.0 + eta),
+                        "{json}: joint {j} at {t}: progress {p}"
+                    );
+                }
+            }
+        }
+    }
+}
