@@ -509,9 +509,9 @@ impl Curve {
     /// The `u` of the curve point nearest to `p`, and the distance: exact by construction,
     /// each segment's candidates being the roots of the quintic `(Q − p)·Q′` and its ends
     /// (see [`crate::nearest`]). The distance `d` returned is that of `Q(u)` and satisfies
-    /// `d² ≤ d_min² + NEAREST_ACCURACY · S²` with `NEAREST_ACCURACY = 2⁻⁴⁰` and `S` the
-    /// farthest Bézier control point, from `p`, of the segment holding the nearest point
-    /// (`S ≤ d_min + size()`): so `d − d_min ≤ 2⁻⁴⁰ S² / (d + d_min)`. Any finite `p` is
+    /// `d² ≤ d_min² + NEAREST_ACCURACY · S²` with `NEAREST_ACCURACY = 2⁻³⁸ ≈ 3.6e-12` and `S`
+    /// the farthest Bézier control point, from `p`, of the segment holding the nearest point
+    /// (`S ≤ d_min + size()`): so `d − d_min ≤ 2⁻³⁸ S² / (d + d_min)`. Any finite `p` is
     /// computed without overflow (the problem is scaled); a non-finite `p` gives `u = 0`
     /// and a distance of ∞ (NaN for NaN). Of points equally near, the least `u` is returned.
     pub fn nearest(&self, p: DVec3) -> (f64, f64) {

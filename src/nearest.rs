@@ -34,22 +34,31 @@
 //! ±1e100), and the distance is scaled back at the end.
 //!
 //! **Accuracy.** Write `S = max_i |V_i − p|` (so `|Q − p| ≤ S` and `|Q′| ≤ 3 max|D_j| ≤ 6S`
-//! everywhere on the segment) and `d_min` for the least distance. In exact arithmetic every
-//! local minimum inside `(0, 1)` is within `W = 2⁻⁴⁶` in `t` of a candidate (a polished root,
-//! a split point, or the midpoint of a narrowest interval), and `|(d²)′| = 2|f| ≤ 12 S²`, so the
-//! candidate's `d²` is within `12 S² W < 2⁻⁴² S²` of the minimum's. In floating point the
-//! coefficients of `f` (after at most 47 halvings) and its values while polishing carry an
-//! absolute error `e ≤ 2⁻⁴⁴ S²` (each is a sum of a few products of numbers at most `2S`, 64 ε
-//! in all, halved exactly); a sign can be wrong only where `|f| ≤ e`, and across such a
-//! stretch `d² = 2 ∫ f` moves by at most `2e ≤ 2⁻⁴³ S²`. Together, with the rounding of the
-//! final evaluation, the returned distance `d` satisfies
+//! everywhere on the segment, and `|f| ≤ 6S²`) and `d_min` for the least distance.
 //!
-//! `d² ≤ d_min² + NEAREST_ACCURACY · S²`, `NEAREST_ACCURACY = 2⁻⁴⁰ ≈ 9.1e-13`,
+//! * In exact arithmetic every local minimum of `d²` inside `(0, 1)` is within `W = 2⁻⁴⁶`
+//!   in `t` of a candidate (a polished root, a split point, or the midpoint of a narrowest
+//!   interval), and `|(d²)′| = 2|f| ≤ 12 S²`, so some candidate's `d²` is within
+//!   `12 S² W < 2⁻⁴² S²` of the least.
+//! * In floating point the algorithm sees, in place of `f`, the piecewise quintic `g` of the
+//!   computed coefficients (continuous: halves share their split value). Each coefficient is
+//!   within `e` of the exact one, `e ≤ 1500 ε · S² < 2⁻⁴¹ S²`: about 120 ε from forming the
+//!   coefficients (dot products of scaled vectors), and at most 5 roundings of numbers up to
+//!   `6S²` per halving over at most 46 halvings (the averages themselves only mix earlier
+//!   errors, never grow them). So `|g − f| ≤ e`, and `G = d²(0) + 2∫g` is within `2e` of
+//!   `d²` on all of `[0, 1]`. The candidates hold `G`'s least value (the exact argument
+//!   applied to `g`), at `t_g` say, so `d²(t_g) ≤ G(t_g) + 2e ≤ G(t*) + 2e ≤ d_min² + 4e`.
 //!
-//! that is `d − d_min ≤ 2⁻⁴⁰ S² / (d + d_min)`: relative to `S`, about 1e-12 · S/d_min for a
-//! point off the curve and at most `2⁻²⁰ S ≈ 1e-6 S` for one on it (the worst case is a
-//! point on a cusp, where `f` vanishes to third order; on the test curves the distance of
-//! points on the curve measures below 1e-12 S).
+//! Together, with the rounding of the final evaluation (a few ε S²), the returned distance
+//! `d` satisfies
+//!
+//! `d² ≤ d_min² + NEAREST_ACCURACY · S²`, `NEAREST_ACCURACY = 2⁻³⁸ ≈ 3.6e-12`,
+//!
+//! that is `d − d_min ≤ 2⁻³⁸ S² / (d + d_min)`: for a point off the curve about
+//! `2e-12 · S²/d_min`, and at most `2⁻¹⁹ S ≈ 1.9e-6 S` for one on it (where `f` is flattest,
+//! at a cusp, its sign is least sure). Measured on 20,000 random cubics with a point near
+//! each and one on each, against the golden-section reference: `(d² − d_min²)/S²` at most
+//! 7e-16, and `d/S` at most 5e-15 for the points on the curve.
 
 use crate::cubic::CubicBez;
 use crate::scale::{exponent, ldexp, ldexp3};
@@ -59,7 +68,7 @@ use glam::DVec3;
 pub const WIDTH: f64 = 1.0 / (1u64 << 46) as f64;
 
 /// The bound on [`nearest_on_cubic`]'s squared distance, relative to `S²` (module docs).
-pub const NEAREST_ACCURACY: f64 = 1.0 / (1u64 << 40) as f64;
+pub const NEAREST_ACCURACY: f64 = 1.0 / (1u64 << 38) as f64;
 
 /// The scaled problem: the control points relative to `p`, their differences, and `f`'s
 /// Bernstein coefficients.
@@ -247,7 +256,7 @@ mod tests {
     use glam::DVec3;
 
     /// The bound tested, as stated on [`crate::Curve::nearest`]: `d² ≤ d_min² + ACC·S²`.
-    const ACC: f64 = 1.0 / (1u64 << 40) as f64;
+    const ACC: f64 = super::NEAREST_ACCURACY;
 
     fn bezier(p: [[f64; 2]; 4]) -> Curve {
         Curve::new(&CurveSpec::from_2d(Kind::Bezier, &p)).unwrap()
