@@ -67,6 +67,13 @@ use glam::DVec3;
 /// The narrowest interval of `t` the root isolation halves.
 pub const WIDTH: f64 = 1.0 / (1u64 << 46) as f64;
 
+/// The most intervals the root isolation examines. In exact arithmetic it never needs so
+/// many: only intervals near one of the quintic's at most five roots keep more than one sign
+/// change as they shrink, a few a root at each of at most 46 levels. The cap bounds the
+/// work where rounding alone makes signs change (`f` within rounding of 0 over a stretch,
+/// where `d²` is flat to rounding): past it, such intervals give their midpoints.
+pub const MAX_INTERVALS: usize = 1024;
+
 /// The bound on [`nearest_on_cubic`]'s squared distance, relative to `S²` (module docs).
 pub const NEAREST_ACCURACY: f64 = 1.0 / (1u64 << 38) as f64;
 
@@ -223,9 +230,10 @@ pub fn nearest_on_cubic(bez: &CubicBez, p: DVec3) -> (f64, f64) {
     // Depth-first over the halvings, right halves waiting on a stack: at most one a level.
     let mut stack = [([0.0; 6], 0.0, 0.0); 64];
     stack[0] = (scaled.coefficients(), 0.0, 1.0);
-    let mut top = 1;
+    let (mut top, mut examined) = (1, 0);
     while top > 0 {
         top -= 1;
+        examined += 1;
         let (c, lo, hi) = stack[top];
         let (changes, first) = sign_changes(&c);
         match changes {
@@ -233,7 +241,9 @@ pub fn nearest_on_cubic(bez: &CubicBez, p: DVec3) -> (f64, f64) {
             0 => {}
             1 if first < 0.0 => consider(lo + (hi - lo) * polish(&c)),
             1 => {} // a maximum of d²
-            _ if hi - lo <= WIDTH || top + 2 > stack.len() => consider(0.5 * (lo + hi)),
+            _ if hi - lo <= WIDTH || top + 2 > stack.len() || examined >= MAX_INTERVALS => {
+                consider(0.5 * (lo + hi))
+            }
             _ => {
                 let (l, r) = halve(&c);
                 let mid = 0.5 * (lo + hi);
