@@ -12,13 +12,13 @@
 //! path and carries it on around a closed one. Rotations and channels are evaluated at the
 //! same segment and local `t` as the position, so they share the path's kind and timing.
 
-use crate::curve::{coordinate, Curve};
+use crate::curve::{coordinate, Curve, MAX_COORDINATE};
 use crate::data::{self, Data, Fields};
 use crate::ease::Ease;
 use crate::error::{finite, SpecError};
 use crate::number::Num;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
-use crate::spec::{CurveSpec, Kind};
+use crate::spec::{at_most, CurveSpec, Kind, MAX_POINTS};
 use glam::{DQuat, DVec3};
 
 /// How the object's progress maps onto the path.
@@ -140,6 +140,19 @@ impl AnimationSpec {
     fn read(d: Data) -> Result<Self, SpecError> {
         let what = "an animation spec object { path, duration, … }";
         let mut f = Fields::new(d, Self::FIELDS, what)?;
+        // Every list is counted before any is read (reading copies them, rotations and
+        // channels one value at a time). A closed path of MAX_POINTS points has one key time
+        // more.
+        let key_times = f.take("keyTimes");
+        at_most("keyTimes", &key_times, MAX_POINTS + 1, "times")?;
+        let rotations = f.take("rotations");
+        at_most("rotations", &rotations, MAX_POINTS, "rotations")?;
+        let channels = f.take("channels");
+        if let Data::Object(fields) = &channels {
+            for (name, values) in fields {
+                at_most(&format!("channels.{name}"), values, MAX_POINTS, "values")?;
+            }
+        }
         let path = CurveSpec::read(f.require("path")?).map_err(|e| e.within("path"))?;
         let duration = data::number("duration", f.require("duration")?)?.unwrap_or(f64::NAN);
         let speeds = [("keyed", Speed::Keyed), ("constant", Speed::Constant)];
@@ -153,7 +166,7 @@ impl AnimationSpec {
             Data::Null => None,
             d => Some(Ease::from_data(d)?),
         };
-        let channels = match f.take("channels") {
+        let channels = match channels {
             Data::Null => None,
             Data::Object(fields) => {
                 let mut out = Vec::with_capacity(fields.len());
@@ -169,12 +182,12 @@ impl AnimationSpec {
         Ok(AnimationSpec {
             path,
             duration,
-            key_times: data::numbers("keyTimes", f.take("keyTimes"))?,
+            key_times: data::numbers("keyTimes", key_times)?,
             speed: data::choice("speed", f.take("speed"), &speeds)?.unwrap_or_default(),
             ease,
             looping: data::choice("loop", f.take("loop"), &loops)?.unwrap_or_default(),
             orient: data::choice("orient", f.take("orient"), &orients)?.unwrap_or_default(),
-            rotations: Value::read_all("rotations", f.take("rotations"))?,
+            rotations: Value::read_all("rotations", rotations)?,
             channels,
         })
     }
@@ -190,6 +203,14 @@ pub const MIN_KEY_GAP: f64 = 1e-9;
 
 /// How far CSS keyframes may stray from the animation, relative to the path's size.
 pub const CSS_POSITION_TOLERANCE: f64 = 0.005;
+
+/// The steps of `τ` on which [`Animation::joint_times`] looks for each joint's first
+/// arrival before bisecting.
+pub const JOINT_GRID: usize = 1024;
+
+/// How closely [`Animation::joint_times`] brackets each time, as a fraction of the cycle:
+/// 2⁻⁴⁴ ≈ 5.7e-14 (the grid's 2⁻¹⁰, halved 34 times).
+pub const JOINT_TIME_ACCURACY: f64 = 1.0 / (1u64 << 44) as f64;
 
 /// The most frames `inbetweens` returns.
 pub const MAX_FRAMES: usize = 1 << 20;
@@ -252,8 +273,9 @@ pub struct Animation {
 }
 
 fn increasing(field: &str, v: &[f64], first: f64, last: f64) -> Result<(), SpecError> {
-    for (i, x) in v.iter().enumerate() {
-        finite(&format!("{field}[{i}]"), *x)?;
+    // Named only on failure: a name for each of a million times is slow to build.
+    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
+        finite(&format!("{field}[{i}]"), v[i])?;
     }
     if v[0] != first {
         return Err(SpecError::new(
@@ -377,7 +399,12 @@ impl Animation {
             let mut angles = Vec::with_capacity(n);
             for (i, k) in keys.iter().enumerate() {
                 match k {
-                    Value::Scalar(a) => angles.push(coordinate(&format!("rotations[{i}]"), *a)?),
+                    Value::Scalar(a) if a.is_finite() && a.abs() <= MAX_COORDINATE => {
+                        angles.push(*a)
+                    }
+                    Value::Scalar(a) => {
+                        coordinate(&format!("rotations[{i}]"), *a)?;
+                    }
                     Value::Vector(_) => {
                         let rule = "a 2D rotation is an angle in radians";
                         return Err(SpecError::new(format!("rotations[{i}]"), rule));
@@ -409,18 +436,19 @@ impl Animation {
         let smooth = spec.path.kind != Kind::Linear;
         let mut quats = Vec::with_capacity(n);
         for (i, k) in keys.iter().enumerate() {
-            let field = format!("rotations[{i}]");
+            // Named only on failure.
+            let field = || format!("rotations[{i}]");
             let v = match k {
                 Value::Vector(v) if v.len() == 4 => v,
                 _ => {
                     return Err(SpecError::new(
-                        field,
+                        field(),
                         "a 3D rotation is a unit quaternion [x, y, z, w]",
                     ))
                 }
             };
-            for (j, x) in v.iter().enumerate() {
-                finite(&format!("{field}[{j}]"), *x)?;
+            if let Some(j) = v.iter().position(|x| !x.is_finite()) {
+                finite(&format!("{}[{j}]", field()), v[j])?;
             }
             let q = DQuat::from_xyzw(v[0], v[1], v[2], v[3]);
             if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
@@ -429,7 +457,7 @@ impl Animation {
                     Num(UNIT_TOLERANCE),
                     Num(q.length())
                 );
-                return Err(SpecError::new(field, rule));
+                return Err(SpecError::new(field(), rule));
             }
             quats.push(q.normalize());
         }
@@ -465,8 +493,13 @@ impl Animation {
                 ));
             }
             let mut p = [0.0; 3];
-            for (j, x) in s.iter().enumerate() {
-                p[j] = coordinate(&format!("{field}[{i}]"), *x)?;
+            for (j, &x) in s.iter().enumerate() {
+                // Named only on failure.
+                p[j] = if x.is_finite() && x.abs() <= MAX_COORDINATE {
+                    x
+                } else {
+                    coordinate(&format!("{field}[{i}]"), x)?
+                };
             }
             pts.push(DVec3::from_array(p));
         }
@@ -521,6 +554,90 @@ impl Animation {
 
     pub fn ease(&self) -> Ease {
         self.ease
+    }
+
+    /// The times within one cycle, `0 ≤ t ≤ duration`, at which the object first reaches
+    /// each joint `j = 0 … m` of the path (`u = j/m`), after the speed mode and the ease.
+    ///
+    /// Joint `j` lies at the progress `e_j` the timing gives it: `keyTimes[j] / duration`
+    /// (keyed), or the arc length to it over the whole length (constant). Its time is the
+    /// first `τ` at which `ease(τ) ≥ e_j`: for an ease that overshoots (back, elastic) the
+    /// first arrival, for `steps` the jump that takes the object there or beyond; on a closed
+    /// path also the first `τ` at which `ease(τ) ≤ e_j − 1`, where an ease that undershoots
+    /// carries the object backwards over the seam to the joint. Joint 0 is at time 0.
+    ///
+    /// The ease is inverted by bracketing, so any ease works, monotone or not: its values at
+    /// [`JOINT_GRID`] equal steps of `τ` find the first step in which it reaches the joint's
+    /// progress, and bisection narrows that step to [`JOINT_TIME_ACCURACY`] of the cycle.
+    /// The time returned is the end of the final bracket at which the joint is reached, so
+    /// the object is at or just past it then and short of it the tolerance before. An
+    /// excursion past the joint and back within one grid step (narrower than any ease's own
+    /// features: elastic's half-period is 0.15, bounce's last arc 0.09) could be missed.
+    /// A path of length 0 at constant speed never moves: all its joint times are 0.
+    pub fn joint_times(&self) -> Vec<f64> {
+        let m = self.path.segment_count();
+        let len = self.path.length();
+        let progress = |j: usize| match self.speed {
+            Speed::Keyed => self.key_times[j] / self.duration,
+            Speed::Constant if len > 0.0 => {
+                let table = self.path.arc_table();
+                let s = if j == m {
+                    len
+                } else {
+                    table.distance_at(self.path.segments(), j, 0.0)
+                };
+                s / len
+            }
+            Speed::Constant => 0.0,
+        };
+        // The ease on the grid, with its running maximum and minimum: the first step at which
+        // the ease reaches a level is a binary search in them.
+        let n = JOINT_GRID;
+        let grid: Vec<f64> = (0..=n)
+            .map(|k| self.ease.eval(k as f64 / n as f64))
+            .collect();
+        let mut high = grid.clone();
+        let mut low = grid.clone();
+        for k in 1..=n {
+            high[k] = high[k].max(high[k - 1]);
+            low[k] = low[k].min(low[k - 1]);
+        }
+        let closed = self.path.is_closed();
+        let mut out = Vec::with_capacity(m + 1);
+        out.push(0.0);
+        for j in 1..=m {
+            let e = progress(j);
+            let back = closed && j < m;
+            if e <= 0.0 && !(closed && j == m) {
+                out.push(0.0);
+                continue;
+            }
+            let reached = |v: f64| v >= e || (back && v <= e - 1.0);
+            // The first grid point at which the level is reached (there is one: ease(1) = 1).
+            let up = high.partition_point(|&v| v < e);
+            let down = if back {
+                low.partition_point(|&v| v > e - 1.0)
+            } else {
+                n + 1
+            };
+            let k = up.min(down).min(n);
+            if k == 0 {
+                out.push(0.0);
+                continue;
+            }
+            // Bisection over [τ_{k−1}, τ_k]: reached at hi, not at lo.
+            let (mut lo, mut hi) = ((k - 1) as f64 / n as f64, k as f64 / n as f64);
+            while hi - lo > JOINT_TIME_ACCURACY {
+                let mid = 0.5 * (lo + hi);
+                if reached(self.ease.eval(mid)) {
+                    hi = mid;
+                } else {
+                    lo = mid;
+                }
+            }
+            out.push(hi * self.duration);
+        }
+        out
     }
 
     /// Whether segment `i` is traversed by its own `t` over `[keyTimes[i], keyTimes[i+1]]`.
@@ -699,7 +816,8 @@ impl Animation {
     /// CSS `@keyframes` named `name` that move an element along one cycle: `translate`
     /// (and `rotate`) keyframes, linear between them, placed by halving the cycle until the
     /// straight moves between keyframes stay within [`CSS_POSITION_TOLERANCE`] of the
-    /// path's size of the animation (checked at 8 points of every piece). A comment gives
+    /// path's size of the animation (checked at 8 points of every piece), and at least
+    /// the path's [`Curve::resolution`] (a path of size 0 gets two keyframes). A comment gives
     /// the `animation` declaration that plays it with this loop mode.
     pub fn to_css_keyframes(&self, name: &str) -> Result<String, SpecError> {
         let ident = name.len() <= 100
@@ -716,7 +834,7 @@ impl Animation {
             return Err(SpecError::new("name", rule));
         }
         let d = self.duration;
-        let tol = CSS_POSITION_TOLERANCE * self.path.size().max(f64::MIN_POSITIVE);
+        let tol = self.path.relative_tolerance(CSS_POSITION_TOLERANCE);
         let times = self.sample_times(d * (1.0 - 1e-12), tol);
         let count = match self.looping {
             LoopMode::Once => "1 forwards",
@@ -762,8 +880,10 @@ impl Animation {
 
     /// Times from 0 to `end`, halving until the straight moves between consecutive times stay
     /// within `tol` of the animation (checked at 8 points of every piece): the keyframes of
-    /// the CSS and glTF exports.
+    /// the CSS and glTF exports. At most `2¹⁸ + 1` times; `tol` is floored at the path's
+    /// resolution, below which rounding alone would send every piece to that depth.
     pub(crate) fn sample_times(&self, end: f64, tol: f64) -> Vec<f64> {
+        let tol = tol.max(self.path.resolution());
         let mut out = vec![0.0];
         self.halve(0.0, end, tol, 0, &mut out);
         out

@@ -13,9 +13,11 @@ use crate::arclen::ArcTable;
 use crate::cubic::CubicBez;
 use crate::error::{finite, SpecError};
 use crate::kinds::{self, check_count};
+use crate::nearest::nearest_on_cubic;
 use crate::number::Num;
+use crate::scale::{self, exponent, ldexp, ldexp3};
 use crate::segment::Segment;
-use crate::spec::{CurveSpec, Kind};
+use crate::spec::{CurveSpec, Kind, MAX_POINTS};
 use glam::DVec3;
 use std::cell::OnceCell;
 
@@ -27,6 +29,15 @@ pub const MAX_COORDINATE: f64 = 1e100;
 /// ulps (~1e-15); any real break is far larger.
 pub const CONTINUITY_TOLERANCE: f64 = 1e-9;
 
+/// The finest distance a tolerance may ask for, relative to the largest coordinate magnitude
+/// of the curve's control points. The curve's points are computed to a few ulps (2.2e-16
+/// each) of that magnitude, so a tolerance below about 1e-15 of it can never be met and
+/// halving against it runs to its depth limit everywhere (a path of size 0 at
+/// `[123.456, 0]` once gave 2¹⁸ CSS keyframes, 17 MB). Every tolerance given relative to the
+/// curve's size is floored here ([`Curve::relative_tolerance`]); 1e-12 keeps a margin of a
+/// thousand over the rounding.
+pub const ROUNDING_FLOOR: f64 = 1e-12;
+
 /// A spline curve, built and validated from a [`CurveSpec`].
 #[derive(Clone, Debug)]
 pub struct Curve {
@@ -35,6 +46,8 @@ pub struct Curve {
     closed: bool,
     segments: Vec<Segment>,
     size: f64,
+    /// The largest coordinate magnitude of the control points.
+    magnitude: f64,
     /// The arc-length table, built on first use (see [`crate::arclen`]).
     pub(crate) arc: OnceCell<ArcTable>,
 }
@@ -120,8 +133,13 @@ impl Curve {
             let rule = format!("must have 2 or 3 coordinates, got {dim}");
             return Err(SpecError::new("points[0]", rule));
         }
+        // A spec built in Rust rather than read: counted here, before anything is built.
+        let n = spec.points.len() / dim;
+        if n > MAX_POINTS {
+            let rule = format!("at most {MAX_POINTS} points, got {n}");
+            return Err(SpecError::new("points", rule));
+        }
         let points = vectors("points", &spec.points, dim)?;
-        let n = points.len();
         let tangents = match (spec.kind, &spec.tangents) {
             (Kind::Hermite, None) => {
                 return Err(SpecError::new(
@@ -222,10 +240,10 @@ impl Curve {
             .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| {
                 (lo.min(p), hi.max(p))
             });
-        let size = if segments.is_empty() {
-            0.0
+        let (size, magnitude) = if segments.is_empty() {
+            (0.0, 0.0)
         } else {
-            lo.distance(hi)
+            (lo.distance(hi), lo.abs().max(hi.abs()).max_element())
         };
         Curve {
             kind,
@@ -233,6 +251,7 @@ impl Curve {
             closed,
             segments,
             size,
+            magnitude,
             arc: OnceCell::new(),
         }
     }
@@ -262,6 +281,19 @@ impl Curve {
     /// which relative tolerances are judged.
     pub fn size(&self) -> f64 {
         self.size
+    }
+
+    /// The finest distance f64 resolves at this curve's coordinates:
+    /// [`ROUNDING_FLOOR`] times their largest magnitude, and at least the smallest positive
+    /// normal `f64`.
+    pub fn resolution(&self) -> f64 {
+        (ROUNDING_FLOOR * self.magnitude).max(f64::MIN_POSITIVE)
+    }
+
+    /// `relative · size()`, floored at [`Curve::resolution`]: the tolerance the exports
+    /// halve against, which a path of size 0 must also have.
+    pub fn relative_tolerance(&self, relative: f64) -> f64 {
+        (relative * self.size).max(self.resolution())
     }
 
     /// `u` clamped (open) or wrapped (closed) into `[0, 1]`.
@@ -303,33 +335,52 @@ impl Curve {
 
     /// The curvature vector `κ N = (Q′ × Q″) × Q′ / |Q′|⁴` at `u` (zero where the speed is).
     /// Its length is the curvature `κ = |Q′ × Q″| / |Q′|³`, the inverse of the radius of
-    /// the osculating circle; it points to that circle's centre.
+    /// the osculating circle; it points to that circle's centre. Computed without overflow
+    /// or underflow at any scale (see [`Curve::curvature_at`]).
     pub fn curvature_vector(&self, u: f64) -> DVec3 {
-        let (i, t) = self.locate(u);
-        let (d1, d2) = (self.segments[i].deriv(t), self.segments[i].deriv2(t));
-        let s2 = d1.length_squared();
-        if s2 == 0.0 {
+        let Some((d1, d2, k)) = self.scaled_derivatives(u) else {
             return DVec3::ZERO;
-        }
-        d1.cross(d2).cross(d1) / (s2 * s2)
+        };
+        let s2 = d1.length_squared();
+        ldexp3(d1.cross(d2).cross(d1) / (s2 * s2), k)
     }
 
     /// The signed curvature at `u`: in 2D positive where the curve turns counter-clockwise
-    /// (in y-up axes), in 3D the curvature `κ ≥ 0`.
+    /// (in y-up axes), in 3D the curvature `κ ≥ 0`; 0 where the speed is.
+    ///
+    /// `Q′` and `Q″` are first scaled by powers of two to magnitudes in `[1, 2)`,
+    /// `Q′ = 2ᵃ A`, `Q″ = 2ᵇ B`, so that neither `|Q′ × Q″|` nor `|Q′|³` overflows or
+    /// underflows at any scale (coordinates of 1e100 have squared cross products of 1e400);
+    /// then `κ = |A × B| / |A|³ · 2^(b − 2a)`, exactly as scaled. Only a curvature itself
+    /// beyond the range of `f64` is ±∞ (or 0).
     pub fn curvature_at(&self, u: f64) -> f64 {
+        let Some((d1, d2, k)) = self.scaled_derivatives(u) else {
+            return 0.0;
+        };
+        let speed = d1.length();
+        let c = d1.cross(d2);
+        let kappa = ldexp(c.length() / (speed * speed * speed), k);
+        if self.dim == 2 && c.z < 0.0 {
+            -kappa
+        } else {
+            kappa
+        }
+    }
+
+    /// `Q′(u) = 2ᵃ A` and `Q″(u) = 2ᵇ B` scaled to largest coordinates in `[1, 2)` (a zero
+    /// `Q″` stays zero), and `b − 2a`, the power of two the curvature is scaled by; `None`
+    /// where the speed is zero.
+    fn scaled_derivatives(&self, u: f64) -> Option<(DVec3, DVec3, i32)> {
         let (i, t) = self.locate(u);
         let (d1, d2) = (self.segments[i].deriv(t), self.segments[i].deriv2(t));
-        let speed = d1.length();
-        if speed == 0.0 {
-            return 0.0;
+        let m1 = d1.abs().max_element();
+        if m1 == 0.0 || !m1.is_finite() {
+            return None;
         }
-        let c = d1.cross(d2);
-        let k = c.length() / (speed * speed * speed);
-        if self.dim == 2 && c.z < 0.0 {
-            -k
-        } else {
-            k
-        }
+        let a = exponent(m1);
+        let m2 = d2.abs().max_element();
+        let b = if m2 > 0.0 { exponent(m2) } else { 0 };
+        Some((ldexp3(d1, -a), ldexp3(d2, -b), b - 2 * a))
     }
 
     /// `count` points at `u = k / (count − 1)`, interleaved with `dim` coordinates each,
@@ -455,93 +506,50 @@ impl Curve {
             .collect()
     }
 
-    /// The `u` of the curve point nearest to `p`, and the distance. `u` is exact to 1e-12
-    /// in each segment's `t` (so to 1e-12/m in `u`) wherever the nearest point is unique.
+    /// The `u` of the curve point nearest to `p`, and the distance: exact by construction,
+    /// each segment's candidates being the roots of the quintic `(Q − p)·Q′` and its ends
+    /// (see [`crate::nearest`]). The distance `d` returned is that of `Q(u)` and satisfies
+    /// `d² ≤ d_min² + NEAREST_ACCURACY · S²` with `NEAREST_ACCURACY = 2⁻³⁸ ≈ 3.6e-12` and `S`
+    /// the farthest Bézier control point, from `p`, of the segment holding the nearest point
+    /// (`S ≤ d_min + size()`): so `d − d_min ≤ 2⁻³⁸ S² / (d + d_min)`. Any finite `p` is
+    /// computed without overflow (the problem is scaled); a non-finite `p` gives `u = 0`
+    /// and a distance of ∞ (NaN for NaN). Of points equally near, the least `u` is returned.
     pub fn nearest(&self, p: DVec3) -> (f64, f64) {
-        let mut best = (0.0, f64::INFINITY);
-        for (i, seg) in self.segments.iter().enumerate() {
-            // The control polygon's bounding box holds the segment: skip it when even the
-            // box is farther than the best point found so far.
+        if !p.is_finite() {
+            return (0.0, if p.is_nan() { f64::NAN } else { f64::INFINITY });
+        }
+        // The control polygon's bounding box holds the segment: a segment whose box is
+        // farther than the best point found so far is skipped. The nearest box goes first.
+        let box_distance = |seg: &Segment| {
             let b = seg.bez.to_array();
             let lo = b[1..].iter().fold(b[0], |a, q| a.min(*q));
             let hi = b[1..].iter().fold(b[0], |a, q| a.max(*q));
-            if p.clamp(lo, hi).distance(p) >= best.1 {
+            scale::length(p.clamp(lo, hi) - p)
+        };
+        let (first, _) =
+            self.segments
+                .iter()
+                .enumerate()
+                .fold((0, f64::INFINITY), |(bi, bd), (i, seg)| {
+                    let d = box_distance(seg);
+                    if d < bd {
+                        (i, d)
+                    } else {
+                        (bi, bd)
+                    }
+                });
+        let (t, d) = nearest_on_cubic(&self.segments[first].bez, p);
+        let mut best = (self.u_of(first, t), d);
+        for (i, seg) in self.segments.iter().enumerate() {
+            if i == first || box_distance(seg) > best.1 {
                 continue;
             }
-            let (t, d) = nearest_on_segment(seg, p);
-            if d < best.1 {
-                best = (self.u_of(i, t), d);
+            let (t, d) = nearest_on_cubic(&seg.bez, p);
+            let u = self.u_of(i, t);
+            if d < best.1 || (d == best.1 && u < best.0) {
+                best = (u, d);
             }
         }
         best
     }
-}
-
-/// Samples per segment for the coarse search of [`nearest_on_segment`]: enough that each
-/// interval holds at most one local minimum of the distance for the cubics drawn by hand.
-const NEAREST_SAMPLES: usize = 24;
-
-/// The nearest point of one segment: coarse samples, then a safeguarded Newton iteration on
-/// `f(t) = (Q(t) − p) · Q′(t) = 0` in each bracket around a sampled local minimum.
-fn nearest_on_segment(seg: &Segment, p: DVec3) -> (f64, f64) {
-    let dist2 = |t: f64| seg.eval(t).distance_squared(p);
-    let n = NEAREST_SAMPLES;
-    let d: Vec<f64> = (0..=n).map(|k| dist2(k as f64 / n as f64)).collect();
-    let mut best = if d[n] < d[0] {
-        (1.0, d[n])
-    } else {
-        (0.0, d[0])
-    };
-    for k in 0..=n {
-        let left = if k == 0 { f64::INFINITY } else { d[k - 1] };
-        let right = if k == n { f64::INFINITY } else { d[k + 1] };
-        if d[k] > left || d[k] > right {
-            continue;
-        }
-        let lo = k.saturating_sub(1) as f64 / n as f64;
-        let hi = (k + 1).min(n) as f64 / n as f64;
-        let t = refine(seg, p, lo, hi, k as f64 / n as f64);
-        let dt = dist2(t);
-        if dt < best.1 {
-            best = (t, dt);
-        }
-    }
-    (best.0, best.1.sqrt())
-}
-
-/// A zero of `f(t) = (Q(t) − p)·Q′(t)` in `[lo, hi]` (or the better end when `f` keeps its
-/// sign there): Newton steps, falling back to bisection when a step leaves the bracket.
-fn refine(seg: &Segment, p: DVec3, mut lo: f64, mut hi: f64, mut t: f64) -> f64 {
-    let f = |t: f64| (seg.eval(t) - p).dot(seg.deriv(t));
-    let (flo, fhi) = (f(lo), f(hi));
-    if flo > 0.0 && fhi > 0.0 {
-        return lo;
-    }
-    if flo < 0.0 && fhi < 0.0 {
-        return hi;
-    }
-    if flo > 0.0 {
-        return lo; // a local maximum bracket: the minimum is elsewhere
-    }
-    for _ in 0..100 {
-        let (q, d1, d2) = (seg.eval(t) - p, seg.deriv(t), seg.deriv2(t));
-        let ft = q.dot(d1);
-        if ft < 0.0 {
-            lo = t;
-        } else {
-            hi = t;
-        }
-        let fp = d1.length_squared() + q.dot(d2);
-        let newton = t - ft / fp;
-        let next = if fp > 0.0 && newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if (next - t).abs() <= 1e-15 || hi - lo <= 1e-15 {
-            return next;
-        }
-        t = next;
-    }
-    t
 }
