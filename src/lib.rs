@@ -37,6 +37,7 @@ pub mod number;
 pub mod rotation;
 pub mod segment;
 pub mod spec;
+pub mod spring;
 pub mod subdivision;
 
 #[cfg(target_arch = "wasm32")]
@@ -48,4 +49,5 @@ pub use curve::{Continuity, Curve, Joint};
 pub use error::SpecError;
 pub use segment::Segment;
 pub use spec::{CurveSpec, Kind};
+pub use spring::Spring;
 pub use subdivision::Leaf;
