@@ -39,6 +39,7 @@ pub mod segment;
 pub mod spec;
 pub mod spring;
 pub mod subdivision;
+pub mod track;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
@@ -51,3 +52,4 @@ pub use segment::Segment;
 pub use spec::{CurveSpec, Kind};
 pub use spring::Spring;
 pub use subdivision::Leaf;
+pub use track::{Extrapolation, Handle, HandleMode, Interpolation, Key, Track, TrackError};
