@@ -780,20 +780,29 @@ impl Track {
             .min(self.stretches.len().saturating_sub(1))
     }
 
-    /// [`Track::locate`], trying the stretch `hint` and the one after it first.
+    /// [`Track::locate`], starting from the stretch `hint`: that one or the next, or a
+    /// galloping search forward from it (steps 1, 2, 4, … then a binary search within the
+    /// last step), so a walk through the stretches in order costs `O(log gap)` per time,
+    /// not `O(log n)`. Times before the hint get the plain binary search.
     #[inline]
     fn locate_from(&self, hint: usize, t: f64) -> usize {
         let m = self.stretches.len();
         let times = &self.times;
-        if hint < m && times[hint] <= t {
-            if hint + 1 == m || t < times[hint + 1] {
-                return hint;
-            }
-            if hint + 2 == m || (hint + 2 < m && t < times[hint + 2]) {
-                return hint + 1;
-            }
+        if hint >= m || times[hint] > t || t.is_nan() {
+            return self.locate(t);
         }
-        self.locate(t)
+        if hint + 1 == m || t < times[hint + 1] {
+            return hint;
+        }
+        // times[hint + 1] ≤ t: gallop over the stretch starts.
+        let (mut lo, mut step) = (hint + 1, 1);
+        while lo + step < m && times[lo + step] <= t {
+            lo += step;
+            step *= 2;
+        }
+        // The answer is in [lo, min(lo + step, m)).
+        let hi = (lo + step).min(m);
+        lo + times[lo..hi].partition_point(|&x| x <= t) - 1
     }
 
     /// The value at local time `t`, in the stretch found from the cursor.
@@ -809,22 +818,41 @@ impl Track {
             return st.end;
         }
         let tau = st.tau(t);
-        let guess = if i == cur.stretch && cur.tau.is_finite() {
-            // A Newton step from the last solution.
-            let [a, b, c] = st.x;
-            let s = cur.s;
-            let d = (3.0 * a * s + 2.0 * b) * s + c;
-            if d > 0.0 {
-                s + (tau - cur.tau) / d
-            } else {
-                tau
+        let v = match &st.shape {
+            Shape::Poly => st.cubic(tau),
+            Shape::Bezier => {
+                let [a, b, c] = st.x;
+                let guess = if i == cur.stretch && cur.tau.is_finite() {
+                    // The inverse function's Taylor step from the last solution,
+                    // Δs = Δτ/τ′ − τ″Δτ²/(2τ′³): off by O(Δτ³), so that one Newton step
+                    // (whose bound then accepts it unevaluated) finishes the solve.
+                    let s = cur.s;
+                    let d = (3.0 * a * s + 2.0 * b) * s + c;
+                    let d2 = 6.0 * a * s + 2.0 * b;
+                    let dt = tau - cur.tau;
+                    if d > 0.0 {
+                        let r = 1.0 / d;
+                        let step = dt * r;
+                        s + step - 0.5 * d2 * step * step * r
+                    } else {
+                        tau
+                    }
+                } else {
+                    tau
+                };
+                let s = stretch::solve(&st.x, tau, guess);
+                (cur.tau, cur.s) = (tau, s);
+                st.cubic(s)
             }
-        } else {
-            tau
+            Shape::Ease(e) => st.c[0] + st.c[1] * e.eval(tau),
         };
-        let s = st.s_at(tau, guess);
-        *cur = Cursor { stretch: i, tau, s };
-        st.value(tau, s)
+        if i != cur.stretch {
+            cur.stretch = i;
+            if !matches!(st.shape, Shape::Bezier) {
+                cur.tau = f64::NAN;
+            }
+        }
+        v
     }
 
     fn value_cursor(&self, t: f64, cur: &mut Cursor) -> DVec4 {
@@ -955,8 +983,11 @@ impl Track {
             } else {
                 t0 + step * k as f64
             };
-            let v = self.value_cursor(t, &mut cur).to_array();
-            out.extend_from_slice(&v[..dim]);
+            let v = self.value_cursor(t, &mut cur);
+            match dim {
+                1 => out.push(v.x),
+                _ => out.extend_from_slice(&v.to_array()[..dim]),
+            }
         }
     }
 
@@ -1037,7 +1068,6 @@ fn build_stretch(k0: &Key, k1: &Key, out: &mut Found, inn: &mut Found) -> Stretc
     let mut st = Stretch {
         shape: Shape::Poly,
         t0,
-        dt,
         inv_dt: 1.0 / dt,
         x: [0.0; 3],
         c: [a, z, z, z],

@@ -16,9 +16,11 @@
 use crate::ease::Ease;
 use glam::DVec4;
 
-/// The time solve stops when `|τ(s) − τ| ≤ TIME_ACCURACY` (in units of the stretch), then
-/// takes one more Newton step where the bound on its error is smaller still.
-pub const TIME_ACCURACY: f64 = 1e-12;
+/// The time solve of a Bézier stretch ends with `|τ(s) − τ| ≤ TIME_ACCURACY` (in units of
+/// the stretch's length; up to the rounding of evaluating `τ`, 4ε), so a value is off by at
+/// most its slope times `TIME_ACCURACY · Δt`. Newton's method converges quadratically, so
+/// this costs hardly more than 1e-12 would (3.4 against 3.2 evaluations on average).
+pub const TIME_ACCURACY: f64 = 1e-14;
 
 /// Samples of an ease's derivative per stretch for [`Stretch::extrema`].
 pub const EASE_EXTREMA_SAMPLES: usize = 256;
@@ -31,17 +33,18 @@ pub(crate) enum Shape {
     Ease(Ease),
 }
 
-/// A stretch, ready to evaluate.
+/// A stretch, ready to evaluate. The fields a value needs come first, in order (`repr(C)`),
+/// so that evaluating touches three cache lines.
 #[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C)]
 pub(crate) struct Stretch {
-    pub shape: Shape,
     pub t0: f64,
-    pub dt: f64,
     pub inv_dt: f64,
     /// The time cubic's `a, b, c` (Bézier only).
     pub x: [f64; 3],
     /// `c₀ … c₃` (for an ease `c₀ = a`, `c₁ = b − a`).
     pub c: [DVec4; 4],
+    pub shape: Shape,
     /// The next key's value, returned exactly at `τ = 1`.
     pub end: DVec4,
     /// `dv/ds` and `dτ/ds` at `s = 1`, from the handles rather than the power form, so
@@ -79,34 +82,29 @@ pub(crate) fn value_cubic(y0: DVec4, d1: DVec4, d2: DVec4, d3: DVec4) -> [DVec4;
 
 /// The `s ∈ [0, 1]` with `τ(s) = τ` for the monotone time cubic `x`, starting from
 /// `guess`: Newton's method kept inside a shrinking bracket (bisection when a step would
-/// leave it), stopped at `|τ(s) − τ| ≤` [`TIME_ACCURACY`]. The stopping point is refined by
-/// one more Newton step when that step's error bound, `max|τ″| f² / (2τ′²)` (`τ″` is
-/// linear, so its max over the step is at an end), is within the tolerance too; that step
-/// needs no evaluation of `τ`.
+/// leave it), stopped at `|τ(s) − τ| ≤` [`TIME_ACCURACY`], or as soon as a Newton step's
+/// own error bound `max|τ″| f² / (2τ′²)` is within it (that step's end is then the answer,
+/// without evaluating `τ` there); a bracket narrower than half an ulp of 1 ends it too.
 pub(crate) fn solve(x: &[f64; 3], tau: f64, guess: f64) -> f64 {
+    solve_counted(x, tau, guess).0
+}
+
+/// [`solve`], with the number of evaluations of `τ(s)` it took.
+pub(crate) fn solve_counted(x: &[f64; 3], tau: f64, guess: f64) -> (f64, u32) {
     if tau <= 0.0 || tau.is_nan() {
-        return 0.0;
+        return (0.0, 0);
     }
     if tau >= 1.0 {
-        return 1.0;
+        return (1.0, 0);
     }
     let [a, b, c] = *x;
     let (mut lo, mut hi) = (0.0f64, 1.0f64);
     let mut s = guess.max(0.0).min(1.0);
-    for _ in 0..100 {
+    for n in 1..=100 {
         let f = ((a * s + b) * s + c) * s - tau;
         let d = (3.0 * a * s + 2.0 * b) * s + c;
         if f.abs() <= TIME_ACCURACY {
-            if d > 0.0 {
-                let next = s - f / d;
-                let x2 = (6.0 * a * s + 2.0 * b)
-                    .abs()
-                    .max((6.0 * a * next + 2.0 * b).abs());
-                if x2 * f * f <= TIME_ACCURACY * d * d && (0.0..=1.0).contains(&next) {
-                    return next;
-                }
-            }
-            return s;
+            return (s, n);
         }
         if f < 0.0 {
             lo = s;
@@ -114,16 +112,25 @@ pub(crate) fn solve(x: &[f64; 3], tau: f64, guess: f64) -> f64 {
             hi = s;
         }
         let newton = s - f / d;
-        s = if d > 0.0 && newton > lo && newton < hi {
-            newton
+        if d > 0.0 && newton > lo && newton < hi {
+            // After the step |τ(s) − τ| ≤ max|τ″| f² / (2τ′²), the max over the step (τ″
+            // is linear, so at one of its ends): within the tolerance, the step is the
+            // answer without another evaluation.
+            let x2 = (6.0 * a * s + 2.0 * b)
+                .abs()
+                .max((6.0 * a * newton + 2.0 * b).abs());
+            if x2 * f * f <= 2.0 * TIME_ACCURACY * d * d {
+                return (newton, n);
+            }
+            s = newton;
         } else {
-            0.5 * (lo + hi)
-        };
+            s = 0.5 * (lo + hi);
+        }
         if hi - lo <= f64::EPSILON * 0.5 {
-            return s;
+            return (s, n);
         }
     }
-    s
+    (s, 100)
 }
 
 /// `dv/dτ` and `d²v/dτ²` of the parametric cubic `(τ(s), v(s))` from the derivatives of
@@ -205,15 +212,15 @@ impl Stretch {
     /// The value at `τ` with the cubic's parameter `s` already found ([`Stretch::s_at`]).
     #[inline]
     pub fn value(&self, tau: f64, s: f64) -> DVec4 {
-        let [c0, c1, c2, c3] = self.c;
-        match self.shape {
-            Shape::Ease(e) => c0 + c1 * e.eval(tau),
-            _ => c0 + ((c3 * s + c2) * s + c1) * s,
+        match &self.shape {
+            Shape::Ease(e) => self.c[0] + self.c[1] * e.eval(tau),
+            _ => self.cubic(s),
         }
     }
 
     /// The value cubic at `s`, by itself (no end rule): what [`Stretch::extrema`] compares.
-    fn cubic(&self, s: f64) -> DVec4 {
+    #[inline]
+    pub fn cubic(&self, s: f64) -> DVec4 {
         let [c0, c1, c2, c3] = self.c;
         c0 + ((c3 * s + c2) * s + c1) * s
     }
@@ -414,8 +421,12 @@ mod tests {
                     let tau = k as f64 / 1000.0;
                     for guess in [tau, 0.0, 1.0, 0.5] {
                         let s = solve(&x, tau, guess);
+                        // The tolerance, plus the rounding of evaluating the cubic.
                         let err = (at(&x, s) - tau).abs();
-                        assert!(err <= TIME_ACCURACY, "{x1} {x2} τ {tau}: {err:e}");
+                        assert!(
+                            err <= TIME_ACCURACY + 4.0 * f64::EPSILON,
+                            "{x1} {x2} τ {tau}: {err:e}"
+                        );
                     }
                 }
             }
@@ -479,7 +490,6 @@ mod tests {
         let st = Stretch {
             shape: Shape::Ease(e),
             t0: 0.0,
-            dt: 1.0,
             inv_dt: 1.0,
             x: [0.0; 3],
             c: [DVec4::ZERO, DVec4::ONE, DVec4::ZERO, DVec4::ZERO],
