@@ -2,34 +2,74 @@
 //! F-curve of Blender, the animation curve of Maya and After Effects.
 //!
 //! A track has keys `(tᵢ, vᵢ)` with strictly increasing times and values of 1 to 4
-//! components (`[f64; 4]` and the track's `dim`; components from `dim` on are 0). Each key
-//! says how the stretch from it to the next key is interpolated ([`Interpolation`]):
+//! components (`[f64; 4]` and the track's `dim`; components from `dim` on are 0).
+//! Derivatives are with respect to time; at a key, the stretch that starts there is used
+//! (its right derivative), at the last key the last stretch's left one.
+//!
+//! ## Stretches
+//!
+//! Each key says how the stretch from it to the next is interpolated ([`Interpolation`]),
+//! with `τ = (t − tᵢ) / Δt`:
 //!
 //! * `Hold`: `vᵢ` on `[tᵢ, tᵢ₊₁)`;
-//! * `Linear`: `vᵢ + (vᵢ₊₁ − vᵢ) τ`, with `τ = (t − tᵢ) / Δt`;
+//! * `Linear`: `vᵢ + (vᵢ₊₁ − vᵢ) τ`;
 //! * `Bezier`: the cubic Bézier in (time, value) space, as Blender's F-curves, from
 //!   `(tᵢ, vᵢ)` over the key's out handle `(tᵢ, vᵢ) + out` and the next key's in handle
 //!   `(tᵢ₊₁, vᵢ₊₁) + in` to `(tᵢ₊₁, vᵢ₊₁)`. The value at `t` is the value cubic at the
-//!   parameter `s` where the time cubic reaches `t` (one time cubic shared by all
-//!   components); see [`stretch`] for the solve;
+//!   parameter `s` where the time cubic reaches `t`; one time cubic serves every component.
+//!   `s` is found by Newton's method inside a bracket, to [`TIME_ACCURACY`] (1e-14 of the
+//!   stretch); stretches whose handles are both a third of the stretch long in time (every
+//!   found handle) have `τ(s) = s` exactly and need no solve;
 //! * `Ease(e)`: `vᵢ + (vᵢ₊₁ − vᵢ) · e(τ)`, any [`Ease`].
 //!
-//! and how its handles are found ([`HandleMode`]): as given (free, aligned), pointing at the
-//! neighbours (vector), or from a slope `m` — Bessel's (auto), clamped (auto-clamped),
-//! PCHIP's (monotone), Kochanek–Bartels' (TCB) — as `out = [Δt₁/3, m·Δt₁/3]`,
-//! `in = [−Δt₀/3, −m·Δt₀/3]`. The formulas, their sources and the cyclic end rule are in
-//! [`handles`]. Where a stretch's two handles together reach beyond it in time they are
-//! scaled down jointly ([`handles`]'s correction), so time never turns back.
+//! ## Handles
 //!
-//! Outside the keys, [`Extrapolation`] for each side (Blender's extrapolation and Cycles
-//! modifier): constant, linear (the end slope), cycle, cycle with offset, mirror. Cyclic
-//! times are reduced with care: `t − t_first` is formed exactly as a sum of two doubles,
-//! the cycle index `k = ⌊(t − t_first) / P⌋`, and the phase `t − t_first − kP` by a fused
-//! multiply-add on that pair; so the phase carries only its own rounding, and a cycle
-//! 1e7 periods away agrees with the first to 1e-9 of the track's values (tested).
+//! How a key's handles are found ([`HandleMode`]; each variant states its formula and
+//! source): as given (free; aligned: the in handle turned opposite to the out handle),
+//! pointing at the neighbours (vector), or from a slope `m` — Bessel's (auto), clamped
+//! (auto-clamped), PCHIP's (monotone), Kochanek–Bartels' (TCB) — as
+//! `out = [Δt₁/3, m·Δt₁/3]`, `in = [−Δt₀/3, −m·Δt₀/3]` (`Δt₀`, `Δt₁`: the stretches before
+//! and after the key), so such stretches are exactly the cubic Hermite of their two slopes
+//! in time. Vector values get their slopes per component; aligned and vector handles act on
+//! the whole vector.
 //!
-//! Derivatives are with respect to time. At a key the stretch that starts there is used
-//! (its right derivative), at the last key the last stretch's left one.
+//! **Cyclic ends.** When either extrapolation is `Cycle` or `CycleOffset`, the first key's
+//! stretch before it is the last stretch and the last key's stretch after it the first:
+//! Blender's `cycle_offset_triple` shifts the neighbour by one period in time and by the
+//! cycle's value change `v_last − v_first` in value, which leaves exactly those differences.
+//! Both ends then see the same numbers, so the cycle joins C1 for every slope mode with a
+//! single slope (for a plain cycle, where the end values agree).
+//!
+//! **Correction.** Where a stretch's two handles together reach beyond it in time,
+//! `out.dt − in.dt > Δt`, both (time and value offsets alike, so their directions are kept)
+//! are multiplied by `Δt / (out.dt − in.dt)`. The inner control times then satisfy
+//! `x₁ ≤ x₂`, every Bernstein coefficient of `dτ/ds` is ≥ 0, and time increases strictly
+//! inside the stretch. Blender's `BKE_fcurve_correct_bezpart` instead scales each handle on
+//! its own, only when it alone is longer than `Δt`: that also keeps time monotone, but lets
+//! `dτ/ds` vanish inside the stretch (a vertical tangent there); this rule keeps every pair
+//! of handles that fits, as Blender does, and differs only where the two overlap.
+//! [`Track::resolved_keys`] shows the handles after it.
+//!
+//! ## Outside the keys
+//!
+//! [`Extrapolation`] for each side, as Blender's extrapolation and Cycles modifier:
+//! constant, linear (the end slope), cycle, cycle with offset, mirror. Cyclic times are
+//! reduced with care: `t − t_first` is formed exactly as a sum of two doubles, the cycle
+//! index is `k = ⌊(t − t_first) / P⌋`, and the phase `t − t_first − kP` comes from one fused
+//! multiply-add on that pair; so the phase carries only its own rounding, and a cycle 1e7
+//! periods away agrees with the first to 1e-9 of the track's values (tested against the
+//! phase computed exactly in integers; the error measured is at the level of rounding).
+//!
+//! ## Accuracy
+//!
+//! * Values: the stretch's cubic at the solved `s`; a Bézier value is off by at most its
+//!   slope times `TIME_ACCURACY · Δt`. Monotone tracks agree with scipy's
+//!   `PchipInterpolator` to 1e-12 in values and slopes (tested on a fixture generated by
+//!   `tests/reference/pchip.py`).
+//! * [`Track::range`], [`Track::overshoot`]: exact for cubics (the roots of `dv/ds`);
+//!   eases from their derivative's sign changes ([`EASE_EXTREMA_SAMPLES`]).
+//! * [`Track::deriv2`] next to an ease: a finite difference of the ease's exact derivative,
+//!   about 1e-9 relative ([`Track::continuity`] allows [`EASE_CURVATURE_TOLERANCE`] there).
 //!
 //! ```
 //! use inbetween::track::{Extrapolation, HandleMode, Interpolation, Key, Track};
@@ -50,11 +90,11 @@
 #![warn(missing_docs)]
 
 mod analysis;
-pub mod handles;
-pub mod stretch;
+mod handles;
+mod stretch;
 
 pub use analysis::{Overshoot, TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE};
-pub use stretch::TIME_ACCURACY;
+pub use stretch::{EASE_EXTREMA_SAMPLES, TIME_ACCURACY};
 
 use crate::ease::{Ease, Family, Mode, MAX_STEPS};
 use glam::DVec4;
@@ -958,8 +998,9 @@ impl Track {
     }
 
     /// `d²v/dt²` at `t`. Exact for cubic stretches (±∞ at a zero-length handle, where the
-    /// curvature is unbounded); for an ease stretch from a difference of the ease's exact
-    /// derivative (see [`stretch::ease_second`]), about 1e-9 relative.
+    /// curvature is unbounded); for an ease stretch a central difference of the ease's exact
+    /// derivative with Richardson's extrapolation (`h = 1e-3`, one-sided within `h` of an
+    /// end), about 1e-9 relative for the smooth eases.
     pub fn deriv2(&self, t: f64) -> [f64; 4] {
         self.jet(t).d2.to_array()
     }

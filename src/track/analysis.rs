@@ -7,7 +7,7 @@ use crate::curve::{Continuity, CONTINUITY_TOLERANCE};
 use glam::DVec4;
 
 /// [`Track::continuity`]'s tolerance on second-derivative jumps next to an ease stretch,
-/// whose second derivative is a finite difference (see [`super::stretch::ease_second`]).
+/// whose second derivative is a finite difference (see [`Track::deriv2`]).
 pub const EASE_CURVATURE_TOLERANCE: f64 = 1e-6;
 
 /// The least and greatest value of each component over an interval.
@@ -93,7 +93,7 @@ impl Track {
     /// order), extrapolation included: the values at the ends, every key inside, and the
     /// extrema of each stretch met — for cubics the roots of `dv/ds` (a quadratic in `s`),
     /// evaluated in the cubic, exact up to rounding; for eases see
-    /// [`super::stretch::EASE_EXTREMA_SAMPLES`] (exact for monotone eases). Cyclic
+    /// [`super::EASE_EXTREMA_SAMPLES`] (exact for monotone eases). Cyclic
     /// extrapolation reduces to partial cycles at the ends and, between them, whole cycles
     /// (with an offset, the first and last of those bound the rest). A hold's jump counts
     /// from the time it happens; a limit approached but not reached (the end of a hold,
@@ -206,7 +206,7 @@ impl Track {
 
     /// For each stretch, how far its values leave `[min(a, b), max(a, b)]` of its two keys'
     /// values `a`, `b`, per component, from its exact extrema
-    /// ([`super::stretch::EASE_EXTREMA_SAMPLES`] for eases). An excess within the rounding
+    /// ([`super::EASE_EXTREMA_SAMPLES`] for eases). An excess within the rounding
     /// bound of evaluating the cubic, `8ε Σ|cₖ|` over its power-form coefficients, counts
     /// as 0.
     pub fn overshoot(&self) -> Vec<Overshoot> {

@@ -17,6 +17,7 @@
 //!
 //! [`Extrapolation::Cycle`]: super::Extrapolation::Cycle
 //! [`Extrapolation::CycleOffset`]: super::Extrapolation::CycleOffset
+//! [`HandleMode`]: super::HandleMode
 
 use super::{Handle, HandleMode, Key};
 use glam::DVec4;
@@ -49,7 +50,7 @@ impl Found {
 
 /// Bessel's tangent (the slope at the middle point of the parabola through three keys):
 /// `(Δt₁ s₀ + Δt₀ s₁) / (Δt₀ + Δt₁)` (de Boor, *A Practical Guide to Splines*, ch. IV).
-pub fn bessel(h0: f64, h1: f64, s0: f64, s1: f64) -> f64 {
+pub(crate) fn bessel(h0: f64, h1: f64, s0: f64, s1: f64) -> f64 {
     (h1 * s0 + h0 * s1) / (h0 + h1)
 }
 
@@ -57,7 +58,7 @@ pub fn bessel(h0: f64, h1: f64, s0: f64, s1: f64) -> f64 {
 /// `3 min(|s₀|, |s₁|)` in magnitude otherwise: inside Fritsch and Carlson's region of
 /// monotone cubics (`α, β ≤ 3`, *Monotone Piecewise Cubic Interpolation*, SIAM J. Numer.
 /// Anal. 17, 1980), so neither stretch leaves the interval of its two keys' values.
-pub fn clamped(h0: f64, h1: f64, s0: f64, s1: f64) -> f64 {
+pub(crate) fn clamped(h0: f64, h1: f64, s0: f64, s1: f64) -> f64 {
     if s0 * s1 <= 0.0 {
         return 0.0;
     }
@@ -70,7 +71,7 @@ pub fn clamped(h0: f64, h1: f64, s0: f64, s1: f64) -> f64 {
 /// 0 where `s₀`, `s₁` differ in sign or either is 0, else Fritsch and Butland's weighted
 /// harmonic mean `1/d = (w₁/s₀ + w₂/s₁) / (w₁ + w₂)` with `w₁ = 2Δt₁ + Δt₀`,
 /// `w₂ = Δt₁ + 2Δt₀` (the same operations in the same order, so it agrees to rounding).
-pub fn pchip_inner(h0: f64, h1: f64, s0: f64, s1: f64) -> f64 {
+pub(crate) fn pchip_inner(h0: f64, h1: f64, s0: f64, s1: f64) -> f64 {
     if s0.signum() != s1.signum() || s0 == 0.0 || s1 == 0.0 {
         return 0.0;
     }
@@ -84,7 +85,7 @@ pub fn pchip_inner(h0: f64, h1: f64, s0: f64, s1: f64) -> f64 {
 /// `d = ((2h₀ + h₁) m₀ − h₀ m₁) / (h₀ + h₁)` from the end stretch (`h₀`, `m₀`) and the one
 /// beyond it (`h₁`, `m₁`), set to 0 when its sign differs from `m₀`'s, and to `3m₀` when
 /// `m₀`, `m₁` differ in sign and `|d| > 3|m₀|`.
-pub fn pchip_end(h0: f64, h1: f64, m0: f64, m1: f64) -> f64 {
+pub(crate) fn pchip_end(h0: f64, h1: f64, m0: f64, m1: f64) -> f64 {
     let d = ((2.0 * h0 + h1) * m0 - h0 * m1) / (h0 + h1);
     // numpy's sign: −1, 0 or 1 (f64::signum gives ±1 at ±0).
     let sign = |x: f64| {
@@ -116,7 +117,15 @@ pub fn pchip_end(h0: f64, h1: f64, m0: f64, m1: f64) -> f64 {
 ///
 /// each scaled by `2Δt/(Δt₀ + Δt₁)` of its own stretch and divided by that stretch's `Δt`
 /// to be a slope: `m = 2·(…) / (Δt₀ + Δt₁)`. Returns `(in, out)`.
-pub fn tcb(t: f64, c: f64, b: f64, h0: f64, h1: f64, d0: DVec4, d1: DVec4) -> (DVec4, DVec4) {
+pub(crate) fn tcb(
+    t: f64,
+    c: f64,
+    b: f64,
+    h0: f64,
+    h1: f64,
+    d0: DVec4,
+    d1: DVec4,
+) -> (DVec4, DVec4) {
     let k = 1.0 - t;
     let out = k * (1.0 + b) * (1.0 + c) * 0.5 * d0 + k * (1.0 - b) * (1.0 - c) * 0.5 * d1;
     let inn = k * (1.0 + b) * (1.0 - c) * 0.5 * d0 + k * (1.0 - b) * (1.0 + c) * 0.5 * d1;

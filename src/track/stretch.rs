@@ -22,7 +22,15 @@ use glam::DVec4;
 /// this costs hardly more than 1e-12 would (3.4 against 3.2 evaluations on average).
 pub const TIME_ACCURACY: f64 = 1e-14;
 
-/// Samples of an ease's derivative per stretch for [`Stretch::extrema`].
+/// The extrema of a non-monotone ease stretch (for [`Track::range`] and
+/// [`Track::overshoot`]) come from this many samples of the ease's exact derivative over
+/// the interval, every sign change refined by bisection to 1e-15 of `τ` and evaluated
+/// there: every extremum farther than 1/256 of the interval from the next is found to
+/// rounding (all of [`Ease`]'s are, over a whole stretch; the samples' own values count
+/// too). Monotone eases need only the ends.
+///
+/// [`Track::range`]: super::Track::range
+/// [`Track::overshoot`]: super::Track::overshoot
 pub const EASE_EXTREMA_SAMPLES: usize = 256;
 
 /// How `s` and the value follow from `τ`.
