@@ -273,8 +273,8 @@ pub struct ResolvedKey {
     pub value: [f64; 4],
     /// The stretch after it.
     pub interpolation: Interpolation,
-    /// The in handle (the first key's belongs to no stretch: it is given the length of
-    /// the key's one stretch, or, in a cyclic track, of the wrapped one).
+    /// The in handle. The first key's belongs to no stretch; when found (not given) it
+    /// has the length of the key's one stretch, or in a cyclic track of the wrapped one.
     pub in_handle: Handle,
     /// The out handle (likewise at the last key).
     pub out_handle: Handle,
