@@ -39,7 +39,9 @@ pub mod rotation;
 pub mod scale;
 pub mod segment;
 pub mod spec;
+pub mod spring;
 pub mod subdivision;
+pub mod track;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
@@ -50,4 +52,6 @@ pub use curve::{Continuity, Curve, Joint};
 pub use error::SpecError;
 pub use segment::Segment;
 pub use spec::{CurveSpec, Kind, MAX_POINTS};
+pub use spring::Spring;
 pub use subdivision::Leaf;
+pub use track::{Extrapolation, Handle, HandleMode, Interpolation, Key, Track, TrackError};
