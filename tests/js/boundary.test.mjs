@@ -1,0 +1,204 @@
+// The JS boundary holds for every JS value: the defects found at it, each reproduced here.
+// Arguments are read once, in JS, into arrays JS owns, before wasm allocates anything, and
+// each wrong value is an Error naming the argument; views never alias live memory.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import core, { wasm } from "./core.mjs";
+
+const { Curve, Animation, basisMatrix, blend, interpolateQuaternions } = core;
+const KEYS = [[0, 0], [100, 50], [200, 0], [300, 80]];
+const PATH = { kind: "catmull-rom", points: KEYS };
+const QUATS = [0, 0, 0, 1, 0, 0, Math.SQRT1_2, Math.SQRT1_2];
+const memory = () => wasm.memory.buffer.byteLength;
+
+/** The module still works: a fixed curve answers, a fresh one builds. */
+function works() {
+  const c = new Curve({ kind: "linear", points: [[0, 0], [10, 0]] });
+  assert.deepEqual([...c.pointAt(0.5)], [5, 0]);
+  c.free();
+}
+
+/** The Error `f` throws; it must be an Error, never a RuntimeError (a trap) or TypeError. */
+function thrown(f) {
+  try {
+    f();
+  } catch (e) {
+    assert.equal(e.constructor, Error, `${e.constructor.name}: ${e.message}`);
+    return e.message;
+  }
+  assert.fail("did not throw");
+}
+
+/** Build a few large curves: each grows wasm memory (once per size class). */
+function growMemory() {
+  const before = memory();
+  for (let n = 1 << 14; memory() === before; n *= 2) {
+    new Curve({ kind: "linear", points: Array.from({ length: n }, (_, i) => [i, i]) }).free();
+  }
+}
+
+test("1: a getter that changes the length while it is copied: read once, no trap", () => {
+  const c = new Curve(PATH);
+  const expected = [...c.pointsAtDistances([1, 2])];
+  const a = [1, 2];
+  Object.defineProperty(a, 1, { get() { a.length = 2 ** 27; return 2; } });
+  assert.deepEqual([...c.pointsAtDistances(a)], expected, "the length as read before the copy");
+  const b = [1, 2, 3];
+  Object.defineProperty(b, 0, { get() { b.length = 0; return 1; } });
+  assert.match(thrown(() => c.pointsAtDistances(b)), /^distances\[1\]: must be a number, got undefined$/);
+  assert.match(thrown(() => c.nearest({ length: -1 })), /^point: must be an array or typed array of numbers, got object/);
+  assert.match(thrown(() => c.nearest({ length: 2 ** 28 })), /^point: must be an array or typed array of numbers, got object/);
+  assert.match(thrown(() => c.nearest(Object.assign([], { length: 2 ** 28 }))), /^point: must have at most 3 numbers, got 268435456$/);
+  for (let k = 0; k < 3000; k++) {
+    const d = [1, 2];
+    Object.defineProperty(d, 1, { get() { d.length = 2 ** 27; return 2; } });
+    c.pointsAtDistances(d);
+  }
+  c.free(); // not poisoned: no borrow was left behind
+  works();
+});
+
+test("2: a getter that grows wasm memory during the copy: the result is still right", () => {
+  const c = new Curve(PATH);
+  const plain = [10, 20, 30, 40, 50, 60, 70, 80];
+  const expected = [...c.pointsAtDistances(plain)];
+  const a = [...plain];
+  Object.defineProperty(a, 3, { get() { growMemory(); return 40; } });
+  const before = memory();
+  assert.deepEqual([...c.pointsAtDistances(a)], expected);
+  assert.ok(memory() > before, "memory did grow during the call");
+  const t = [0, 0.5, 1];
+  const anim = new Animation({ path: PATH, duration: 2 });
+  const states = [...anim.sampleStates(t)];
+  const g = [...t];
+  Object.defineProperty(g, 1, { get() { growMemory(); return 0.5; } });
+  assert.deepEqual([...anim.sampleStates(g)], states);
+  assert.deepEqual([...anim.statesView(g)], states);
+  anim.free();
+  c.free();
+  works();
+});
+
+test("3: rejected array arguments do not leak wasm memory", () => {
+  const c = new Curve(PATH);
+  const big = new Float64Array(1e6);
+  c.pointsAtDistances(big); // warm up: the largest output once
+  const before = memory();
+  for (let k = 0; k < 20; k++) {
+    assert.match(thrown(() => c.pointsAtDistances(new BigInt64Array(1e6))), /^distances: must be an array or typed array of numbers, got BigInt64Array/);
+  }
+  const throwing = Array.from({ length: 1e6 }, () => 1);
+  Object.defineProperty(throwing, 1e6 - 1, { get() { throw new Error("boom"); } });
+  for (let k = 0; k < 20; k++) {
+    assert.match(thrown(() => c.pointsAtDistances(throwing)), /^distances\[999999\]: could not be read: Error: boom/);
+  }
+  const nan = new Float64Array(1e6);
+  nan[1e6 - 1] = NaN;
+  for (let k = 0; k < 20; k++) {
+    assert.match(thrown(() => c.pointsAtDistances(nan)), /^distances\[999999\]: must be a finite number, got NaN/);
+  }
+  assert.equal(memory(), before, "no growth from 60 rejected 1e6-number arguments");
+  c.free();
+  works();
+});
+
+test("4: a string parameter given a non-string is a named Error, never a trap", () => {
+  const a = new Animation({ path: PATH, duration: 2 });
+  for (const v of [5, null, undefined, {}, [], 1n, Symbol("s"), true, () => "x"]) {
+    assert.match(thrown(() => basisMatrix(v)), /^kind: must be a string, got /);
+    assert.match(thrown(() => blend(v, 0.5)), /^kind: must be a string, got /);
+    assert.match(thrown(() => a.toCssKeyframes(v)), /^name: must be a string, got /);
+    assert.match(thrown(() => interpolateQuaternions(QUATS, false, v, 0.5)), /^mode: must be a string, got /);
+  }
+  assert.match(thrown(() => basisMatrix(5)), /^kind: must be a string, got number$/);
+  assert.match(thrown(() => basisMatrix(null)), /^kind: must be a string, got null$/);
+  assert.match(thrown(() => basisMatrix("x".repeat(1e6))), /^kind: must be a string of at most 1024 characters, got 1000000$/);
+  const before = memory();
+  for (let k = 0; k < 3000; k++) {
+    thrown(() => basisMatrix(5));
+    thrown(() => a.toCssKeyframes(5));
+    thrown(() => blend({}, 0.5));
+    thrown(() => interpolateQuaternions(QUATS, false, 5, 0.5));
+  }
+  assert.equal(memory(), before);
+  a.free();
+  works();
+});
+
+test("5: wrong types are rejected, not coerced, and the error names the argument", () => {
+  const c = new Curve(PATH);
+  const a = new Animation({ path: PATH, duration: 2 });
+  const CASES = [
+    [() => c.pointAt(null), /^u: must be a number, got null$/],
+    [() => c.pointAt(undefined), /^u: must be a number, got undefined$/],
+    [() => c.pointAt("0.5"), /^u: must be a number, got string$/],
+    [() => c.pointAt([0.5]), /^u: must be a number, got array$/],
+    [() => c.pointAt(true), /^u: must be a number, got boolean$/],
+    [() => c.pointAt(1n), /^u: must be a number, got bigint$/],
+    [() => c.pointAt(Symbol("u")), /^u: must be a number, got symbol$/],
+    [() => c.pointAt(new Number(0.5)), /^u: must be a number, got object$/],
+    [() => c.pointAt(NaN), /^u: must be a finite number, got NaN$/],
+    [() => c.derivativeAt(0.5, "1"), /^order: must be a number, got string$/],
+    [() => c.nearest("12"), /^point: must be an array or typed array of numbers, got string$/],
+    [() => c.nearest([1, "2"]), /^point\[1\]: must be a number, got string$/],
+    [() => c.nearest([1, 2n]), /^point\[1\]: must be a number, got bigint$/],
+    [() => c.nearest(new BigInt64Array(2)), /^point: must be an array or typed array of numbers, got BigInt64Array$/],
+    [() => c.nearest(new DataView(new ArrayBuffer(16))), /^point: must be an array or typed array of numbers, got DataView$/],
+    [() => c.pointsAtDistances(5), /^distances: must be an array or typed array of numbers, got number$/],
+    [() => c.pointsAtDistances([1, 2, 3, NaN]), /^distances\[3\]: must be a finite number, got NaN$/],
+    [() => c.pointsAtDistances([1, , 3]), /^distances\[1\]: must be a number, got undefined$/],
+    [() => c.sample(null), /^count: must be a number, got null$/],
+    [() => c.sample("10"), /^count: must be a number, got string$/],
+    [() => c.flatten(undefined), /^epsilon: must be a number, got undefined$/],
+    [() => interpolateQuaternions(QUATS, "true", "slerp", 0.5), /^closed: must be a boolean, got string$/],
+    [() => interpolateQuaternions(QUATS, 1, "slerp", 0.5), /^closed: must be a boolean, got number$/],
+    [() => interpolateQuaternions("0001", false, "slerp", 0.5), /^keys: must be an array or typed array of numbers, got string$/],
+    [() => core.rotationAxes(null), /^q: must be an array or typed array of numbers, got null$/],
+    [() => blend("bezier", "0.5"), /^t: must be a number, got string$/],
+    [() => core.sampleEase("linear", "10"), /^count: must be a number, got string$/],
+    [() => a.positionAt("1"), /^t: must be a number, got string$/],
+    [() => a.sampleStates(1), /^times: must be an array or typed array of numbers, got number$/],
+    [() => a.statesView({ length: 1, 0: 1 }), /^times: must be an array or typed array of numbers, got object$/],
+    [() => a.inbetweens(null), /^fps: must be a number, got null$/],
+    [() => a.easeAt(false), /^tau: must be a number, got boolean$/],
+  ];
+  for (const [f, pattern] of CASES) {
+    assert.match(thrown(f), pattern);
+    works();
+  }
+  // Typed arrays of numbers of any kind are read as numbers.
+  assert.equal(c.nearest(new Float32Array([100, 50])).distance, c.nearest([100, 50]).distance);
+  assert.equal(c.nearest(new Int16Array([100, 50])).distance, c.nearest([100, 50]).distance);
+  assert.deepEqual(c.pointAt(-0), c.pointAt(0));
+  a.free();
+  c.free();
+});
+
+test("6: stale views can only ever write into memory nobody reads", () => {
+  const a = new Animation({ path: PATH, duration: 2, loop: "repeat" });
+  const stale = [a.stateView(0.5), a.statesView([0, 1])];
+  for (let n = 4; n <= 5000; n *= 2) {
+    stale.push(a.statesView(Array.from({ length: n }, (_, i) => i / n)));
+  }
+  a.free();
+  const reference = new Curve(PATH);
+  const expected = [...reference.pointAt(0.3)];
+  const curves = [];
+  for (let k = 0; k < 200; k++) {
+    for (const v of stale) if (v.length) v.fill(1e300);
+    curves.push(new Curve(PATH));
+    for (const v of stale) if (v.length) v.fill(NaN);
+  }
+  for (const c of curves) {
+    assert.deepEqual([...c.pointAt(0.3)], expected);
+    c.free();
+  }
+  reference.free();
+  // The views of one call are the same memory from call to call, whatever the object.
+  const b = new Animation({ path: PATH, duration: 2 });
+  const c = new Animation({ path: PATH, duration: 2 });
+  assert.equal(b.stateView(0).byteOffset, c.stateView(1).byteOffset);
+  b.free();
+  c.free();
+  works();
+});
