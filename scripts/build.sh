@@ -4,6 +4,7 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 cargo build --release --target wasm32-unknown-unknown --lib
+rm -rf www/pkg/snippets  # wasm-bindgen adds snippets but never removes a stale one
 wasm-bindgen --target web --out-dir www/pkg --out-name inbetween \
   --remove-name-section --remove-producers-section \
   target/wasm32-unknown-unknown/release/inbetween.wasm
@@ -15,7 +16,8 @@ node node_modules/binaryen/bin/wasm-opt -O1 \
   --enable-mutable-globals --enable-reference-types --enable-multivalue \
   www/pkg/inbetween_bg.wasm -o www/pkg/inbetween_bg.wasm
 # The JS glue minified (its doc comments live on in inbetween.d.ts): 6.7 -> 3.5 KB gzipped.
-for js in www/pkg/inbetween.js www/pkg/snippets/*/*.js; do
+# The snippets are the binding's JS modules (src/wasm/boundary.js), at their source path.
+for js in www/pkg/inbetween.js $(find www/pkg/snippets -name '*.js'); do
   node_modules/.bin/esbuild "$js" --minify --format=esm --log-level=warning \
     --outfile="$js" --allow-overwrite
 done

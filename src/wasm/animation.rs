@@ -1,0 +1,214 @@
+//! `Animation` for JS: reads its arguments (`args`), delegates to [`crate::animation`],
+//! returns states as `Float64Array`s, or as views of the view arena (`view`).
+
+use super::{args, coords, err, set, view, MAX_TIMES, MAX_VIEW_TIMES};
+use crate::animation::{Animation, AnimationSpec};
+use js_sys::{Float64Array, Object};
+use wasm_bindgen::prelude::*;
+
+/// A keyframed animation. `new Animation({ path, duration, keyTimes?, speed?, ease?, loop?,
+/// orient?, rotations?, channels? })`.
+#[wasm_bindgen(js_name = Animation)]
+pub struct JsAnimation {
+    inner: Animation,
+}
+
+impl JsAnimation {
+    /// The states at `times`, one after another, into `out` (exactly `times.len()` states):
+    /// written into the slice, so that nothing can reallocate the view arena.
+    fn states_into(&self, times: &[f64], out: &mut [f64]) {
+        let mut state = Vec::with_capacity(7);
+        for (&t, slot) in times
+            .iter()
+            .zip(out.chunks_exact_mut(self.inner.state_len()))
+        {
+            state.clear();
+            self.inner.state_into(t, &mut state);
+            for (to, &x) in slot.iter_mut().zip(&state) {
+                *to = x;
+            }
+        }
+    }
+}
+
+#[wasm_bindgen(js_class = Animation)]
+impl JsAnimation {
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "AnimationSpec")] spec: &JsValue,
+    ) -> Result<JsAnimation, JsError> {
+        let spec = AnimationSpec::from_data(args::data(spec, "spec")?).map_err(err)?;
+        Ok(JsAnimation {
+            inner: Animation::new(&spec).map_err(err)?,
+        })
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn duration(&self) -> f64 {
+        self.inner.duration()
+    }
+
+    /// The time at which the object passes each joint (each key of interpolating kinds).
+    #[wasm_bindgen(getter, js_name = keyTimes)]
+    pub fn key_times(&self) -> Vec<f64> {
+        self.inner.key_times().to_vec()
+    }
+
+    /// The path's length.
+    #[wasm_bindgen(getter, js_name = pathLength)]
+    pub fn path_length(&self) -> f64 {
+        self.inner.path().length()
+    }
+
+    /// The position at time `t` (seconds).
+    #[wasm_bindgen(js_name = positionAt)]
+    pub fn position_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let p = self.inner.position_at(args::number(t, "t")?);
+        Ok(coords(p, self.inner.path().dim()))
+    }
+
+    /// Arc length travelled along the path so far in this cycle.
+    #[wasm_bindgen(js_name = distanceAt)]
+    pub fn distance_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<f64, JsError> {
+        Ok(self.inner.distance_at(args::number(t, "t")?))
+    }
+
+    /// The speed, ≥ 0, in the path's units per second.
+    #[wasm_bindgen(js_name = speedAt)]
+    pub fn speed_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<f64, JsError> {
+        Ok(self.inner.speed_at(args::number(t, "t")?))
+    }
+
+    /// 2D: `[x, y, angle]`; 3D: `[x, y, z, qx, qy, qz, qw]`.
+    #[wasm_bindgen(js_name = stateAt)]
+    pub fn state_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let mut out = Vec::with_capacity(7);
+        self.inner.state_into(args::number(t, "t")?, &mut out);
+        Ok(out)
+    }
+
+    /// The states at each of `times` (at most 2^21), concatenated.
+    #[wasm_bindgen(js_name = sampleStates)]
+    pub fn sample_states(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] times: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let times = args::numbers(times, "times", MAX_TIMES)?;
+        let mut out = Vec::with_capacity(times.len() * self.inner.state_len());
+        for &t in &times {
+            self.inner.state_into(t, &mut out);
+        }
+        Ok(out)
+    }
+
+    /// The states at the frame times `k / fps` of one cycle.
+    pub fn inbetweens(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] fps: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let fps = args::any_number(fps, "fps")?;
+        let times = self.inner.frame_times(fps).map_err(err)?;
+        let mut out = Vec::with_capacity(times.len() * self.inner.state_len());
+        for t in times {
+            self.inner.state_into(t, &mut out);
+        }
+        Ok(out)
+    }
+
+    /// `stateAt(t)` without copying: a `Float64Array` view of wasm memory, valid until the
+    /// next call into inbetween: read it at once, or copy it with `slice()`. Every view of
+    /// every animation is of one buffer used for nothing else, so a view kept too long
+    /// reads numbers that have changed, and writing into it harms nothing.
+    #[wasm_bindgen(js_name = stateView)]
+    pub fn state_view(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<Float64Array, JsError> {
+        let t = args::number(t, "t")?;
+        Ok(view::view(self.inner.state_len(), |out| {
+            self.states_into(&[t], out)
+        }))
+    }
+
+    /// `sampleStates(times)` without copying the output, as `stateView`: the states of a
+    /// crowd of objects in one frame, say; at most 2^16 times.
+    #[wasm_bindgen(js_name = statesView)]
+    pub fn states_view(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] times: &JsValue,
+    ) -> Result<Float64Array, JsError> {
+        let times = args::numbers(times, "times", MAX_VIEW_TIMES)?;
+        let len = times.len() * self.inner.state_len();
+        Ok(view::view(len, |out| self.states_into(&times, out)))
+    }
+
+    /// `{ name: value }` of every channel at time `t`: numbers, or arrays for vectors.
+    #[wasm_bindgen(js_name = channelsAt, unchecked_return_type = "Record<string, number | Float64Array>")]
+    pub fn channels_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<Object, JsError> {
+        let o = Object::new();
+        for (name, scalar, v) in self.inner.channels_at(args::number(t, "t")?) {
+            if scalar {
+                set(&o, name, v[0]);
+            } else {
+                set(&o, name, Float64Array::from(&v[..]));
+            }
+        }
+        Ok(o)
+    }
+
+    /// The path's `u` where the object is at time `t`.
+    #[wasm_bindgen(js_name = uAt)]
+    pub fn u_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<f64, JsError> {
+        Ok(self.inner.place(args::number(t, "t")?).u)
+    }
+
+    /// CSS `@keyframes name { … }` moving an element along the animation (within 0.5 % of
+    /// the path's size), with a comment giving the `animation` declaration.
+    #[wasm_bindgen(js_name = toCssKeyframes)]
+    pub fn to_css_keyframes(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: &JsValue,
+    ) -> Result<String, JsError> {
+        let name = args::string(name, "name")?;
+        self.inner.to_css_keyframes(&name).map_err(err)
+    }
+
+    /// A glTF 2.0 document (JSON, buffer embedded) animating one node along the path.
+    #[wasm_bindgen(js_name = toGltf)]
+    pub fn to_gltf(&self) -> String {
+        self.inner.to_gltf()
+    }
+
+    /// The ease as CSS: `cubic-bezier()`/`steps()` where exact, else `linear()` within 0.5 %.
+    #[wasm_bindgen(js_name = easeCss)]
+    pub fn ease_css(&self) -> String {
+        self.inner.ease().to_css()
+    }
+
+    /// The ease at normalized time `tau ∈ [0, 1]`.
+    #[wasm_bindgen(js_name = easeAt)]
+    pub fn ease_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] tau: &JsValue,
+    ) -> Result<f64, JsError> {
+        Ok(self.inner.ease().eval(args::number(tau, "tau")?))
+    }
+}

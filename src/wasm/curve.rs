@@ -1,0 +1,315 @@
+//! `Curve` for JS: reads its arguments (`args`), delegates to [`crate::Curve`], returns
+//! numbers as `Float64Array`s.
+
+use super::args;
+use super::{coords, err, flat, set, MAX_COMB, MAX_DISTANCES, MAX_SAMPLES};
+use crate::curve::{Continuity, Curve};
+use crate::error::SpecError;
+use crate::spec::CurveSpec;
+use glam::DVec3;
+use js_sys::{Array, Float64Array, Object};
+use wasm_bindgen::prelude::*;
+
+/// A spline curve. `new Curve({ kind, points, closed?, tangents?, alpha?, tension?, clamped? })`.
+#[wasm_bindgen(js_name = Curve)]
+pub struct JsCurve {
+    inner: Curve,
+}
+
+/// The continuity classes, by the code `continuity()` sends for each joint.
+const CLASSES: [Continuity; 5] = [
+    Continuity::None,
+    Continuity::C0,
+    Continuity::G1,
+    Continuity::C1,
+    Continuity::C2,
+];
+
+#[wasm_bindgen(js_class = Curve)]
+impl JsCurve {
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "CurveSpec")] spec: &JsValue,
+    ) -> Result<JsCurve, JsError> {
+        let spec = CurveSpec::from_data(args::data(spec, "spec")?).map_err(err)?;
+        Ok(JsCurve {
+            inner: Curve::new(&spec).map_err(err)?,
+        })
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn dim(&self) -> usize {
+        self.inner.dim()
+    }
+
+    #[wasm_bindgen(getter, js_name = segmentCount)]
+    pub fn segment_count(&self) -> usize {
+        self.inner.segment_count()
+    }
+
+    #[wasm_bindgen(getter)]
+    pub fn closed(&self) -> bool {
+        self.inner.is_closed()
+    }
+
+    #[wasm_bindgen(getter, unchecked_return_type = "Kind")]
+    pub fn kind(&self) -> String {
+        self.inner.kind().name().to_string()
+    }
+
+    /// `Q(u)` as `dim` numbers.
+    #[wasm_bindgen(js_name = pointAt)]
+    pub fn point_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] u: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let u = args::number(u, "u")?;
+        Ok(coords(self.inner.point_at(u), self.inner.dim()))
+    }
+
+    /// `dQ/dt` (order 1) or `d²Q/dt²` (order 2) at `u`.
+    #[wasm_bindgen(js_name = derivativeAt)]
+    pub fn derivative_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] u: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] order: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let u = args::number(u, "u")?;
+        let order = args::count(order, "order", 1, 2)?;
+        Ok(coords(
+            self.inner.derivative_at(u, order as u8),
+            self.inner.dim(),
+        ))
+    }
+
+    /// `count` points at `u = k/(count − 1)`, interleaved; `count` an integer in [2, 2^22].
+    pub fn sample(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let n = args::count(count, "count", 2, MAX_SAMPLES)?;
+        let mut out = Vec::new();
+        self.inner.sample_into(n, &mut out);
+        Ok(out)
+    }
+
+    /// The signed curvature at `u` (2D: positive turning counter-clockwise in y-up axes).
+    #[wasm_bindgen(js_name = curvatureAt)]
+    pub fn curvature_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] u: &JsValue,
+    ) -> Result<f64, JsError> {
+        Ok(self.inner.curvature_at(args::number(u, "u")?))
+    }
+
+    /// The curvature vector `κN` at `u`: towards the centre of the osculating circle.
+    #[wasm_bindgen(js_name = curvatureVectorAt)]
+    pub fn curvature_vector_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] u: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        Ok(coords(
+            self.inner.curvature_vector(args::number(u, "u")?),
+            self.inner.dim(),
+        ))
+    }
+
+    /// A curvature comb: at `count` values of `u`, the point and the curvature vector `κN`,
+    /// `2·dim` numbers each; `count` an integer in [2, 2^21].
+    #[wasm_bindgen(js_name = curvatureComb)]
+    pub fn curvature_comb(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let n = args::count(count, "count", 2, MAX_COMB)?;
+        let dim = self.inner.dim();
+        let mut out = Vec::with_capacity(n * 2 * dim);
+        for k in 0..n {
+            let u = k as f64 / (n - 1) as f64;
+            out.extend_from_slice(&self.inner.point_at(u).to_array()[..dim]);
+            out.extend_from_slice(&self.inner.curvature_vector(u).to_array()[..dim]);
+        }
+        Ok(out)
+    }
+
+    /// The Bézier control points of every segment, (3m + 1)·dim numbers.
+    #[wasm_bindgen(js_name = toBezier)]
+    pub fn to_bezier(&self) -> Vec<f64> {
+        let mut out = Vec::new();
+        self.inner.to_bezier_into(&mut out);
+        out
+    }
+
+    /// The SVG path data (`d`) of the curve as exact cubic Béziers (2D curves).
+    #[wasm_bindgen(js_name = toSvgPath)]
+    pub fn to_svg_path(&self) -> Result<String, JsError> {
+        self.inner
+            .to_svg_path()
+            .ok_or_else(|| err(SpecError::new("toSvgPath", "needs a 2D curve")))
+    }
+
+    /// `[{ joint, position, first, second, class }]` for every joint: the numbers cross as
+    /// one `Float64Array` and the objects are made in JS.
+    #[wasm_bindgen(unchecked_return_type = "Joint[]")]
+    pub fn continuity(&self) -> Array {
+        let joints = self.inner.continuity();
+        let mut numbers = Vec::with_capacity(5 * joints.len());
+        for j in &joints {
+            let class = CLASSES.iter().position(|&c| c == j.class).unwrap_or(0);
+            numbers.extend_from_slice(&[j.joint as f64, j.position, j.first, j.second]);
+            numbers.push(class as f64);
+        }
+        let names: Vec<String> = CLASSES.iter().map(|c| c.name().to_string()).collect();
+        args::joints(&Float64Array::from(&numbers[..]), &names.join(" "))
+    }
+
+    /// de Casteljau's levels at `u` in the segment holding it: 4, 3, 2 and 1 points.
+    #[wasm_bindgen(js_name = deCasteljau, unchecked_return_type = "Float64Array[]")]
+    pub fn de_casteljau(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] u: &JsValue,
+    ) -> Result<Array, JsError> {
+        let (bez, t) = self.inner.bezier_at(args::number(u, "u")?);
+        let (l0, l1, l2, q) = bez.de_casteljau(t);
+        let dim = self.inner.dim();
+        let levels: [&[DVec3]; 4] = [&l0, &l1, &l2, &[q]];
+        Ok(levels
+            .iter()
+            .map(|l| JsValue::from(Float64Array::from(&flat(l, dim)[..])))
+            .collect())
+    }
+
+    /// The two Bézier halves of the segment holding `u`, split there.
+    #[wasm_bindgen(unchecked_return_type = "[Float64Array, Float64Array]")]
+    pub fn split(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] u: &JsValue,
+    ) -> Result<Array, JsError> {
+        let (bez, t) = self.inner.bezier_at(args::number(u, "u")?);
+        let (a, b) = bez.split(t);
+        let dim = self.inner.dim();
+        Ok([a, b]
+            .iter()
+            .map(|h| JsValue::from(Float64Array::from(&flat(&h.to_array(), dim)[..])))
+            .collect())
+    }
+
+    /// The polyline of the flatness recursion with ratio `1 + epsilon`.
+    pub fn flatten(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] epsilon: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let epsilon = args::any_number(epsilon, "epsilon")?;
+        let points = self.inner.flatten(epsilon).map_err(err)?;
+        Ok(flat(&points, self.inner.dim()))
+    }
+
+    /// The recursion's leaves, `4 + 2·dim` numbers each:
+    /// `segment, t0, t1, depth, from (dim), to (dim)`.
+    #[wasm_bindgen(js_name = flattenTree)]
+    pub fn flatten_tree(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] epsilon: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let epsilon = args::any_number(epsilon, "epsilon")?;
+        let dim = self.inner.dim();
+        let leaves = self.inner.flatten_tree(epsilon).map_err(err)?;
+        let mut out = Vec::with_capacity(leaves.len() * (4 + 2 * dim));
+        for l in &leaves {
+            out.extend_from_slice(&[l.segment as f64, l.t0, l.t1, l.depth as f64]);
+            out.extend_from_slice(&l.from.to_array()[..dim]);
+            out.extend_from_slice(&l.to.to_array()[..dim]);
+        }
+        Ok(out)
+    }
+
+    /// A polyline within `tolerance` of the curve, with close to the fewest segments.
+    #[wasm_bindgen(js_name = flattenTolerance)]
+    pub fn flatten_tolerance(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] tolerance: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let tolerance = args::any_number(tolerance, "tolerance")?;
+        let points = self.inner.flatten_tolerance(tolerance).map_err(err)?;
+        Ok(flat(&points, self.inner.dim()))
+    }
+
+    /// The arc length of the whole curve.
+    pub fn length(&self) -> f64 {
+        self.inner.length()
+    }
+
+    /// Arc length from the start to `u`.
+    #[wasm_bindgen(js_name = distanceAt)]
+    pub fn distance_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] u: &JsValue,
+    ) -> Result<f64, JsError> {
+        Ok(self.inner.distance_at(args::number(u, "u")?))
+    }
+
+    /// The `u` at arc length `s` (clamped open, wrapped closed).
+    #[wasm_bindgen(js_name = uAtDistance)]
+    pub fn u_at_distance(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] s: &JsValue,
+    ) -> Result<f64, JsError> {
+        Ok(self.inner.u_at_distance(args::number(s, "s")?))
+    }
+
+    /// The point at arc length `s`.
+    #[wasm_bindgen(js_name = pointAtDistance)]
+    pub fn point_at_distance(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] s: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        Ok(coords(
+            self.inner.point_at_distance(args::number(s, "s")?),
+            self.inner.dim(),
+        ))
+    }
+
+    /// The points at each of the arc lengths `distances` (at most 2^22), concatenated (`dim`
+    /// numbers each): one call for many, where `pointAtDistance` costs a crossing per point.
+    #[wasm_bindgen(js_name = pointsAtDistances)]
+    pub fn points_at_distances(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] distances: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let distances = args::numbers(distances, "distances", MAX_DISTANCES)?;
+        let dim = self.inner.dim();
+        let mut out = Vec::with_capacity(distances.len() * dim);
+        for &s in &distances {
+            let p = self.inner.point_at_distance(s);
+            out.extend_from_slice(&p.to_array()[..dim]);
+        }
+        Ok(out)
+    }
+
+    /// `count` points equally spaced along the curve, both ends included; `count` an integer
+    /// in [2, 2^22].
+    #[wasm_bindgen(js_name = sampleEvenly)]
+    pub fn sample_evenly(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let n = args::count(count, "count", 2, MAX_SAMPLES)?;
+        let mut out = Vec::new();
+        self.inner.sample_evenly_into(n, &mut out);
+        Ok(out)
+    }
+
+    /// `{ u, distance }` of the curve point nearest to `point`.
+    #[wasm_bindgen(unchecked_return_type = "{ u: number; distance: number }")]
+    pub fn nearest(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "Numbers")] point: &JsValue,
+    ) -> Result<Object, JsError> {
+        let p = args::point(point, "point", self.inner.dim())?;
+        let (u, distance) = self.inner.nearest(p);
+        let o = Object::new();
+        set(&o, "u", u);
+        set(&o, "distance", distance);
+        Ok(o)
+    }
+}

@@ -1,0 +1,128 @@
+//! The exported functions: eases, bases, quaternions.
+
+use super::{args, err, MAX_EASE_SAMPLES, MAX_QUATERNION_KEYS};
+use crate::animation::UNIT_TOLERANCE;
+use crate::basis::Basis;
+use crate::ease::Ease;
+use crate::error::SpecError;
+use crate::rotation::{interpolate, QuatMode};
+use crate::spec::Kind;
+use glam::{DMat3, DQuat};
+use js_sys::Array;
+use wasm_bindgen::prelude::*;
+
+/// `count` values of an ease (a name or an ease object) at `τ = k / (count − 1)`; `count`
+/// an integer in [2, 2^24].
+#[wasm_bindgen(js_name = sampleEase)]
+pub fn sample_ease(
+    #[wasm_bindgen(unchecked_param_type = "Ease")] ease: &JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] count: &JsValue,
+) -> Result<Vec<f64>, JsError> {
+    let ease = Ease::from_data(args::data(ease, "ease")?).map_err(err)?;
+    let n = args::count(count, "count", 2, MAX_EASE_SAMPLES)?;
+    Ok(ease.sample(n))
+}
+
+/// The rotation at `u` over quaternion keys (`[x, y, z, w]` each, flattened; at most 2^20
+/// keys), by `mode`: `"slerp"`, `"squad"` or `"naive"` (component-wise lerp of the keys as
+/// given).
+#[wasm_bindgen(js_name = interpolateQuaternions)]
+pub fn interpolate_quaternions(
+    #[wasm_bindgen(unchecked_param_type = "Numbers")] keys: &JsValue,
+    #[wasm_bindgen(unchecked_param_type = "boolean")] closed: &JsValue,
+    #[wasm_bindgen(unchecked_param_type = "\"slerp\" | \"squad\" | \"naive\"")] mode: &JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] u: &JsValue,
+) -> Result<Vec<f64>, JsError> {
+    let keys = args::numbers(keys, "keys", 4 * MAX_QUATERNION_KEYS)?;
+    let closed = args::boolean(closed, "closed")?;
+    let mode = match args::string(mode, "mode")?.as_str() {
+        "slerp" => QuatMode::Slerp,
+        "squad" => QuatMode::Squad,
+        "naive" => QuatMode::Naive,
+        other => {
+            let rule = format!("must be slerp, squad or naive, got \"{other}\"");
+            return Err(err(SpecError::new("mode", rule)));
+        }
+    };
+    let u = args::number(u, "u")?;
+    let least = if closed { 3 } else { 2 };
+    if keys.len() % 4 != 0 || keys.len() < 4 * least {
+        let rule = format!(
+            "must be at least {least} quaternions of 4 numbers, got {} numbers",
+            keys.len()
+        );
+        return Err(err(SpecError::new("keys", rule)));
+    }
+    let mut qs = Vec::with_capacity(keys.len() / 4);
+    for (i, c) in keys.chunks_exact(4).enumerate() {
+        let q = DQuat::from_xyzw(c[0], c[1], c[2], c[3]);
+        if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
+            return Err(err(SpecError::new(
+                format!("keys[{i}]"),
+                "must be a unit quaternion",
+            )));
+        }
+        qs.push(q);
+    }
+    let q = interpolate(&qs, closed, mode, u);
+    Ok(vec![q.x, q.y, q.z, q.w])
+}
+
+/// The rotation matrix of a unit quaternion `[x, y, z, w]`: its columns, the images of the
+/// x, y and z axes (9 numbers).
+#[wasm_bindgen(js_name = rotationAxes)]
+pub fn rotation_axes(
+    #[wasm_bindgen(unchecked_param_type = "Numbers")] q: &JsValue,
+) -> Result<Vec<f64>, JsError> {
+    let q = args::numbers(q, "q", 4)?;
+    let [x, y, z, w] = q[..] else {
+        let rule = format!("must have 4 numbers, got {}", q.len());
+        return Err(err(SpecError::new("q", rule)));
+    };
+    let m = DMat3::from_quat(DQuat::from_xyzw(x, y, z, w).normalize());
+    Ok(m.to_cols_array().to_vec())
+}
+
+/// Every ease name, for menus.
+#[wasm_bindgen(js_name = easeNames)]
+pub fn ease_names() -> Vec<String> {
+    Ease::names()
+}
+
+fn basis_of(kind: &JsValue) -> Result<Basis, JsError> {
+    let name = args::string(kind, "kind")?;
+    let kind = Kind::try_from_name(&name).ok_or_else(|| {
+        let names: Vec<String> = Kind::ALL.iter().map(|k| k.name().to_string()).collect();
+        let rule = format!("must be one of {}, got \"{name}\"", names.join(", "));
+        err(SpecError::new("kind", rule))
+    })?;
+    Ok(match kind {
+        Kind::Linear => Basis::Linear,
+        Kind::Hermite | Kind::Natural => Basis::Hermite,
+        Kind::Bezier => Basis::Bezier,
+        Kind::BSpline => Basis::BSpline,
+        Kind::CatmullRom => Basis::Cardinal(0.0),
+    })
+}
+
+/// The kind's basis matrix `M` as 4 rows of 4 numbers (natural splines use Hermite's).
+#[wasm_bindgen(js_name = basisMatrix, unchecked_return_type = "number[][]")]
+pub fn basis_matrix(
+    #[wasm_bindgen(unchecked_param_type = "Kind")] kind: &JsValue,
+) -> Result<Array, JsError> {
+    Ok(basis_of(kind)?
+        .matrix()
+        .iter()
+        .map(|row| JsValue::from(Array::from_iter(row.iter().map(|x| JsValue::from(*x)))))
+        .collect())
+}
+
+/// The blending functions `B(t) = T · M`: the weight of each of the four geometry rows.
+#[wasm_bindgen]
+pub fn blend(
+    #[wasm_bindgen(unchecked_param_type = "Kind")] kind: &JsValue,
+    #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+) -> Result<Vec<f64>, JsError> {
+    let basis = basis_of(kind)?;
+    Ok(basis.blend(args::number(t, "t")?).to_vec())
+}

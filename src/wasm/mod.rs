@@ -1,0 +1,133 @@
+//! The JavaScript binding: reads every argument, delegates to the core, returns numbers as
+//! `Float64Array`s.
+//!
+//! Every export takes its arguments as `JsValue`s (or none) and reads them with the checked
+//! readers of [`args`]: a number must be a JS number, a string a string, an array an array
+//! or a typed array of numbers, each within the call's limit; anything else throws an
+//! `Error` whose message starts with the argument's name and a colon. No wasm-bindgen glue
+//! coerces a value or copies it into wasm memory before it is checked, user code (getters,
+//! Proxy traps) runs only in JS while nothing borrows wasm memory, and every error path
+//! frees what it allocated. Every export returns `Result<_, JsError>` or cannot fail;
+//! nothing here can panic on user input.
+//!
+//! `boundary.js` is the JS half: the array reader and the spec encoder.
+
+mod animation;
+mod args;
+mod curve;
+mod functions;
+mod tape;
+mod view;
+
+pub use animation::JsAnimation;
+pub use curve::JsCurve;
+pub use functions::*;
+
+use crate::error::SpecError;
+use glam::DVec3;
+use js_sys::{Object, Reflect};
+use wasm_bindgen::prelude::*;
+
+#[wasm_bindgen(typescript_custom_section)]
+const SPEC_TYPES: &'static str = r#"
+/** The interpolation kinds. */
+export type Kind = "linear" | "hermite" | "bezier" | "bspline" | "catmull-rom" | "natural";
+/** Numbers, as an array or a typed array of numbers (not of bigints). */
+export type Numbers = readonly number[] | Float64Array | Float32Array | Int32Array | Uint32Array
+  | Int16Array | Uint16Array | Int8Array | Uint8Array | Uint8ClampedArray;
+/** A point: [x, y] or [x, y, z], as an array or a typed array. */
+export type Point = [number, number] | [number, number, number] | Float64Array | Float32Array;
+/** A curve: keys or control points of one dimension, and the kind's options. */
+export interface CurveSpec {
+  kind: Kind;
+  points: Point[];
+  /** Loop back to the first point (default false). */
+  closed?: boolean;
+  /** Hermite: one tangent per point. */
+  tangents?: Point[];
+  /** Catmull-Rom knots: 0 uniform (default), 0.5 centripetal, 1 chordal. */
+  alpha?: number;
+  /** Catmull-Rom tension in [-1, 1] (default 0). */
+  tension?: number;
+  /** B-spline: repeat the end points (default true). */
+  clamped?: boolean;
+}
+type PennerFamily = "quad" | "cubic" | "quart" | "quint" | "sine" | "expo" | "circ" | "back" | "elastic" | "bounce";
+/** An ease: a name or one of the object forms. */
+export type Ease =
+  | "linear" | "sine" | "smoothstep"
+  | `${PennerFamily}-${"in" | "out" | "in-out"}`
+  | { accelerate: number; decelerate?: number }
+  | { sineCruise: [number, number] }
+  | { cubicBezier: [number, number, number, number] }
+  | { steps: number };
+/** One joint of a curve, as `continuity()` gives it: the jumps in Q, dQ/dt and d²Q/dt². */
+export interface Joint {
+  /** Joint k lies between segments k − 1 and k; joint 0 is a closed curve's seam. */
+  joint: number;
+  position: number;
+  first: number;
+  second: number;
+  class: "C2" | "C1" | "G1" | "C0" | "none";
+}
+/** A keyframed animation along a path. */
+export interface AnimationSpec {
+  path: CurveSpec;
+  /** Seconds in [1e-6, 1e9]. */
+  duration: number;
+  /** The time at each joint: strictly increasing from 0 to duration. */
+  keyTimes?: number[];
+  speed?: "keyed" | "constant";
+  ease?: Ease;
+  loop?: "once" | "repeat" | "pingpong";
+  orient?: "fixed" | "path";
+  /** One per point: angles in radians (2D) or unit quaternions [x, y, z, w] (3D). */
+  rotations?: (number | [number, number, number, number])[];
+  /** Other keyed values, one per point: numbers or vectors of 1 to 3 numbers. */
+  channels?: Record<string, (number | number[])[]>;
+}
+"#;
+
+// The limits of the bulk calls. No call returns more than 2^24 numbers (128 MiB of f64), or
+// reads more than that from an argument; each limit is in the call's error message.
+
+/// `sample`, `sampleEvenly`: at most 2^22 points (at 3D, 12.6 million numbers: 96 MiB).
+pub const MAX_SAMPLES: usize = 1 << 22;
+/// `curvatureComb`: at most 2^21 teeth, `2·dim` numbers each (at 3D, 96 MiB).
+pub const MAX_COMB: usize = 1 << 21;
+/// `sampleEase`: at most 2^24 values (128 MiB).
+pub const MAX_EASE_SAMPLES: usize = 1 << 24;
+/// `pointsAtDistances`: at most 2^22 distances in (32 MiB), `dim` numbers each out (96 MiB).
+pub const MAX_DISTANCES: usize = 1 << 22;
+/// `sampleStates`: at most 2^21 times in (16 MiB), 7 numbers each out at 3D (112 MiB).
+pub const MAX_TIMES: usize = 1 << 21;
+/// `statesView`: at most 2^16 times, so the view arena never holds more than 7·2^16 numbers
+/// (3.5 MiB), and its outgrown buffers together less than that again.
+pub const MAX_VIEW_TIMES: usize = 1 << 16;
+/// `interpolateQuaternions`: at most 2^20 keys (4·2^20 numbers, 32 MiB).
+pub const MAX_QUATERNION_KEYS: usize = 1 << 20;
+/// A string argument (a kind, a mode, a CSS name): at most 1024 UTF-16 units.
+pub const MAX_STRING: usize = 1024;
+
+fn err(e: SpecError) -> JsError {
+    JsError::new(&e.to_string())
+}
+
+/// A point's `dim` coordinates, returned to JS as a `Float64Array`. (A `Vec` crosses as one
+/// copy out of wasm memory; building a `Float64Array` here costs twice as much per call.)
+fn coords(p: DVec3, dim: usize) -> Vec<f64> {
+    p.to_array()[..dim].to_vec()
+}
+
+fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
+    let mut out = Vec::with_capacity(points.len() * dim);
+    for p in points {
+        out.extend_from_slice(&p.to_array()[..dim]);
+    }
+    out
+}
+
+fn set(obj: &Object, key: &str, value: impl Into<JsValue>) {
+    // Setting a plain data property on a fresh object cannot fail.
+    let _ = Reflect::set(obj, &JsValue::from_str(key), &value.into());
+}

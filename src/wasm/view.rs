@@ -1,0 +1,44 @@
+//! The view arena: the one buffer `stateView` and `statesView` write into and return a
+//! `Float64Array` view of, shared by every animation.
+//!
+//! A view is valid until the next call into inbetween, which may overwrite it (the next view
+//! call) or detach it (a call that grows wasm memory). A view held longer, and written into,
+//! must not corrupt anything: so the arena is only ever used for views, never freed and
+//! never shrunk. When a call needs more room it is grown geometrically, to at least twice
+//! its size, and the outgrown buffer is leaked on purpose rather than freed, so no later
+//! allocation can reuse the memory an old view still points at. The outgrown buffers add up
+//! to less than the arena itself: at most twice the largest view ever made, which
+//! [`super::MAX_VIEW_TIMES`] bounds.
+
+use js_sys::Float64Array;
+use std::cell::UnsafeCell;
+
+/// The arena's buffer (its length is its capacity).
+struct Arena(UnsafeCell<Vec<f64>>);
+
+// SAFETY: wasm32-unknown-unknown (built without the atomics feature) has one thread.
+unsafe impl Sync for Arena {}
+
+static ARENA: Arena = Arena(UnsafeCell::new(Vec::new()));
+
+/// The smallest arena: a 3D state is 7 numbers.
+const MIN_LEN: usize = 64;
+
+/// `fill` writes `len` numbers into the arena; returns a view of them.
+///
+/// `fill` must not call into JS, so that nothing can re-enter the arena while it is
+/// borrowed here.
+pub fn view(len: usize, fill: impl FnOnce(&mut [f64])) -> Float64Array {
+    // SAFETY: one thread, and no re-entry (above): this is the only reference.
+    let arena = unsafe { &mut *ARENA.0.get() };
+    if arena.len() < len {
+        let grown = len.max(2 * arena.len()).max(MIN_LEN);
+        // Leaked, not freed: a stale view may still point at it (see the module's docs).
+        std::mem::forget(std::mem::replace(arena, vec![0.0; grown]));
+    }
+    let out = &mut arena[..len];
+    fill(out);
+    // SAFETY: the view aliases arena memory, which is never freed, reallocated or used for
+    // anything but views; nothing allocates between here and the return to JS.
+    unsafe { Float64Array::view(out) }
+}
