@@ -21,6 +21,9 @@ use wasm_bindgen::JsCast;
 
 #[wasm_bindgen(module = "/src/wasm/boundary.js")]
 extern "C" {
+    /// `value` if it is a number, else NaN: one call, no copy through memory, where
+    /// [`JsValue::as_f64`] writes its answer into wasm memory and costs 100 ns more.
+    fn num(value: &JsValue) -> f64;
     #[wasm_bindgen(js_name = typeName)]
     fn type_name(value: &JsValue) -> String;
     /// A `Float64Array` JS owns, or the error (a string, without the argument's name).
@@ -43,14 +46,25 @@ fn wrong_type(name: &str, what: &str, value: &JsValue) -> JsError {
 
 /// A JS number, finite or not (for arguments whose own rule says what is allowed).
 pub fn any_number(value: &JsValue, name: &str) -> Result<f64, JsError> {
-    value
-        .as_f64()
-        .ok_or_else(|| wrong_type(name, "a number", value))
+    match num(value) {
+        x if !x.is_nan() => Ok(x),
+        _ => exactly_number(value, name),
+    }
 }
 
 /// A finite JS number.
 pub fn number(value: &JsValue, name: &str) -> Result<f64, JsError> {
-    finite(name, any_number(value, name)?).map_err(err)
+    match num(value) {
+        x if x.is_finite() => Ok(x),
+        _ => finite(name, exactly_number(value, name)?).map_err(err),
+    }
+}
+
+/// The slow path of the number readers: the number itself, or the error for a non-number.
+fn exactly_number(value: &JsValue, name: &str) -> Result<f64, JsError> {
+    value
+        .as_f64()
+        .ok_or_else(|| wrong_type(name, "a number", value))
 }
 
 /// An integer JS number in `[lo, hi]`.

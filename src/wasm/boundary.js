@@ -41,6 +41,11 @@ export function typeName(v) {
   return "object";
 }
 
+/** `v` if it is a number, else NaN: the readers' fast path (a NaN is then looked at again). */
+export function num(v) {
+  return typeof v === "number" ? v : NaN;
+}
+
 /** What a getter or trap threw, shortly. */
 function thrown(e) {
   try {
