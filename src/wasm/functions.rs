@@ -5,6 +5,7 @@ use crate::animation::UNIT_TOLERANCE;
 use crate::basis::Basis;
 use crate::ease::Ease;
 use crate::error::SpecError;
+use crate::number::Num;
 use crate::rotation::{interpolate, QuatMode};
 use crate::spec::Kind;
 use glam::{DMat3, DQuat};
@@ -79,7 +80,13 @@ pub fn rotation_axes(
         let rule = format!("must have 4 numbers, got {}", q.len());
         return Err(err(SpecError::new("q", rule)));
     };
-    let m = DMat3::from_quat(DQuat::from_xyzw(x, y, z, w).normalize());
+    // Normalized after scaling by its largest component, so that no length overflows.
+    let q = DQuat::from_xyzw(x, y, z, w);
+    let largest = x.abs().max(y.abs()).max(z.abs()).max(w.abs());
+    if largest == 0.0 {
+        return Err(err(SpecError::new("q", "must not be zero")));
+    }
+    let m = DMat3::from_quat((q / largest).normalize());
     Ok(m.to_cols_array().to_vec())
 }
 
@@ -117,12 +124,18 @@ pub fn basis_matrix(
         .collect())
 }
 
-/// The blending functions `B(t) = T · M`: the weight of each of the four geometry rows.
+/// The blending functions `B(t) = T · M`: the weight of each of the four geometry rows, at
+/// `t ∈ [0, 1]`.
 #[wasm_bindgen]
 pub fn blend(
     #[wasm_bindgen(unchecked_param_type = "Kind")] kind: &JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
 ) -> Result<Vec<f64>, JsError> {
     let basis = basis_of(kind)?;
-    Ok(basis.blend(args::number(t, "t")?).to_vec())
+    let t = args::number(t, "t")?;
+    if !(0.0..=1.0).contains(&t) {
+        let rule = format!("must be in [0, 1], got {}", Num(t));
+        return Err(err(SpecError::new("t", rule)));
+    }
+    Ok(basis.blend(t).to_vec())
 }

@@ -202,3 +202,15 @@ test("6: stale views can only ever write into memory nobody reads", () => {
   c.free();
   works();
 });
+
+test("found by the fuzz: answers that were not finite are errors or finite", () => {
+  assert.match(thrown(() => blend("bspline", 1e308)), /^t: must be in \[0, 1\], got 1e\+308$/);
+  assert.match(thrown(() => blend("bezier", -0.5)), /^t: must be in \[0, 1\], got -0.5$/);
+  assert.deepEqual([...blend("bezier", 1)], [0, 0, 0, 1]);
+  assert.match(thrown(() => core.rotationAxes(new Int32Array(4))), /^q: must not be zero$/);
+  const huge = core.rotationAxes([0, 0, 1e308, 1e308]);
+  const unit = core.rotationAxes([0, 0, 1, 1]);
+  assert.ok(huge.every(Number.isFinite));
+  for (let i = 0; i < 9; i++) assert.ok(Math.abs(huge[i] - unit[i]) < 1e-15);
+  works();
+});

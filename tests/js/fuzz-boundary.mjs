@@ -1,0 +1,466 @@
+// A fuzz of the JS boundary: random JS values of every kind into every export, method,
+// getter and constructor of the package (found from its exports and their prototypes, so a
+// new export is fuzzed without being listed here). Each call must give either an Error whose
+// message starts with an argument's or a field's name and a colon, or an answer of the
+// right shape with finite numbers; never a trap (RuntimeError), a TypeError or anything
+// else; wasm memory must stop growing once warmed up; and the module must keep working.
+//
+// Plain JS, no Node APIs: tests/js/fuzz-boundary.test.mjs runs it in Node and, a slice of
+// it, in headless Chromium.
+
+/** A small fast seeded generator (mulberry32): floats in [0, 1). */
+function generator(seed) {
+  let a = seed >>> 0;
+  return () => {
+    a = (a + 0x6d2b79f5) >>> 0;
+    let t = a;
+    t = Math.imul(t ^ (t >>> 15), t | 1);
+    t ^= t + Math.imul(t ^ (t >>> 7), t | 61);
+    return ((t ^ (t >>> 14)) >>> 0) / 4294967296;
+  };
+}
+
+/** The names an error message may start with: arguments, spec fields, ease fields. */
+const NAMES = new Set([
+  "spec", "path", "kind", "points", "closed", "tangents", "alpha", "tension", "clamped",
+  "duration", "keyTimes", "speed", "ease", "loop", "orient", "rotations", "channels",
+  "u", "t", "s", "tau", "order", "count", "epsilon", "tolerance", "distances", "point",
+  "times", "fps", "name", "keys", "mode", "q", "toSvgPath",
+]);
+
+const KINDS = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
+const EASES = ["linear", "sine", "smoothstep", "quad-in", "cubic-out", "back-in-out", "elastic-out", "bounce-in", "expo-in-out"];
+const TYPED = [Float64Array, Float32Array, Int8Array, Uint8Array, Uint8ClampedArray, Int16Array, Uint16Array, Int32Array, Uint32Array, BigInt64Array, BigUint64Array];
+if (typeof globalThis.Float16Array === "function") TYPED.push(globalThis.Float16Array);
+const NUMBERS = [0, -0, 0.5, 1, -1, 2, 3, 0.25, 1.5, -0.5, 7, 100, NaN, Infinity, -Infinity, 1e308, -1e308, 5e-324, 1e-300, 1e100,
+  2 ** 53, 2 ** 32, 2 ** 31, 2 ** 22 + 1, 2 ** 24 + 1, 2 ** 40, 1e9, -1e9, 2.5, 1e-9, Number.MAX_VALUE, Number.EPSILON];
+const STRINGS = ["", "0.5", "12", "1e3", " 1 ", "true", "linear", "bezier", "slerp", "squad", "naive", "glide", "a\ud800b", "😀", "x".repeat(2000), "NaN", "[object Object]"];
+
+/** Short text for a value, for a failure report (never runs a getter). */
+function describe(v, depth = 0) {
+  const type = typeof v;
+  if (type === "string") return JSON.stringify(v.length > 20 ? v.slice(0, 20) + "…" : v);
+  if (type === "bigint") return `${v}n`;
+  if (type === "symbol" || type === "function") return type;
+  if (type !== "object" || v === null) return String(v);
+  if (depth > 2) return "…";
+  try {
+    if (ArrayBuffer.isView(v)) return `${Object.prototype.toString.call(v).slice(8, -1)}(${v.byteLength === 0 ? "0/detached?" : v.length})`;
+    if (Array.isArray(v)) {
+      const own = Object.getOwnPropertyDescriptors(v);
+      const items = [];
+      for (let i = 0; i < Math.min(v.length, 6); i++) {
+        const d = own[i];
+        items.push(!d ? "<hole>" : d.get ? "<getter>" : describe(d.value, depth + 1));
+      }
+      return `[${items.join(", ")}${v.length > 6 ? `, … (${v.length})` : ""}]`;
+    }
+    const own = Object.getOwnPropertyDescriptors(v);
+    return `{${Object.entries(own).slice(0, 8).map(([k, d]) => `${k}: ${d.get ? "<getter>" : describe(d.value, depth + 1)}`).join(", ")}}`;
+  } catch {
+    return "<proxy>";
+  }
+}
+
+/**
+ * Run `cases` random calls against the package `core`, whose wasm memory is `wasmMemory`.
+ * Returns the counts, wasm memory's size before, after the warm-up (the first `warmup` of the
+ * cases) and at the end, and the first failures.
+ */
+export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, maxFailures = 10, slack = 2 * 65536 }) {
+  const memory = () => wasmMemory.buffer.byteLength;
+  const random = generator(seed);
+  const int = (n) => Math.floor(random() * n);
+  const pick = (list) => list[int(list.length)];
+  const chance = (p) => random() < p;
+
+  const { Curve, Animation } = core;
+  const BIG = Array.from({ length: 1 << 14 }, (_, i) => [i, (i * 7) % 13]);
+  const failures = [];
+  const stats = { cases: 0, errors: 0, answers: 0, getters: 0, calls: {} };
+
+  // --- The things to call, found from the package itself. ---
+  const classes = Object.entries(core).filter(([, v]) => typeof v === "function" && v.prototype && typeof v.prototype.free === "function");
+  const functions = Object.entries(core).filter(([k, v]) => typeof v === "function" && !classes.some(([c]) => c === k) && !["default", "initSync"].includes(k) && !k.startsWith("__"));
+  const targets = [];
+  for (const [name, fn] of functions) targets.push({ name, call: (args) => fn(...args), arity: fn.length });
+  for (const [cls, C] of classes) {
+    targets.push({ name: `new ${cls}`, cls, construct: C, arity: 1 });
+    for (const key of Object.getOwnPropertyNames(C.prototype)) {
+      if (["constructor", "free", "__destroy_into_raw"].includes(key)) continue;
+      const d = Object.getOwnPropertyDescriptor(C.prototype, key);
+      if (d.get) targets.push({ name: `${cls}.${key}`, cls, getter: key, arity: 0 });
+      else if (typeof d.value === "function") targets.push({ name: `${cls}.${key}`, cls, method: key, arity: d.value.length });
+    }
+  }
+
+  // --- Receivers: long-lived fixtures, and fresh ones for calls that may free theirs. ---
+  const curveSpecs = [
+    { kind: "catmull-rom", points: [[0, 0], [100, 50], [200, 0], [300, 80]] },
+    { kind: "bezier", points: [[0, 0, 0], [10, 20, 5], [30, 20, -5], [40, 0, 0]] },
+    { kind: "natural", points: [[0, 0], [50, 80], [100, 0], [150, 40]], closed: true },
+    { kind: "bspline", points: [[0, 0], [10, 30], [40, 30], [50, 0], [80, 10]], clamped: false },
+  ];
+  const animationSpecs = [
+    { path: curveSpecs[0], duration: 2, loop: "repeat", orient: "path", channels: { scale: [1, 2, 1, 3] } },
+    { path: { kind: "linear", points: [[0, 0, 0], [10, 0, 0], [10, 10, 5]] }, duration: 3, speed: "constant", rotations: [[0, 0, 0, 1], [0, 0, Math.SQRT1_2, Math.SQRT1_2], [0, 0, 1, 0]], ease: "sine" },
+    { path: curveSpecs[2], duration: 1.5, loop: "pingpong", ease: { cubicBezier: [0.3, 0, 0.6, 1] } },
+  ];
+  const make = (cls, i) => (cls === "Animation" ? new Animation(animationSpecs[i % animationSpecs.length]) : new Curve(curveSpecs[i % curveSpecs.length]));
+  const fixtures = {};
+  for (const [cls] of classes) fixtures[cls] = [0, 1, 2, 3].map((i) => make(cls, i));
+
+  /** The call under way: its receiver, for getters that free it or call into it. */
+  const ctx = { receiver: null, hostile: false };
+
+  // --- Values. ---
+  function hostileGetter() {
+    ctx.hostile = true;
+    const what = int(8);
+    let reads = 0;
+    return function () {
+      stats.getters++;
+      switch (what) {
+        case 0: throw new Error("boom");
+        case 1: throw pick([42, Symbol("s"), { toString() { throw new Error("again"); } }, null]);
+        case 2: new Curve({ kind: "linear", points: BIG }).free(); return 1; // grows memory once
+        case 3: ctx.receiver?.free(); return 0.5;
+        case 4: return reads++ === 0 ? 1 : "1";
+        case 5: { const r = ctx.receiver; if (r instanceof Animation) r.statesView([0, 0.5]); else if (r) r.pointAt(0.5); return 0.25; }
+        case 6: { const c = new Curve(curveSpecs[int(curveSpecs.length)]); c.free(); return 2; }
+        default: if (Array.isArray(this)) this.length = pick([0, 1, 2 ** 27]); return 3;
+      }
+    };
+  }
+
+  function numbersArray(len = int(9)) {
+    return Array.from({ length: len }, () => (random() * 400) - 100);
+  }
+
+  function typedArray() {
+    const T = pick(TYPED);
+    const len = int(9);
+    const big = T === BigInt64Array || T === BigUint64Array;
+    switch (int(6)) {
+      case 0: { const a = new T(len); const b = a.buffer; structuredClone(b, { transfer: [b] }); return a; } // detached
+      case 1: { const b = new ArrayBuffer(len * T.BYTES_PER_ELEMENT, { maxByteLength: 64 * T.BYTES_PER_ELEMENT }); const a = new T(b); b.resize(int(len + 1) * T.BYTES_PER_ELEMENT); return a; }
+      case 2: return typeof SharedArrayBuffer === "function" ? new T(new SharedArrayBuffer(len * T.BYTES_PER_ELEMENT)) : new T(len);
+      case 3: { const a = new T(len); if (len) a[int(len)] = big ? 1n : pick([NaN, Infinity, 1e308, -0]); return a; }
+      case 4: { const a = new T(len); Object.defineProperty(a, "length", { get: hostileGetter() }); return a; }
+      default: return big ? new T(len) : T.from(numbersArray(len));
+    }
+  }
+
+  function hostileArray() {
+    const a = numbersArray(1 + int(8));
+    switch (int(7)) {
+      case 0:
+      case 1:
+      case 2: Object.defineProperty(a, int(a.length), { get: hostileGetter(), enumerable: true, configurable: true }); return a;
+      case 3: { const b = []; b.length = pick([2 ** 32 - 1, 2 ** 28, 2 ** 24 + 1]); return b; }
+      case 4: return Object.assign([], { length: pick([2 ** 28, 5]) });
+      case 5: {
+        const trap = hostileGetter();
+        return new Proxy(a, {
+          get(target, key, receiver) {
+            if (key === "length") return pick([target.length, -1, 1.5, "3", 2 ** 40, undefined, { valueOf() { return 2; } }]);
+            if (chance(0.2)) return trap.call(target);
+            return Reflect.get(target, key, receiver);
+          },
+          getPrototypeOf() { throw new Error("proto trap"); },
+          ownKeys() { return chance(0.5) ? Reflect.ownKeys(a) : ["0", "1", "length"]; },
+        });
+      }
+      default: { const r = Proxy.revocable([1, 2], {}); r.revoke(); return r.proxy; }
+    }
+  }
+
+  function object() {
+    switch (int(7)) {
+      case 0: return {};
+      case 1: return { length: pick([-1, 2, 2 ** 28, "2"]), 0: 1, 1: 2 };
+      case 2: return { valueOf() { return 0.5; }, toString() { return "0.5"; } };
+      case 3: return { [Symbol.toPrimitive]() { throw new Error("prim"); } };
+      case 4: return new Number(0.5);
+      case 5: return new String("linear");
+      default: { const o = { x: 1 }; Object.defineProperty(o, "y", { get: hostileGetter(), enumerable: true }); return o; }
+    }
+  }
+
+  function value(depth = 0) {
+    const r = random();
+    if (r < 0.1) return pick([undefined, null, true, false]);
+    if (r < 0.25) return pick(NUMBERS);
+    if (r < 0.3) return random() * 2 - 0.5;
+    if (r < 0.33) return pick([0n, 1n, -1n, 2n ** 64n, 2n ** 70n]);
+    if (r < 0.35) return Symbol("v");
+    if (r < 0.43) return pick(STRINGS);
+    if (r < 0.45) return pick([() => 1, function named() {}, class K {}, Math.max]);
+    if (r < 0.55) {
+      const a = numbersArray();
+      if (a.length && chance(0.3)) a[int(a.length)] = pick([NaN, Infinity, "1", null, undefined, 1n, [1]]);
+      if (a.length > 2 && chance(0.2)) delete a[1]; // a hole
+      return a;
+    }
+    if (r < 0.6) return Array.from({ length: int(6) }, () => numbersArray(pick([2, 2, 3, 1, 4])));
+    if (r < 0.7) return typedArray();
+    if (r < 0.76) return object();
+    if (r < 0.88) return hostileArray();
+    if (r < 0.9) return pick([new DataView(new ArrayBuffer(16)), new ArrayBuffer(8), new Date(0), /re/, new Map(), Promise.resolve(1)]);
+    if (depth < 3) return Array.from({ length: int(5) }, () => value(depth + 1));
+    return [];
+  }
+
+  /** `a` (an array or a typed array) with a hostile getter at one of its indices. */
+  function withGetter(a) {
+    if (!a.length) return a;
+    const inner = Array.isArray(a) ? a : Array.from(a);
+    const i = int(inner.length);
+    const x = inner[i];
+    const trap = hostileGetter();
+    Object.defineProperty(inner, i, { get() { const y = trap.call(inner); return typeof y === "number" && typeof x === "number" ? x : y; }, enumerable: true, configurable: true });
+    return inner;
+  }
+
+  // --- Arguments shaped for each call, mostly valid, often not; arrays often hostile. ---
+  const mostly = (p, good) => (chance(p) ? good() : value());
+  const hostile = (p, good) => () => (chance(p) ? withGetter(good()) : good());
+  const u = () => mostly(0.6, () => random() * 1.6 - 0.3);
+  const small = () => mostly(0.6, () => 2 + int(40));
+  const positive = () => mostly(0.6, () => pick([0.5, 0.1, 0.01, 1, 2]));
+  const numbers = () => mostly(0.6, hostile(0.5, () => (chance(0.5) ? numbersArray(int(17)) : Float64Array.from(numbersArray(int(17))))));
+  const point = () => mostly(0.6, hostile(0.5, () => numbersArray(pick([2, 3]))));
+  const quats = () => mostly(0.7, hostile(0.5, () => {
+    const n = 2 + int(4);
+    const k = [];
+    for (let i = 0; i < n; i++) {
+      const a = random() * 6, s = Math.sin(a / 2);
+      k.push(0, 0, s, Math.cos(a / 2));
+    }
+    return chance(0.5) ? Float64Array.from(k) : k;
+  }));
+  const ease = () => mostly(0.6, () => pick([...EASES, { steps: 1 + int(5) }, { cubicBezier: [0.2, 0, 0.8, 1] }, { accelerate: 0.3, decelerate: 0.3 }, { sineCruise: [0.2, 0.8] }]));
+
+  function points(dim, n) {
+    return Array.from({ length: n }, () => numbersArray(dim).map((x) => Math.round(x)));
+  }
+
+  /** The points and dimension of the last curve spec made (read back, they could run a getter). */
+  let made = { n: 3, dim: 2 };
+
+  function curveSpec() {
+    const kind = chance(0.9) ? pick(KINDS) : value();
+    const dim = chance(0.5) ? 2 : 3;
+    const n = kind === "bezier" ? pick([4, 7, 3, 5]) : pick([2, 3, 4, 5, 6, 1, 0]);
+    made = { n, dim };
+    if (chance(0.08)) return value();
+    const plain = chance(0.9);
+    const spec = { kind, points: plain ? points(dim, n) : value() };
+    if (chance(0.25) && plain && n > 0) {
+      const rows = spec.points;
+      const k = int(rows.length);
+      rows[k] = chance(0.5) && Array.isArray(rows[k]) ? withGetter(rows[k]) : rows[k];
+      if (chance(0.5)) spec.points = withGetter(rows);
+    }
+    if (chance(0.3)) spec.closed = chance(0.9) ? chance(0.5) : value();
+    if (kind === "hermite" || chance(0.05)) spec.tangents = chance(0.85) ? points(dim, n) : value();
+    if (chance(0.2)) spec.alpha = chance(0.8) ? random() : value();
+    if (chance(0.15)) spec.tension = chance(0.8) ? random() * 2 - 1 : value();
+    if (chance(0.15)) spec.clamped = chance(0.8) ? chance(0.5) : value();
+    if (chance(0.03)) spec[pick(["colour", "fps", "x".repeat(1500)])] = 1;
+    if (chance(0.08)) {
+      const key = pick(Object.keys(spec));
+      const inner = spec[key];
+      const trap = hostileGetter();
+      Object.defineProperty(spec, key, { get() { trap.call(this); return inner; }, enumerable: true });
+    }
+    if (chance(0.03)) return new Proxy(spec, { get(t, k) { if (chance(0.3)) throw new Error("spec trap"); return t[k]; } });
+    return spec;
+  }
+
+  function animationSpec() {
+    if (chance(0.08)) return value();
+    const path = curveSpec();
+    const duration = pick([1, 2, 0.5, 10]);
+    const spec = { path, duration: chance(0.85) ? duration : value() };
+    const { n, dim } = made;
+    if (chance(0.2)) spec.keyTimes = chance(0.7) ? Array.from({ length: n }, (_, i) => (i * duration) / Math.max(1, n - 1)) : value();
+    if (chance(0.3)) spec.speed = chance(0.9) ? pick(["keyed", "constant"]) : value();
+    if (chance(0.4)) spec.ease = ease();
+    if (chance(0.3)) spec.loop = chance(0.9) ? pick(["once", "repeat", "pingpong"]) : value();
+    if (chance(0.3)) spec.orient = chance(0.9) ? pick(["fixed", "path"]) : value();
+    if (chance(0.2)) spec.rotations = chance(0.6) ? Array.from({ length: n }, () => (dim === 3 ? [0, 0, 0, 1] : random())) : value();
+    if (chance(0.2)) spec.channels = chance(0.6) ? { scale: Array.from({ length: n }, () => random()) } : { [pick(["a", "é😀", "x".repeat(1100)])]: value() };
+    return spec;
+  }
+
+  const ARGS = {
+    "new Curve": () => [curveSpec()],
+    "new Animation": () => [animationSpec()],
+    sampleEase: () => [ease(), small()],
+    basisMatrix: () => [mostly(0.6, () => pick(KINDS))],
+    blend: () => [mostly(0.6, () => pick(KINDS)), u()],
+    interpolateQuaternions: () => [quats(), mostly(0.7, () => chance(0.5)), mostly(0.7, () => pick(["slerp", "squad", "naive"])), u()],
+    rotationAxes: () => [mostly(0.5, () => [0, 0, Math.SQRT1_2, Math.SQRT1_2])],
+    "Curve.derivativeAt": () => [u(), mostly(0.6, () => pick([1, 2]))],
+    "Curve.sample": () => [small()],
+    "Curve.sampleEvenly": () => [small()],
+    "Curve.curvatureComb": () => [small()],
+    "Curve.flatten": () => [positive()],
+    "Curve.flattenTree": () => [positive()],
+    "Curve.flattenTolerance": () => [positive()],
+    "Curve.pointsAtDistances": () => [numbers()],
+    "Curve.nearest": () => [point()],
+    "Animation.sampleStates": () => [numbers()],
+    "Animation.statesView": () => [numbers()],
+    "Animation.inbetweens": () => [mostly(0.6, () => pick([1, 12, 24, 60]))],
+    "Animation.toCssKeyframes": () => [mostly(0.6, () => pick(["glide", "a", "_x1"]))],
+  };
+  const argsFor = (t) => {
+    const shaped = ARGS[t.name];
+    let args = shaped && chance(0.9) ? shaped() : Array.from({ length: t.arity }, () => (t.arity ? u() : value()));
+    if (chance(0.1)) args = args.slice(0, int(args.length + 1)); // missing arguments
+    if (chance(0.05)) args.push(value()); // an extra one
+    return args;
+  };
+
+  // --- Checks. ---
+  const finite = (x) => typeof x === "number" && Number.isFinite(x);
+  function allFinite(v, depth = 0) {
+    if (typeof v === "number") return Number.isFinite(v);
+    if (v instanceof Float64Array) return v.every(Number.isFinite);
+    if (depth < 3 && Array.isArray(v)) return v.every((x) => allFinite(x, depth + 1));
+    if (depth < 3 && v && typeof v === "object") return Object.values(v).every((x) => typeof x === "string" || allFinite(x, depth + 1));
+    return true;
+  }
+
+  /** Why the answer `r` of target `t` on receiver `self` (of `dim`) is wrong, or "". */
+  function wrong(t, r, self, dim, args) {
+    const state = dim === 2 ? 3 : 7;
+    const f64 = r instanceof Float64Array;
+    const n = (k) => (f64 && r.length === k ? "" : `expected ${k} numbers, got ${f64 ? r.length : typeof r}`);
+    const multiple = (k) => (f64 && r.length % k === 0 ? "" : `expected a multiple of ${k} numbers`);
+    if (!allFinite(r)) return "a number that is not finite";
+    const key = t.name.replace(/^(Curve|Animation)\./, "");
+    switch (t.name) {
+      case "new Curve": return r instanceof Curve && (r.dim === 2 || r.dim === 3) ? "" : "not a Curve";
+      case "new Animation": return r instanceof Animation ? "" : "not an Animation";
+      case "sampleEase": return n(args[1]);
+      case "basisMatrix": return Array.isArray(r) && r.length === 4 && r.every((row) => row.length === 4) ? "" : "not 4×4";
+      case "blend": return n(4);
+      case "interpolateQuaternions": return n(4) || (Math.abs(Math.hypot(...r) - 1) < 1e-9 ? "" : "not a unit quaternion");
+      case "rotationAxes": return n(9);
+      case "easeNames": return Array.isArray(r) && r.every((s) => typeof s === "string") ? "" : "not names";
+    }
+    if (self instanceof Curve) {
+      switch (key) {
+        case "pointAt": case "derivativeAt": case "curvatureVectorAt": case "pointAtDistance": return n(dim);
+        case "sample": case "sampleEvenly": return n(args[0] * dim);
+        case "curvatureComb": return n(args[0] * 2 * dim);
+        case "pointsAtDistances": case "flatten": case "flattenTolerance": case "toBezier": return multiple(dim);
+        case "flattenTree": return multiple(4 + 2 * dim);
+        case "nearest": return finite(r.u) && r.u >= 0 && r.u <= 1 && r.distance >= 0 ? "" : "not { u, distance }";
+        case "deCasteljau": return r.length === 4 && r.every((l, i) => l.length === (4 - i) * dim) ? "" : "not 4 levels";
+        case "split": return r.length === 2 && r.every((h) => h.length === 4 * dim) ? "" : "not 2 halves";
+        case "continuity": return Array.isArray(r) && r.every((j) => ["C2", "C1", "G1", "C0", "none"].includes(j.class)) ? "" : "not joints";
+        case "toSvgPath": return typeof r === "string" ? "" : "not a string";
+        case "length": case "distanceAt": case "uAtDistance": case "curvatureAt": case "dim": case "segmentCount": return finite(r) ? "" : "not a number";
+      }
+    }
+    if (self instanceof Animation) {
+      switch (key) {
+        case "positionAt": return n(dim);
+        case "stateAt": return n(state);
+        case "stateView": return n(state) || (r.buffer === wasmMemory.buffer ? "" : "not a view of wasm memory");
+        case "sampleStates": case "statesView": case "inbetweens": return multiple(state);
+        case "toCssKeyframes": case "toGltf": case "easeCss": return typeof r === "string" ? "" : "not a string";
+        case "distanceAt": case "speedAt": case "uAt": case "easeAt": case "duration": case "pathLength": return finite(r) ? "" : "not a number";
+      }
+    }
+    return "";
+  }
+
+  function named(e) {
+    if (!(e instanceof Error) || e.constructor !== Error) return false;
+    const m = /^([^.[:\s]+)[^:]*: \S/.exec(e.message);
+    return m !== null && NAMES.has(m[1]);
+  }
+
+  const fail = (i, t, args, what) => {
+    if (failures.length < maxFailures) failures.push(`case ${i} (seed ${seed}): ${t.name}(${args.map((a) => describe(a)).join(", ")}): ${what}`);
+  };
+
+  function works() {
+    const c = new Curve({ kind: "linear", points: [[0, 0], [10, 0]] });
+    const p = c.pointAt(0.5);
+    c.free();
+    return p[0] === 5 && p[1] === 0;
+  }
+
+  // --- The run. ---
+  // The warm-up: what the memory-growing getters build, and the calls that take the most
+  // memory of all (the flatness recursion at its 2^20 points), once on each fixture.
+  const before = memory();
+  new Curve({ kind: "linear", points: BIG }).free();
+  for (const c of fixtures.Curve ?? []) {
+    for (const f of [() => c.flattenTree(1e-12), () => c.flatten(5e-324)]) {
+      try {
+        f();
+      } catch {
+        // Too small for this curve: an error once the recursion reaches its limit.
+      }
+    }
+  }
+  let warm = memory();
+  const warmAt = Math.floor(cases * warmup);
+  for (let i = 0; i < cases; i++) {
+    if (i === warmAt) warm = memory();
+    const grown = memory();
+    const t = pick(targets);
+    ctx.hostile = false;
+    const args = argsFor(t);
+    const fresh = t.cls && !t.construct && (ctx.hostile || chance(0.05));
+    const self = !t.cls || t.construct ? null : fresh ? make(t.cls, int(4)) : pick(fixtures[t.cls]);
+    const dim = self instanceof Curve ? self.dim : self instanceof Animation ? self.positionAt(0).length : 0;
+    ctx.receiver = self;
+    stats.calls[t.name] = (stats.calls[t.name] ?? 0) + 1;
+    stats.cases++;
+    let r, error = null;
+    try {
+      if (t.construct) r = new t.construct(...args);
+      else if (t.getter) r = self[t.getter];
+      else if (t.method) r = self[t.method](...args);
+      else r = t.call(args);
+    } catch (e) {
+      error = e;
+    }
+    ctx.receiver = null;
+    if (error) {
+      stats.errors++;
+      if (!named(error)) fail(i, t, args, `threw ${error?.constructor?.name}: ${String(error?.message ?? error).slice(0, 200)}`);
+    } else {
+      stats.answers++;
+      const why = wrong(t, r, self, dim, args);
+      if (why) fail(i, t, args, `answered wrongly: ${why}`);
+      if (t.construct) r.free();
+    }
+    if (i >= warmAt && memory() > grown + slack) fail(i, t, args, `grew wasm memory after the warm-up, ${grown} → ${memory()}`);
+    if (fresh) {
+      try {
+        self.free();
+      } catch {
+        // A getter freed it already.
+      }
+    }
+    if (error instanceof WebAssembly.RuntimeError || (i % 100 === 0 && !works())) {
+      fail(i, t, args, "the module stopped working");
+      break;
+    }
+    if (failures.length >= maxFailures) break;
+  }
+  const after = memory();
+  const ok = works();
+  for (const list of Object.values(fixtures)) for (const f of list) f.free();
+  if (!ok) failures.push("the module does not work after the run");
+  return { ...stats, targets: targets.map((t) => t.name), memory: { before, warm, after }, failures };
+}
