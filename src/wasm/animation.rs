@@ -128,9 +128,11 @@ impl JsAnimation {
     }
 
     /// `stateAt(t)` without copying: a `Float64Array` view of wasm memory, valid until the
-    /// next call into inbetween: read it at once, or copy it with `slice()`. Every view of
-    /// every animation is of one buffer used for nothing else, so a view kept too long
-    /// reads numbers that have changed, and writing into it harms nothing.
+    /// next call into inbetween: read it at once, or copy it with `slice()`. The views of
+    /// every animation share one buffer that nothing else uses and that is never freed: a
+    /// view kept longer shows what a later view call wrote, or an outgrown buffer, or is
+    /// empty (detached) once wasm memory has grown; writing into it can change what a view
+    /// shows, never what inbetween computes.
     #[wasm_bindgen(js_name = stateView)]
     pub fn state_view(
         &self,
@@ -142,8 +144,9 @@ impl JsAnimation {
         }))
     }
 
-    /// `sampleStates(times)` without copying the output, as `stateView`: the states of a
-    /// crowd of objects in one frame, say; at most 2^16 times.
+    /// `sampleStates(times)` without copying the output, a view of the same buffer as
+    /// `stateView`'s and under the same contract: the states of a crowd of objects in one
+    /// frame, say; at most 2^16 times.
     #[wasm_bindgen(js_name = statesView)]
     pub fn states_view(
         &self,

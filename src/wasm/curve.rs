@@ -16,7 +16,8 @@ pub struct JsCurve {
     inner: Curve,
 }
 
-/// The continuity classes, by the code `continuity()` sends for each joint.
+/// The continuity classes in the order of their discriminants, the code `continuity()`
+/// sends for each joint.
 const CLASSES: [Continuity; 5] = [
     Continuity::None,
     Continuity::C0,
@@ -24,6 +25,7 @@ const CLASSES: [Continuity; 5] = [
     Continuity::C1,
     Continuity::C2,
 ];
+const _: () = assert!(Continuity::None as usize == 0 && Continuity::C2 as usize == 4);
 
 #[wasm_bindgen(js_class = Curve)]
 impl JsCurve {
@@ -155,12 +157,17 @@ impl JsCurve {
         let joints = self.inner.continuity();
         let mut numbers = Vec::with_capacity(5 * joints.len());
         for j in &joints {
-            let class = CLASSES.iter().position(|&c| c == j.class).unwrap_or(0);
-            numbers.extend_from_slice(&[j.joint as f64, j.position, j.first, j.second]);
-            numbers.push(class as f64);
+            let class = j.class as usize as f64;
+            numbers.extend_from_slice(&[j.joint as f64, j.position, j.first, j.second, class]);
         }
-        let names: Vec<String> = CLASSES.iter().map(|c| c.name().to_string()).collect();
-        args::joints(&Float64Array::from(&numbers[..]), &names.join(" "))
+        let mut names = String::new();
+        for c in CLASSES {
+            if !names.is_empty() {
+                names.push(' ');
+            }
+            names.push_str(c.name());
+        }
+        args::joints(&Float64Array::from(&numbers[..]), &names)
     }
 
     /// de Casteljau's levels at `u` in the segment holding it: 4, 3, 2 and 1 points.

@@ -214,3 +214,26 @@ test("found by the fuzz: answers that were not finite are errors or finite", () 
   for (let i = 0; i < 9; i++) assert.ok(Math.abs(huge[i] - unit[i]) < 1e-15);
   works();
 });
+
+test("a spec is read within limits: 2^24 numbers, strings of 1024 characters, getters caught", () => {
+  const before = memory();
+  const CASES = [
+    [() => new Curve({ kind: "linear", points: [new Float64Array(2 ** 24 + 1)] }), /^spec: too large to read: more than 16777216 numbers$/],
+    [() => { const a = []; a.length = 2 ** 32 - 1; return new Curve({ kind: "linear", points: a }); }, /^spec: too large to read/],
+    [() => new Curve({ kind: "x".repeat(2000), points: KEYS }), /^kind: invalid type: a string of 2000 characters, expected a string$/],
+    [() => new Curve({ ...PATH, ["k".repeat(2000)]: 1 }), /^spec: invalid type: an object with a key of 2000 characters/],
+    [() => new Curve({ kind: "linear", get points() { throw new Error("nope"); } }), /^spec: could not be read: Error: nope$/],
+    [() => new Curve(new Proxy({}, { ownKeys() { throw new TypeError("keys"); } })), /^spec: could not be read: TypeError: keys$/],
+    [() => core.sampleEase({ get steps() { throw 5; } }, 3), /^ease: could not be read: a thrown number$/],
+  ];
+  for (const [f, pattern] of CASES) {
+    assert.match(thrown(f), pattern);
+    works();
+  }
+  assert.ok(memory() - before <= 65536, "rejected before anything large is copied into wasm memory");
+  // A getter that builds a curve of its own while the spec is read: the encoder is re-entrant.
+  const spec = { kind: "linear", get points() { new Curve(PATH).free(); return [[0, 0], [10, 0]]; } };
+  const c = new Curve(spec);
+  assert.deepEqual([...c.pointAt(0.5)], [5, 0]);
+  c.free();
+});
