@@ -12,6 +12,7 @@
 //! Each error is an `Error` whose message starts with the argument's name and a colon.
 
 use super::{err, MAX_STRING};
+use crate::curve::{coordinate, MAX_COORDINATE};
 use crate::data::Data;
 use crate::error::{self, finite, SpecError};
 use glam::DVec3;
@@ -111,7 +112,8 @@ pub fn numbers(value: &JsValue, name: &str, max: usize) -> Result<Vec<f64>, JsEr
     Ok(read.unchecked_into::<Float64Array>().to_vec())
 }
 
-/// A point of `dim` coordinates, as an array or a typed array.
+/// A point of `dim` coordinates, as an array or a typed array, each within the curves' own
+/// ±[`MAX_COORDINATE`](crate::curve::MAX_COORDINATE) (so that no distance to it overflows).
 pub fn point(value: &JsValue, name: &str, dim: usize) -> Result<DVec3, JsError> {
     let p = numbers(value, name, 3)?;
     if p.len() != dim {
@@ -119,8 +121,11 @@ pub fn point(value: &JsValue, name: &str, dim: usize) -> Result<DVec3, JsError> 
         return Err(err(SpecError::new(name, rule)));
     }
     let mut v = [0.0; 3];
-    for (to, &x) in v.iter_mut().zip(&p) {
-        *to = x;
+    for (i, (to, &x)) in v.iter_mut().zip(&p).enumerate() {
+        *to = match x.abs() <= MAX_COORDINATE {
+            true => x,
+            false => coordinate(&format!("{name}[{i}]"), x).map_err(err)?,
+        };
     }
     Ok(DVec3::from_array(v))
 }

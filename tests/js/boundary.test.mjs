@@ -237,3 +237,12 @@ test("a spec is read within limits: 2^24 numbers, strings of 1024 characters, ge
   assert.deepEqual([...c.pointAt(0.5)], [5, 0]);
   c.free();
 });
+
+test("found by the long fuzz: a point far out is an error, not an infinite distance", () => {
+  const c = new Curve({ kind: "bezier", points: [[0, 0, 0], [10, 20, 5], [30, 20, -5], [40, 0, 0]] });
+  assert.match(thrown(() => c.nearest(new Float64Array([0, 1e308, 0]))), /^point\[1\]: must be within ±1e\+100, got 1e\+308$/);
+  const { u, distance } = c.nearest([0, 1e100, 0]);
+  assert.ok(Number.isFinite(u) && Number.isFinite(distance));
+  c.free();
+  works();
+});

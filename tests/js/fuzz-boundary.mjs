@@ -45,7 +45,11 @@ function describe(v, depth = 0) {
   if (type !== "object" || v === null) return String(v);
   if (depth > 2) return "…";
   try {
-    if (ArrayBuffer.isView(v)) return `${Object.prototype.toString.call(v).slice(8, -1)}(${v.byteLength === 0 ? "0/detached?" : v.length})`;
+    if (ArrayBuffer.isView(v)) {
+      const name = Object.prototype.toString.call(v).slice(8, -1);
+      if (v instanceof DataView || v.byteLength === 0) return `${name}(${v.byteLength})`;
+      return `${name}[${Array.from(v.subarray(0, 6), (x) => describe(x)).join(", ")}${v.length > 6 ? `, … (${v.length})` : ""}]`;
+    }
     if (Array.isArray(v)) {
       const own = Object.getOwnPropertyDescriptors(v);
       const items = [];
