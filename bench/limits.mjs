@@ -3,7 +3,7 @@
 // <case>` measures one. Each case runs in a process of its own, on a fresh wasm instance:
 // "wasm memory" is how much the call grew wasm memory beyond what its object already held
 // (wasm memory never shrinks, so this is the call's peak), "out" the size of what it returns.
-// Time: the fastest of three calls (the first includes growing memory).
+// Time: the first call, the slowest (it grows wasm memory, and fills any lazy table).
 import { execFileSync } from "node:child_process";
 import { fileURLToPath } from "node:url";
 
@@ -15,6 +15,9 @@ function keys(n, dim = 3) {
     return p.slice(0, dim);
   });
 }
+
+/** `n` points swinging across a 200-unit square. */
+const zigzag = (n) => Array.from({ length: n }, (_, i) => [100 * Math.sin(i * 0.7), 100 * Math.cos(i * 1.3)]);
 
 const M = 1_000_000; // the most points a spec may have (the spec reader's MAX_POINTS)
 const quats = (n) => {
@@ -30,14 +33,17 @@ const ramp = (n, top) => Float64Array.from({ length: n }, (_, i) => (i * top) / 
 /** [name, limit as the README states it, setup(core) → the object, call(object)] */
 const CASES = [
   ["new Curve", "1,000,000 3D points", (core) => ({ kind: "catmull-rom", points: keys(M) }), (spec, core) => new core.Curve(spec)],
-  ["new Animation", "1,000,000 3D points, constant speed, path orientation", () => ({ path: { kind: "catmull-rom", points: keys(M) }, duration: 10, speed: "constant", orient: "path" }), (spec, core) => new core.Animation(spec)],
+  ["new Animation", "1,000,000 3D points, constant speed", () => ({ path: { kind: "catmull-rom", points: keys(M) }, duration: 10, speed: "constant" }), (spec, core) => new core.Animation(spec)],
+  // 3D path orientation keeps 32 rotation-minimizing frames a segment: at 1,000,000 points
+  // that needs more than wasm32's 4 GiB, and the allocation failure traps (see README).
+  ["new Animation (3D, orient path)", "100,000 3D points, path orientation", () => ({ path: { kind: "catmull-rom", points: keys(M / 10) }, duration: 10, orient: "path" }), (spec, core) => new core.Animation(spec)],
   ["sample", "2^22 points, 3D", (core) => new core.Curve({ kind: "catmull-rom", points: keys(1000) }), (c) => c.sample(1 << 22)],
   ["sampleEvenly", "2^22 points, 3D", (core) => new core.Curve({ kind: "catmull-rom", points: keys(1000) }), (c) => c.sampleEvenly(1 << 22)],
   ["curvatureComb", "2^21 teeth, 3D", (core) => new core.Curve({ kind: "catmull-rom", points: keys(1000) }), (c) => c.curvatureComb(1 << 21)],
   ["pointsAtDistances", "2^22 distances, 3D", (core) => { const c = new core.Curve({ kind: "catmull-rom", points: keys(1000) }); return [c, ramp(1 << 22, c.length())]; }, ([c, d]) => c.pointsAtDistances(d)],
   ["flatten", "2^20 points (epsilon too small: the error)", (core) => new core.Curve({ kind: "bezier", points: keys(4) }), (c) => { try { return c.flatten(5e-324); } catch (e) { return e; } }],
   ["flattenTree", "2^20 leaves, 3D", (core) => new core.Curve({ kind: "bezier", points: keys(4) }), (c) => c.flattenTree(1e-12)],
-  ["flattenTolerance", "2^20 points (the smallest tolerance, 1e-10 of the size)", (core) => new core.Curve({ kind: "catmull-rom", points: keys(1000) }), (c) => { try { return c.flattenTolerance(1e-10 * 10000); } catch (e) { return e; } }],
+  ["flattenTolerance", "1,021,467 of 2^20 points, 3D", (core) => new core.Curve({ kind: "catmull-rom", points: keys(1000) }), (c) => c.flattenTolerance(3e-6)],
   ["nearest", "a curve of 1,000,000 points", (core) => new core.Curve({ kind: "catmull-rom", points: keys(M) }), (c) => c.nearest([5000, 20, 0])],
   ["continuity", "1,000,000 points (999,998 joints)", (core) => new core.Curve({ kind: "catmull-rom", points: keys(M) }), (c) => c.continuity()],
   ["toBezier", "1,000,000 points, 3D", (core) => new core.Curve({ kind: "catmull-rom", points: keys(M) }), (c) => c.toBezier()],
@@ -45,10 +51,11 @@ const CASES = [
   ["sampleStates", "2^21 times, 3D", (core) => [new core.Animation({ path: { kind: "catmull-rom", points: keys(1000) }, duration: 10, orient: "path" }), ramp(1 << 21, 10)], ([a, t]) => a.sampleStates(t)],
   ["statesView", "2^16 times, 3D", (core) => [new core.Animation({ path: { kind: "catmull-rom", points: keys(1000) }, duration: 10, orient: "path" }), ramp(1 << 16, 10)], ([a, t]) => a.statesView(t)],
   ["inbetweens", "2^20 frames, 3D", (core) => new core.Animation({ path: { kind: "catmull-rom", points: keys(1000) }, duration: (1 << 20) / 60, orient: "path" }), (a) => a.inbetweens(60)],
-  ["toCssKeyframes", "1,000,000 2D points", (core) => new core.Animation({ path: { kind: "catmull-rom", points: keys(M, 2) }, duration: 10, orient: "path" }), (a) => a.toCssKeyframes("glide")],
+  // A tight zigzag, so that the halving goes to its full depth (2^18 keyframes) everywhere.
+  ["toCssKeyframes", "1,000,000 2D points in a 200-unit square, path orientation", (core) => new core.Animation({ path: { kind: "catmull-rom", points: zigzag(M) }, duration: 10, orient: "path" }), (a) => a.toCssKeyframes("glide")],
   ["toGltf", "1,000,000 3D points", (core) => new core.Animation({ path: { kind: "catmull-rom", points: keys(M) }, duration: 10 }), (a) => a.toGltf()],
   ["sampleEase", "2^24 values", () => ({ cubicBezier: [0.3, 0, 0.6, 1] }), (e, core) => core.sampleEase(e, 1 << 24)],
-  ["interpolateQuaternions", "2^20 keys, squad", () => quats(1 << 20), (q, core) => core.interpolateQuaternions(q, false, "squad", 0.37)],
+  ["interpolateQuaternions", "2^16 keys, squad", () => quats(1 << 16), (q, core) => core.interpolateQuaternions(q, false, "squad", 0.37)],
 ];
 
 /** Bytes of what a call returned. */
@@ -77,7 +84,7 @@ async function measure(name) {
     if (r && typeof r.free === "function") r.free();
     if (k === 0 && times[0] > 20_000) break; // slow enough: once is the figure
   }
-  return { ms: Math.min(...times), grew: wasm.memory.buffer.byteLength - before, held: before, out };
+  return { ms: times[0], grew: wasm.memory.buffer.byteLength - before, held: before, out };
 }
 
 const mib = (n) => (n >= 2 ** 20 ? `${(n / 2 ** 20).toFixed(1)} MiB` : `${(n / 1024).toFixed(0)} KiB`);

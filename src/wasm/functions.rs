@@ -24,7 +24,7 @@ pub fn sample_ease(
     Ok(ease.sample(n))
 }
 
-/// The rotation at `u` over quaternion keys (`[x, y, z, w]` each, flattened; at most 2^20
+/// The rotation at `u` over quaternion keys (`[x, y, z, w]` each, flattened; at most 2^16
 /// keys), by `mode`: `"slerp"`, `"squad"` or `"naive"` (component-wise lerp of the keys as
 /// given).
 #[wasm_bindgen(js_name = interpolateQuaternions)]

@@ -104,8 +104,9 @@ pub const MAX_TIMES: usize = 1 << 21;
 /// `statesView`: at most 2^16 times, so the view arena never holds more than 7·2^16 numbers
 /// (3.5 MiB), and its outgrown buffers together less than that again.
 pub const MAX_VIEW_TIMES: usize = 1 << 16;
-/// `interpolateQuaternions`: at most 2^20 keys (4·2^20 numbers, 32 MiB).
-pub const MAX_QUATERNION_KEYS: usize = 1 << 20;
+/// `interpolateQuaternions`: at most 2^16 keys (the spline over them is built on each call:
+/// 8 MiB and a few milliseconds at the limit).
+pub const MAX_QUATERNION_KEYS: usize = 1 << 16;
 /// A string argument (a kind, a mode, a CSS name): at most 1024 UTF-16 units.
 pub const MAX_STRING: usize = 1024;
 
