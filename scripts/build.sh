@@ -8,6 +8,8 @@ rm -rf www/pkg/snippets  # wasm-bindgen adds snippets but never removes a stale 
 wasm-bindgen --target web --out-dir www/pkg --out-name inbetween \
   --remove-name-section --remove-producers-section \
   target/wasm32-unknown-unknown/release/inbetween.wasm
+# Every method checks its receiver in JS before wasm sees it (see the script for why).
+node scripts/glue.mjs www/pkg/inbetween.js
 # -O1 measured the smallest gzipped: -Oz and -Os make the file 9 % smaller but its gzip
 # 4 % larger, as they undo the repetition gzip thrives on.
 # The features are those rustc emits for wasm32-unknown-unknown, no more.

@@ -2,9 +2,10 @@
 //! read by one of these, so no wasm-bindgen glue coerces it or copies it into wasm memory
 //! before it is checked.
 //!
-//! * numbers, counts, booleans: [`JsValue::as_f64`] and [`JsValue::as_bool`], which take a JS
-//!   number or boolean as it is and nothing else (no `"0.5"`, `null`, `[0.5]` or `true` read
-//!   as a number), then the argument's rule;
+//! * numbers, counts, booleans: a JS number or boolean as it is and nothing else (no `"0.5"`,
+//!   `null`, `[0.5]` or `true` read as a number), then the argument's rule. A number comes
+//!   through `num` (JS: the number, or NaN for anything else), and only a NaN is looked at
+//!   again with [`JsValue::as_f64`]; a boolean through [`JsValue::as_bool`];
 //! * strings: their length checked before [`JsValue::as_string`] copies them;
 //! * arrays of numbers and specs: read in JS (`boundary.js`) into arrays JS owns, then
 //!   copied into wasm memory in one go.

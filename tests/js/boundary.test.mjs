@@ -246,3 +246,44 @@ test("found by the long fuzz: a point far out is an error, not an infinite dista
   c.free();
   works();
 });
+
+test("a getter that frees the receiver: a named Error, and the object is freed when the call ends", () => {
+  const call = () => {
+    const c = new Curve(PATH);
+    const d = [1, 2, 3];
+    Object.defineProperty(d, 1, { get() { c.free(); return 2; } });
+    const message = thrown(() => c.pointsAtDistances(d));
+    assert.match(message, /^distances\[1\]: could not be read: Error: attempted to take ownership/);
+    assert.throws(() => c.pointAt(0.5), /^Error: this: must be a Curve that has not been freed$/, "the object is gone");
+  };
+  for (let k = 0; k < 50; k++) call(); // warm up
+  const before = memory();
+  for (let k = 0; k < 2000; k++) call();
+  assert.equal(memory(), before, "no object is left behind");
+  // And one that calls into the receiver while it is being read.
+  const a = new Animation({ path: PATH, duration: 2 });
+  const t = [0, 0.5, 1];
+  const expected = [...a.sampleStates(t)];
+  Object.defineProperty(t, 1, { get() { a.statesView([0.25, 0.75]); a.stateAt(0.1); return 0.5; } });
+  assert.deepEqual([...a.statesView(t)], expected);
+  a.free();
+  works();
+});
+
+test("a freed or foreign receiver is a named Error, checked in JS: calls on it cannot wear wasm down", () => {
+  const dead = new Curve(PATH);
+  dead.free();
+  const a = new Animation({ path: PATH, duration: 2 });
+  for (let k = 0; k < 5000; k++) {
+    assert.match(thrown(() => dead.pointAt(0.5)), /^this: must be a Curve that has not been freed$/);
+    assert.match(thrown(() => dead.pointsAtDistances([1])), /^this: must be a Curve that has not been freed$/);
+    assert.match(thrown(() => dead.dim), /^this: must be a Curve/);
+    dead.free(); // freeing twice does nothing
+  }
+  assert.match(thrown(() => Curve.prototype.pointAt.call(a, 0.5)), /^this: must be a Curve that has not been freed$/);
+  assert.match(thrown(() => Animation.prototype.stateAt.call({ __wbg_ptr: 8 }, 0.5)), /^this: must be a Animation/);
+  assert.match(thrown(() => Curve.prototype.free.call(a)), /^this: must be a Curve$/);
+  assert.deepEqual([...a.stateAt(0)], [...a.stateAt(0)], "the animation was not freed as a curve");
+  a.free();
+  works();
+});

@@ -25,7 +25,7 @@ const NAMES = new Set([
   "spec", "path", "kind", "points", "closed", "tangents", "alpha", "tension", "clamped",
   "duration", "keyTimes", "speed", "ease", "loop", "orient", "rotations", "channels",
   "u", "t", "s", "tau", "order", "count", "epsilon", "tolerance", "distances", "point",
-  "times", "fps", "name", "keys", "mode", "q", "toSvgPath",
+  "times", "fps", "name", "keys", "mode", "q", "toSvgPath", "this",
 ]);
 
 const KINDS = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
@@ -93,8 +93,8 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     for (const key of Object.getOwnPropertyNames(C.prototype)) {
       if (["constructor", "free", "__destroy_into_raw"].includes(key)) continue;
       const d = Object.getOwnPropertyDescriptor(C.prototype, key);
-      if (d.get) targets.push({ name: `${cls}.${key}`, cls, getter: key, arity: 0 });
-      else if (typeof d.value === "function") targets.push({ name: `${cls}.${key}`, cls, method: key, arity: d.value.length });
+      if (d.get) targets.push({ name: `${cls}.${key}`, cls, getter: d.get, arity: 0 });
+      else if (typeof d.value === "function") targets.push({ name: `${cls}.${key}`, cls, method: d.value, arity: d.value.length });
     }
   }
 
@@ -112,7 +112,12 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
   ];
   const make = (cls, i) => (cls === "Animation" ? new Animation(animationSpecs[i % animationSpecs.length]) : new Curve(curveSpecs[i % curveSpecs.length]));
   const fixtures = {};
-  for (const [cls] of classes) fixtures[cls] = [0, 1, 2, 3].map((i) => make(cls, i));
+  const dead = {};
+  for (const [cls] of classes) {
+    fixtures[cls] = [0, 1, 2, 3].map((i) => make(cls, i));
+    dead[cls] = make(cls, 0);
+    dead[cls].free();
+  }
 
   /** The call under way: its receiver, for getters that free it or call into it. */
   const ctx = { receiver: null, hostile: false };
@@ -423,22 +428,27 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     const t = pick(targets);
     ctx.hostile = false;
     const args = argsFor(t);
-    const fresh = t.cls && !t.construct && (ctx.hostile || chance(0.05));
-    const self = !t.cls || t.construct ? null : fresh ? make(t.cls, int(4)) : pick(fixtures[t.cls]);
+    const fresh = t.cls && !t.construct && (ctx.hostile || chance(0.05)) ? make(t.cls, int(4)) : null;
+    let self = !t.cls || t.construct ? null : fresh ?? pick(fixtures[t.cls]);
     const dim = self instanceof Curve ? self.dim : self instanceof Animation ? self.positionAt(0).length : 0;
+    // Now and then a receiver that is not one: freed, of another class, or a plain object.
+    const other = classes.map(([c]) => c).find((c) => c !== t.cls);
+    const foreign = self && chance(0.03) ? pick([dead[t.cls], other ? pick(fixtures[other]) : {}, { __wbg_ptr: 8 }, {}]) : null;
+    if (foreign) self = foreign;
     ctx.receiver = self;
     stats.calls[t.name] = (stats.calls[t.name] ?? 0) + 1;
     stats.cases++;
     let r, error = null;
     try {
       if (t.construct) r = new t.construct(...args);
-      else if (t.getter) r = self[t.getter];
-      else if (t.method) r = self[t.method](...args);
+      else if (t.getter) r = t.getter.call(self);
+      else if (t.method) r = t.method.apply(self, args);
       else r = t.call(args);
     } catch (e) {
       error = e;
     }
     ctx.receiver = null;
+    if (foreign && !error) fail(i, t, args, "answered on a receiver that is not a live object of its class");
     if (error) {
       stats.errors++;
       if (!named(error)) fail(i, t, args, `threw ${error?.constructor?.name}: ${String(error?.message ?? error).slice(0, 200)}`);
@@ -451,7 +461,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     if (i >= warmAt && memory() > grown + slack) fail(i, t, args, `grew wasm memory after the warm-up, ${grown} → ${memory()}`);
     if (fresh) {
       try {
-        self.free();
+        fresh.free();
       } catch {
         // A getter freed it already.
       }
@@ -465,6 +475,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
   const after = memory();
   const ok = works();
   for (const list of Object.values(fixtures)) for (const f of list) f.free();
+  for (const d of Object.values(dead)) d.free(); // freeing twice does nothing
   if (!ok) failures.push("the module does not work after the run");
   return { ...stats, targets: targets.map((t) => t.name), memory: { before, warm, after }, failures };
 }
