@@ -10,7 +10,10 @@
 //! frees what it allocated. Every export returns `Result<_, JsError>` or cannot fail;
 //! nothing here can panic on user input.
 //!
-//! `boundary.js` is the JS half: the array reader and the spec encoder.
+//! `boundary.js` is the JS half: the number fast path, the array reader, the spec encoder,
+//! the names of JS types for messages, and `continuity()`'s objects. The receiver of every
+//! method is checked in JS too, by the glue (`scripts/glue.mjs`): wasm-bindgen's own check
+//! throws from inside wasm, which leaks wasm's stack pointers a little on each call.
 
 mod animation;
 mod args;
