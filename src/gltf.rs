@@ -97,7 +97,7 @@ impl Animation {
     /// translation (or, for `CUBICSPLINE`, a tangent: a speed per second) lies beyond
     /// float32's range (±3.4e38), which glTF's buffers hold; paths accept coordinates up to
     /// ±1e100.
-    pub fn try_to_gltf(&self) -> Result<String, SpecError> {
+    pub fn to_gltf(&self) -> Result<String, SpecError> {
         let path = self.path();
         let m = path.segment_count();
         let kt = self.key_times();
@@ -242,15 +242,6 @@ impl Animation {
             samplers.join(","),
             channels.join(",")
         ))
-    }
-
-    /// [`Animation::try_to_gltf`]'s document, or its error's message (not JSON, so that a
-    /// reader fails rather than taking ±Infinity): kept only for the wasm binding, whose
-    /// `toGltf` calls it, until the binding calls `try_to_gltf` and throws the error.
-    #[cfg(target_arch = "wasm32")]
-    #[doc(hidden)]
-    pub fn to_gltf(&self) -> String {
-        self.try_to_gltf().unwrap_or_else(|e| e.to_string())
     }
 }
 

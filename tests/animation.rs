@@ -528,7 +528,7 @@ fn exports_of_a_degenerate_path_stay_small() {
                 let frames = css.lines().filter(|l| l.contains("% {")).count();
                 assert!(frames <= 3, "{path} {ease} {speed}: {frames} CSS keyframes");
                 if !path.contains("1e90") {
-                    let gltf = a.try_to_gltf().unwrap();
+                    let gltf = a.to_gltf().unwrap();
                     assert!(
                         gltf.len() < 2000,
                         "{path} {ease} {speed}: {} bytes",
@@ -546,7 +546,7 @@ fn exports_of_a_degenerate_path_stay_small() {
 fn gltf_refuses_what_float32_cannot_hold() {
     let ok =
         anim(r#"{"path":{"kind":"linear","points":[[0,0],[3e38,-3e38]]},"duration":1}"#).unwrap();
-    assert!(ok.try_to_gltf().is_ok());
+    assert!(ok.to_gltf().is_ok());
     for (path, ease) in [
         (r#"{"kind":"linear","points":[[0,0],[1e39,0]]}"#, "linear"),
         (
@@ -558,7 +558,7 @@ fn gltf_refuses_what_float32_cannot_hold() {
             r#"{{"path":{path},"duration":1,"ease":"{ease}"}}"#
         ))
         .unwrap();
-        let e = a.try_to_gltf().unwrap_err();
+        let e = a.to_gltf().unwrap_err();
         assert_eq!(
             e.to_string(),
             "path: coordinates beyond ±3.4e38 cannot be written as glTF float32"
@@ -568,7 +568,7 @@ fn gltf_refuses_what_float32_cannot_hold() {
     let fast =
         anim(r#"{"path":{"kind":"linear","points":[[0,0],[3e38,0],[0,0]]},"duration":1e-6}"#)
             .unwrap();
-    let e = fast.try_to_gltf().unwrap_err();
+    let e = fast.to_gltf().unwrap_err();
     assert_eq!(e.field, "path");
     assert!(e.rule.contains("per second"), "{e}");
 }

@@ -48,10 +48,17 @@ impl JsAnimation {
         self.inner.duration()
     }
 
-    /// The time at which the object passes each joint (each key of interpolating kinds).
+    /// The key times: the time of each joint under keyed speed (`spec.keyTimes`, or even).
     #[wasm_bindgen(getter, js_name = keyTimes)]
     pub fn key_times(&self) -> Vec<f64> {
         self.inner.key_times().to_vec()
+    }
+
+    /// The times within one cycle at which the object passes each joint (each key of the
+    /// interpolating kinds), after the speed mode and the ease: the first arrival of each.
+    #[wasm_bindgen(js_name = jointTimes)]
+    pub fn joint_times(&self) -> Vec<f64> {
+        self.inner.joint_times()
     }
 
     /// The path's length.
@@ -194,10 +201,11 @@ impl JsAnimation {
         self.inner.to_css_keyframes(&name).map_err(err)
     }
 
-    /// A glTF 2.0 document (JSON, buffer embedded) animating one node along the path.
+    /// A glTF 2.0 document (JSON, buffer embedded) animating one node along the path; an
+    /// error when a coordinate lies beyond float32's range.
     #[wasm_bindgen(js_name = toGltf)]
-    pub fn to_gltf(&self) -> String {
-        self.inner.to_gltf()
+    pub fn to_gltf(&self) -> Result<String, JsError> {
+        self.inner.to_gltf().map_err(err)
     }
 
     /// The ease as CSS: `cubic-bezier()`/`steps()` where exact, else `linear()` within 0.5 %.

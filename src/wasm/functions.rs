@@ -8,7 +8,7 @@ use crate::error::SpecError;
 use crate::number::Num;
 use crate::rotation::{interpolate, QuatMode};
 use crate::spec::Kind;
-use glam::{DMat3, DQuat};
+use glam::DQuat;
 use js_sys::Array;
 use wasm_bindgen::prelude::*;
 
@@ -80,13 +80,8 @@ pub fn rotation_axes(
         let rule = format!("must have 4 numbers, got {}", q.len());
         return Err(err(SpecError::new("q", rule)));
     };
-    // Normalized after scaling by its largest component, so that no length overflows.
-    let q = DQuat::from_xyzw(x, y, z, w);
-    let largest = x.abs().max(y.abs()).max(z.abs()).max(w.abs());
-    if largest == 0.0 {
-        return Err(err(SpecError::new("q", "must not be zero")));
-    }
-    let m = DMat3::from_quat((q / largest).normalize());
+    let m = crate::rotation::try_axes(DQuat::from_xyzw(x, y, z, w))
+        .ok_or_else(|| err(SpecError::new("q", "must not be zero")))?;
     Ok(m.to_cols_array().to_vec())
 }
 

@@ -2,7 +2,8 @@
 // level 9 as a static server would send them. The README states the figure.
 //
 // GOAL is issue 9's target (GSAP with MotionPathPlugin and CustomEase weigh 41.8 KB
-// gzipped). It is not met yet; BUDGET is the size measured now with a little room, so
+// gzipped). It is not met yet; BUDGET is the size measured now (89.5 KB, after the checked
+// JS boundary and the exact nearest point) with a little room, so
 // that nothing grows the download unnoticed while the work towards GOAL goes on.
 import { test } from "node:test";
 import assert from "node:assert/strict";
@@ -10,7 +11,7 @@ import { readFileSync, readdirSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 
 const GOAL = 40 * 1024;
-const BUDGET = 86 * 1024;
+const BUDGET = 90 * 1024;
 
 const pkg = new URL("../../www/pkg/", import.meta.url);
 const files = readdirSync(pkg, { recursive: true })

@@ -3,7 +3,7 @@
 import { defaultScene } from "./scene.js";
 
 const key = (x, y, angle = 0, scale = 1) => ({ x, y, angle, scale });
-const row = (ys, x0 = 140, dx = 170) => ys.map((y, i) => key(x0 + i * dx, y));
+const row = (ys, x0 = 140, dx = 150) => ys.map((y, i) => key(x0 + i * dx, y));
 
 /** Scene fields over the default scene. */
 const scene = (over) => ({ ...defaultScene(), closed: false, orient: "path", loop: "repeat", ...over });
