@@ -220,6 +220,10 @@ pub const UNIT_TOLERANCE: f64 = 1e-6;
 
 /// Frames of the rotation-minimizing table per segment (3D, `orient: "path"`).
 const FRAMES_PER_SEGMENT: usize = 32;
+/// The most rotation-minimizing frames a path-oriented 3D animation keeps: about 100 bytes
+/// each while they are built (point, tangent, frame), so 200 MiB at most; without a cap a
+/// path of 700,000 points ran wasm32 out of memory.
+const MAX_FRAME_SAMPLES: usize = 1 << 21;
 
 /// Key rotations, interpolated per segment.
 #[derive(Clone, Debug)]
@@ -511,9 +515,10 @@ impl Animation {
         })
     }
 
-    /// Rotation-minimizing frames at `FRAMES_PER_SEGMENT` steps of `u` per segment.
+    /// Rotation-minimizing frames at `FRAMES_PER_SEGMENT` steps of `u` per segment, at most
+    /// [`MAX_FRAME_SAMPLES`] in all (a long path gets fewer per segment, not more memory).
     fn frame_table(&self) -> Vec<DQuat> {
-        let n = self.path.segment_count() * FRAMES_PER_SEGMENT + 1;
+        let n = (self.path.segment_count() * FRAMES_PER_SEGMENT).min(MAX_FRAME_SAMPLES) + 1;
         let us: Vec<f64> = (0..n).map(|k| k as f64 / (n - 1) as f64).collect();
         let pts: Vec<DVec3> = us.iter().map(|&u| self.path.point_at(u)).collect();
         let tans: Vec<DVec3> = us.iter().map(|&u| self.tangent(u)).collect();

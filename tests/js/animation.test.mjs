@@ -143,3 +143,12 @@ test("Animation: stateView and statesView read wasm memory without copying", () 
   assert.equal(a.stateView(2).length, 3, "a new call gives a live view");
   a.free();
 });
+
+test("a path-oriented 3D animation of 700,000 points builds (its frames are capped, not wasm memory)", () => {
+  const points = Array.from({ length: 700000 }, (_, i) => [i, Math.sin(i / 10) * 50, Math.cos(i / 7) * 30]);
+  const a = new Animation({ path: { kind: "linear", points }, duration: 10, orient: "path" });
+  const s = a.stateAt(5);
+  assert.equal(s.length, 7);
+  assert.ok([...s].every(Number.isFinite));
+  a.free();
+});

@@ -218,7 +218,7 @@ test("the scene survives a reload, imports a valid file, rejects a broken one, a
     ["broken.json", "{ not json", /not JSON/],
     ["version.json", JSON.stringify({ ...doc, version: 99 }), /version: must be 1/],
     ["range.json", JSON.stringify({ ...doc, animation: { ...doc.animation, duration: -1 } }), /duration: must be > 0/],
-    ["long.json", " ".repeat(1100 * 1024), /larger than 1024 KB of text/],
+    ["long.json", " ".repeat(300 * 1024), /larger than 256 KB/],
     // Valid, but its canonical document passes the one size limit.
     ["big.json", JSON.stringify({ ...doc, animation: { ...doc.animation, path: { kind: "natural",
       points: Array.from({ length: 7000 }, (_, i) => [i + 0.123456789012, 300 + Math.sin(i) * 100]) } } }, null, 1), /larger than 256 KB/],

@@ -20,7 +20,11 @@ const status = $("status");
 const UNSAVED = "Not saved: the browser's storage is full or blocked. Your scene stays on this page " +
   "(Export JSON keeps it); saving is tried again at every edit and every 5 s.";
 
+/** Whether the last save failed: every message then says so too, until one succeeds. */
+let unsaved = false;
+
 function report(message, error = true) {
+  if (unsaved && message !== UNSAVED) [message, error] = [`${message} ${UNSAVED}`.trim(), true];
   status.textContent = message;
   status.className = error ? "error" : "";
 }
@@ -48,6 +52,7 @@ async function boot() {
   const autosave = new storage.Autosave((saved, recovered) => {
     saveState.textContent = saved ? "saved" : "not saved";
     saveState.className = saved ? "" : "error";
+    unsaved = !saved;
     if (!saved) report(UNSAVED);
     else if (recovered) report("Saved again.", false);
   });
@@ -113,7 +118,7 @@ async function boot() {
     e.target.value = "";
     if (!file) return;
     try {
-      if (file.size > storage.MAX_TEXT_BYTES) throw new Error(`scene: larger than ${storage.MAX_TEXT_BYTES / 1024} KB of text`);
+      if (file.size > storage.MAX_SCENE_BYTES) throw new Error(`scene: larger than ${storage.MAX_SCENE_BYTES / 1024} KB`);
       const scene = storage.parseScene(await file.text(), validate);
       if (store.commit(scene)) report(`Imported ${file.name} (Undo brings back the scene you had).`, false);
     } catch (err) {

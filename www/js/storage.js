@@ -6,10 +6,11 @@ import { toDocument, fromDocument } from "./scene.js";
 
 export const STORAGE_KEY = "inbetween.scene";
 export const RECOVERY_KEY = "inbetween.recovery";
-/** The one size limit: a scene document in its canonical form (compact JSON, UTF-8). */
+/**
+ * The one size limit: a scene document as the page exports it (pretty-printed JSON, UTF-8),
+ * the largest form the page writes. Autosave and links hold the same document compact.
+ */
 export const MAX_SCENE_BYTES = 256 * 1024;
-/** Raw text read from a file or link, before parsing: pretty files are larger than canonical. */
-export const MAX_TEXT_BYTES = 1024 * 1024;
 const HASH_PREFIX = "#scene=";
 const KB = (bytes) => `${Math.ceil(bytes / 1024)} KB`;
 
@@ -24,16 +25,20 @@ export function sceneText(scene) {
   return JSON.stringify(toDocument(scene), null, 2);
 }
 
-/** Null when `text` (a canonical scene text) fits the limit, else the reason it does not. */
+/** Null when `text` fits the limit, else the reason it does not. */
 export function tooLarge(text) {
   const n = byteLength(text);
   return n > MAX_SCENE_BYTES ? `larger than ${KB(MAX_SCENE_BYTES)} (${KB(n)})` : null;
 }
 
+/** Null when the scene's exported document fits the limit, else the reason it does not. */
+export const sceneTooLarge = (scene) => tooLarge(sceneText(scene));
+
 /** Parse a document's text into a scene, or throw an Error that says why not. */
 export function parseScene(text, validate) {
   if (typeof text !== "string") throw new Error("scene: must be text");
-  if (text.length > MAX_TEXT_BYTES) throw new Error(`scene: larger than ${KB(MAX_TEXT_BYTES)} of text`);
+  const long = text.length > MAX_SCENE_BYTES && tooLarge(text);
+  if (long) throw new Error(`scene: ${long}`);
   let doc;
   try {
     doc = JSON.parse(text);
@@ -41,8 +46,8 @@ export function parseScene(text, validate) {
     throw new Error(`scene: not JSON (${e.message})`);
   }
   const scene = fromDocument(doc, validate);
-  const big = tooLarge(canonicalText(scene));
-  if (big) throw new Error(`scene: ${big}`);
+  const big = sceneTooLarge(scene);
+  if (big) throw new Error(`scene: ${big} as exported`);
   return scene;
 }
 
@@ -111,7 +116,7 @@ export function clearRecovery() {
 /**
  * Autosave with retries: `save(text)` writes at once; when the write fails (storage full or
  * disabled) it keeps the text and tries again every `retryMs` and on the next save, telling
- * `onState(saved, error)` each time the state changes.
+ * `onState(saved, recovered)` after every try (`recovered`: the first success after failures).
  */
 export class Autosave {
   /** `known` is the saved text this page has seen (read at load, or written since). */
@@ -132,7 +137,8 @@ export class Autosave {
     this.flush();
   }
 
-  flush() {
+  /** Write the pending text; a retry (`retry`) that fails again tells no one. */
+  flush(retry = false) {
     if (this.pending === null) return;
     // Another tab's save, which this page never saw, is kept before it is overwritten.
     const current = savedText();
@@ -147,14 +153,12 @@ export class Autosave {
       clearInterval(this.timer);
       this.timer = null;
     } else {
-      this.timer ??= setInterval(() => this.flush(), this.retryMs);
+      this.timer ??= setInterval(() => this.flush(true), this.retryMs);
     }
     const recovered = ok && this.failed;
     this.failed = !ok;
-    if (ok !== this.saved || recovered) {
-      this.saved = ok;
-      this.onState(ok, recovered);
-    }
+    this.saved = ok;
+    if (ok || !retry) this.onState(ok, recovered);
   }
 }
 
@@ -184,7 +188,7 @@ export const hasScene = (hash) => hash.startsWith(HASH_PREFIX);
 export function sceneFromHash(hash, validate) {
   if (!hasScene(hash)) return null;
   const data = hash.slice(HASH_PREFIX.length);
-  if (data.length > (MAX_TEXT_BYTES * 4) / 3 + 4) throw new Error(`share link: longer than ${KB(MAX_TEXT_BYTES)} of scene`);
+  if (data.length > (MAX_SCENE_BYTES * 4) / 3 + 4) throw new Error(`share link: larger than ${KB(MAX_SCENE_BYTES)} of scene`);
   let text;
   try {
     text = fromBase64Url(data);

@@ -2,7 +2,7 @@
 // time, the selection. Views read it each frame; edits go through `commit` or a drag.
 import { animationSpec, pathSpec, defaultScene } from "./scene.js";
 import { History } from "./history.js";
-import { canonicalText, tooLarge } from "./storage.js";
+import { canonicalText, sceneTooLarge } from "./storage.js";
 
 export class Store {
   /** `autosave.save(text)` keeps each edit's canonical text; by default nothing is kept. */
@@ -57,9 +57,9 @@ export class Store {
     let text = null;
     try {
       if (persist) {
+        const big = sceneTooLarge(next);
+        if (big) throw new Error(`That edit would make the scene ${big} as exported; it was not applied.`);
         text = canonicalText(next);
-        const big = tooLarge(text);
-        if (big) throw new Error(`That edit would make the scene ${big}; it was not applied.`);
       }
       built = this.build(next);
     } catch (e) {
@@ -95,15 +95,14 @@ export class Store {
     const start = this.dragStart;
     this.dragStart = null;
     if (start === null || start === JSON.stringify(this.scene)) return;
-    const text = canonicalText(this.scene);
-    const big = tooLarge(text);
+    const big = sceneTooLarge(this.scene);
     if (big) {
       this.set(JSON.parse(start), { record: false, persist: false });
-      this.emit("error", new Error(`That edit would make the scene ${big}; it was not applied.`));
+      this.emit("error", new Error(`That edit would make the scene ${big} as exported; it was not applied.`));
       return;
     }
     this.history.record(JSON.parse(start));
-    this.autosave.save(text);
+    this.autosave.save(canonicalText(this.scene));
     this.emit("change");
   }
 
