@@ -1243,3 +1243,52 @@ test("defect 19: keyboard: the canvas and the timeline are one tab stop each; ke
   assert.deepEqual(p.uncaught, []);
   await p.context().close();
 });
+
+// Found by trying the fixed page as a new user would.
+
+test("review: a scene with coordinates at 1e8 (well inside ±1e100) draws at an interactive rate", async () => {
+  const p = await fresh();
+  const far = doc({ path: { kind: "catmull-rom", points: [[1e8, 300], [480, -1e8], [800, 400], [300, 500]] }, duration: 3, loop: "repeat" });
+  const t0 = Date.now();
+  await p.goto(env.url + link(far));
+  await ready(p);
+  // Two real frames, by the wall clock (the page's own frameMs does not see the canvas's work).
+  const ms = await p.evaluate(() => new Promise((done) => {
+    const t = performance.now();
+    requestAnimationFrame(() => requestAnimationFrame(() => done(performance.now() - t)));
+  }));
+  await shot(p, "review-far-coordinates");
+  assert.ok(Date.now() - t0 < 10000, `the page took ${Date.now() - t0} ms to open`);
+  assert.ok(ms < 500, `two frames took ${ms.toFixed(0)} ms`);
+  assert.equal((await scene(p)).keys[0].x, 1e8);
+  assert.deepEqual(p.uncaught, []);
+  await p.context().close();
+});
+
+test("review: a key dragged past the canvas's edge stops at the board's edge", async () => {
+  const p = await fresh();
+  const k = (await scene(p)).keys[3];
+  const [kx, ky] = await screen(p, k.x, k.y);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.mouse.move(2000, -50, { steps: 8 });
+  await p.mouse.up();
+  const moved = (await scene(p)).keys[3];
+  assert.deepEqual([moved.x, moved.y], [BOARD.width, 0], `the key was dropped at ${moved.x}, ${moved.y}`);
+  await p.context().close();
+});
+
+test("review: on the timeline the playhead follows the key it retimes, and End shows the end", async () => {
+  const p = await fresh();
+  await p.click("#play"); // pause
+  await p.focus("#track");
+  await p.keyboard.press("]");
+  await p.keyboard.press("]");
+  for (let i = 0; i < 3; i++) await p.keyboard.press("Shift+ArrowLeft");
+  const { time, kt } = await p.evaluate(() => ({ time: window.inbetween.store.time, kt: [...window.inbetween.store.animation.keyTimes] }));
+  assert.ok(Math.abs(time - kt[2]) < 1e-9, `the playhead is at ${time}, the retimed key at ${kt[2]}`);
+  await p.keyboard.press("End");
+  await frames(p, 2);
+  assert.match(await text(p, "#readout"), /^6\.00 \/ 6\.00 s$/);
+  await p.context().close();
+});

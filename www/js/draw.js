@@ -1,4 +1,5 @@
 // Drawing the stage in world units. Every position comes from the core or the scene.
+import { WORLD } from "./view.js";
 
 /** The colours of the current scheme, read from the CSS once per frame. */
 export function palette() {
@@ -25,13 +26,33 @@ export function tangentHandle(key, tangent) {
   return [key.x + tangent[0] / 3, key.y + tangent[1] / 3];
 }
 
-/** Stroke a curve through its exact Bézier form (toBezier), as d3-shape does. */
+/** How far outside the board (in board sizes) a segment may reach and still be drawn as
+ *  one canvas cubic: the canvas flattens a cubic in proportion to its size, so one with a
+ *  control point at 1e8 takes seconds to stroke. */
+const FAR = 20;
+/** Points of the core's curve that stand in for a far segment. */
+const FAR_SAMPLES = 64;
+
+/** Stroke a curve through its exact Bézier form (toBezier), as d3-shape does; a segment
+ *  reaching far off the board is drawn through the core's points instead, and one wholly
+ *  off it not at all. */
 export function strokeCurve(ctx, curve, view, { width = 3, style }) {
   const v = curve.toBezier();
+  const m = curve.segmentCount;
+  const [w, h] = [WORLD.width, WORLD.height];
+  const near = (x, y) => x > -FAR * w && x < (FAR + 1) * w && y > -FAR * h && y < (FAR + 1) * h;
   ctx.beginPath();
   ctx.moveTo(v[0], v[1]);
-  for (let i = 2; i + 6 <= v.length; i += 6) {
-    ctx.bezierCurveTo(v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4], v[i + 5]);
+  for (let i = 2, s = 0; i + 6 <= v.length; i += 6, s++) {
+    const xs = [v[i - 2], v[i], v[i + 2], v[i + 4]];
+    const ys = [v[i - 1], v[i + 1], v[i + 3], v[i + 5]];
+    if (xs.every((x, k) => near(x, ys[k]))) {
+      ctx.bezierCurveTo(v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4], v[i + 5]);
+    } else if (Math.max(...xs) < 0 || Math.min(...xs) > w || Math.max(...ys) < 0 || Math.min(...ys) > h) {
+      ctx.moveTo(v[i + 4], v[i + 5]); // the hull, and so the segment, is off the board
+    } else {
+      for (let k = 1; k <= FAR_SAMPLES; k++) ctx.lineTo(...curve.pointAt((s + k / FAR_SAMPLES) / m));
+    }
   }
   ctx.lineWidth = width / view.scale;
   ctx.strokeStyle = style;

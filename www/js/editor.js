@@ -87,7 +87,10 @@ export class Editor {
 
   move(e) {
     if (!this.active) return;
-    const [x, y] = this.view.toWorld(...this.local(e));
+    // A drag stops at the board's edge: what is dropped there can still be seen and grabbed.
+    const [wx, wy] = this.view.toWorld(...this.local(e));
+    const x = Math.min(Math.max(wx, 0), WORLD.width);
+    const y = Math.min(Math.max(wy, 0), WORLD.height);
     const { store } = this;
     const a = this.active;
     const s = store.scene;

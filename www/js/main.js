@@ -24,7 +24,7 @@ const UNSAVED = "Not saved: the browser's storage is full or blocked. Your scene
 let unsaved = false;
 
 function report(message, error = true) {
-  if (unsaved && message !== UNSAVED) [message, error] = [`${message} ${UNSAVED}`.trim(), true];
+  if (unsaved && message !== UNSAVED) [message, error] = [`${UNSAVED} ${message}`.trim(), true];
   status.textContent = message;
   status.className = error ? "error" : "";
 }

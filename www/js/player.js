@@ -118,7 +118,8 @@ export class InbetweenPlayer extends HTMLElement {
     const unknown = wanted.filter((c) => !CONTROLS.includes(c));
     this.fail("controls", unknown.length ? `controls: unknown ${unknown.join(", ")}; expected some of ${CONTROLS.join(", ")}` : null);
     for (const el of this.shadowRoot.querySelectorAll("[data-control]")) el.hidden = !wanted.includes(el.dataset.control);
-    this.$(".bar").hidden = !wanted.some((c) => CONTROLS.includes(c));
+    // No controls for a scene that is not there.
+    this.$(".bar").hidden = !this.scene || !wanted.some((c) => CONTROLS.includes(c));
   }
 
   /** Fetch a scene document and show it, unless a later request has been made meanwhile. */
@@ -172,6 +173,7 @@ export class InbetweenPlayer extends HTMLElement {
     Object.assign(this, { scene, animation, curve });
     this.$("select").value = scene.kind;
     this.fail("scene", null);
+    this.applyControls();
   }
 
   draw() {

@@ -60,6 +60,13 @@ export class Timeline {
     this.store.time = this.timeAt(e);
   }
 
+  /** The last time the playhead can show: the end itself, except in a repeat, where the
+   *  end is the next cycle's start. */
+  end() {
+    const d = this.store.scene.duration;
+    return this.store.scene.loop === "repeat" ? d * (1 - 1e-9) : d;
+  }
+
   /** Drag key time `j` with the pointer: one undoable edit for the gesture. */
   dragMark(e, j) {
     const { store } = this;
@@ -87,13 +94,18 @@ export class Timeline {
     const now = phase(store.scene, store.time);
     const arrow = { ArrowLeft: -1, ArrowRight: 1 }[e.key];
     if (arrow && e.shiftKey && this.current > 0 && this.current < kt.length - 1) {
-      store.commit(retime(store.scene, this.current, kt[this.current] + arrow * d * 0.01));
+      // The playhead stays on the key it retimes.
+      if (store.commit(retime(store.scene, this.current, kt[this.current] + arrow * d * 0.01))) {
+        store.time = store.animation.keyTimes[this.current];
+      }
     } else if (arrow) {
       this.pause();
-      store.time = Math.min(Math.max(now + arrow * d * (e.shiftKey ? 0.1 : 0.01), 0), d);
+      this.current = -1; // scrubbing leaves the key
+      store.time = Math.min(Math.max(now + arrow * d * (e.shiftKey ? 0.1 : 0.01), 0), this.end());
     } else if (e.key === "Home" || e.key === "End") {
       this.pause();
-      store.time = e.key === "Home" ? 0 : d;
+      this.current = -1;
+      store.time = e.key === "Home" ? 0 : this.end();
     } else if (e.key === "[" || e.key === "]") {
       // The previous or next key time from the playhead (a hair's width counts as on it).
       const eps = d * 1e-9;
@@ -103,7 +115,7 @@ export class Timeline {
       if (j < 0) j = e.key === "]" ? kt.length - 1 : 0;
       this.pause();
       this.current = j;
-      store.time = kt[j];
+      store.time = Math.min(kt[j], this.end());
     } else if (e.key === "Escape") {
       this.current = -1;
     } else return;
