@@ -530,7 +530,7 @@ function finishEdit(obs, what, expect, verify = () => null) {
   } else {
     if (expect === "change" || expect === "apply") fail("edit", `${what}: was not applied (status ${short(obs.status)})`);
     if (expect === "either" || expect === "refuse") {
-      if (!obs.statusError || !/^That edit would make the scene larger than 256 KB/.test(obs.status)) {
+      if (!obs.statusError || !/(^|Not saved: .* )That edit would make the scene larger than 256 KB/.test(obs.status)) {
         fail("size", `${what}: refused near the size limit (${M.obs.size} bytes) without the message "That edit would make the scene larger than 256 KB …", status ${short(obs.status)}`);
       }
     }
