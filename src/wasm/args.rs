@@ -133,6 +133,12 @@ pub fn point(value: &JsValue, name: &str, dim: usize) -> Result<DVec3, JsError> 
 
 /// A JS value (a spec) as the core's plain data: encoded in JS in one go, decoded here.
 pub fn data(value: &JsValue, name: &str) -> Result<Data, JsError> {
+    if value.is_undefined() {
+        // The tape reads undefined as null; a missing spec is said as such.
+        return Err(JsError::new(&format!(
+            "{name}: must be given, got undefined"
+        )));
+    }
     let tape = encode(value).map_err(|_| failed(name, &JsValue::UNDEFINED))?;
     if tape.is_string() {
         return Err(failed(name, &tape));

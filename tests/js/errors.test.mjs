@@ -15,6 +15,7 @@ const CASES = [
   // Spec objects of the wrong type or shape.
   ["spec not an object", () => new Curve(5), /^spec: invalid type/],
   ["spec null", () => new Curve(null), /^spec: invalid type/],
+  ["spec missing", () => new Curve(), /^spec: must be given, got undefined$/],
   ["spec an array", () => new Curve([1, 2]), /^spec: invalid type/],
   ["kind missing", () => new Curve({ points: KEYS }), /^spec: missing field `kind`/],
   ["points missing", () => new Curve({ kind: "linear" }), /^points: linear needs at least 2 points, got 0/],
