@@ -4,7 +4,7 @@
 import { loadCore } from "./core.js";
 import { View } from "./view.js";
 import { strokeCurve, drawKeys, drawObject } from "./draw.js";
-import { fromDocument, animationSpec, pathSpec, withKind, KIND_NAMES } from "./scene.js";
+import { fromDocument, buildScene, withKind, KIND_NAMES } from "./scene.js";
 import { phase } from "./timeline.js";
 
 export const CONTROLS = ["play", "scrub", "kind"];
@@ -160,14 +160,7 @@ export class InbetweenPlayer extends HTMLElement {
 
   /** Show `scene`; throws (and keeps the one shown) when the core rejects it. */
   setScene(scene) {
-    const animation = new this.core.Animation(animationSpec(scene));
-    let curve;
-    try {
-      curve = new this.core.Curve(pathSpec(scene));
-    } catch (e) {
-      animation.free();
-      throw e;
-    }
+    const { animation, curve } = buildScene(this.core, scene);
     this.animation?.free();
     this.curve?.free();
     Object.assign(this, { scene, animation, curve });

@@ -96,6 +96,17 @@ export function animationSpec(scene) {
   return spec;
 }
 
+/** The core's Animation and Curve of a scene; throws the core's Error (leaking neither). */
+export function buildScene(core, scene) {
+  const animation = new core.Animation(animationSpec(scene));
+  try {
+    return { animation, curve: new core.Curve(pathSpec(scene)) };
+  } catch (e) {
+    animation.free();
+    throw e;
+  }
+}
+
 /** The exported document. */
 export function toDocument(scene) {
   const doc = { format: FORMAT, version: VERSION, animation: animationSpec(scene) };

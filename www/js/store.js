@@ -1,6 +1,6 @@
 // The page's state in one place: the scene, the core objects built from it, the clock's
 // time, the selection. Views read it each frame; edits go through `commit` or a drag.
-import { animationSpec, pathSpec, defaultScene } from "./scene.js";
+import { buildScene, defaultScene } from "./scene.js";
 import { History } from "./history.js";
 import { canonicalText, sceneTooLarge } from "./storage.js";
 
@@ -25,15 +25,7 @@ export class Store {
 
   /** The core objects for `scene`; throws the core's Error when the scene is invalid. */
   build(scene) {
-    const animation = new this.core.Animation(animationSpec(scene));
-    let curve;
-    try {
-      curve = new this.core.Curve(pathSpec(scene));
-    } catch (e) {
-      animation.free();
-      throw e;
-    }
-    return { animation, curve };
+    return buildScene(this.core, scene);
   }
 
   apply({ animation, curve }) {
