@@ -16,6 +16,8 @@ export class Store {
     this.selected = -1;
     this.dragStart = null;
     this.built = null;
+    /** Counts the changes: a message reported at the current count belongs to this change. */
+    this.changes = 0;
     /** Milliseconds spent applying edits since the last frame: part of that frame's work. */
     this.pendingMs = 0;
     const built = this.build(scene);
@@ -41,9 +43,10 @@ export class Store {
 
   /**
    * Replace the scene; false (and nothing changed) when the core rejects it or, for an edit
-   * that is kept (`persist`), when its document would pass the size limit.
+   * that is kept (`persist`), when its document would pass the size limit. The "change"
+   * event says `how`: "edit" (recorded), "undo", "redo" or "drag" (a step of a gesture).
    */
-  set(next, { record = true, persist = true } = {}) {
+  set(next, { record = true, persist = true, how = record ? "edit" : "drag" } = {}) {
     let built;
     const t0 = performance.now();
     let text = null;
@@ -61,9 +64,10 @@ export class Store {
     }
     if (record) this.history.record(this.scene);
     this.scene = next;
+    this.changes++;
     this.apply(built);
     if (persist) this.autosave.save(text);
-    this.emit("change"); // the views' own updates count as this edit's work too
+    this.emit("change", how); // the views' own updates count as this edit's work too
     this.pendingMs += performance.now() - t0;
     return true;
   }
@@ -94,18 +98,19 @@ export class Store {
       return;
     }
     this.history.record(JSON.parse(start));
+    this.changes++;
     this.autosave.save(canonicalText(this.scene));
-    this.emit("change");
+    this.emit("change", "edit");
   }
 
   undo() {
     const prev = this.history.undo(this.scene);
-    if (prev) this.set(prev, { record: false });
+    if (prev) this.set(prev, { record: false, how: "undo" });
   }
 
   redo() {
     const next = this.history.redo(this.scene);
-    if (next) this.set(next, { record: false });
+    if (next) this.set(next, { record: false, how: "redo" });
   }
 
   on(event, f) {
