@@ -1292,3 +1292,67 @@ test("review: on the timeline the playhead follows the key it retimes, and End s
   assert.match(await text(p, "#readout"), /^6\.00 \/ 6\.00 s$/);
   await p.context().close();
 });
+
+// Found by the second review (fresh eyes on the fixed page).
+
+test("review 2, defect 2: an informational status is cleared by the next edit; Saved again. and errors that hold are kept", async () => {
+  const init = () => {
+    const orig = Storage.prototype.setItem;
+    Storage.prototype.setItem = function (k, v) {
+      if (window.__full && String(k).startsWith("inbetween.")) throw new DOMException("quota", "QuotaExceededError");
+      return orig.call(this, k, v);
+    };
+  };
+  const p = await fresh({ init });
+  const nudge = async () => {
+    await p.evaluate(() => {
+      window.inbetween.store.selected = 0;
+      document.getElementById("stage").focus();
+    });
+    await p.keyboard.press("ArrowDown");
+  };
+  await nudge();
+  // Another tab saves: this tab says so; its next edit keeps the other's scene for Recover.
+  const q = await tab(p);
+  await q.evaluate(() => {
+    window.inbetween.store.selected = 1;
+    document.getElementById("stage").focus();
+  });
+  await q.keyboard.press("ArrowUp");
+  await p.waitForFunction(() => /Another tab saved/.test(document.getElementById("status").textContent));
+  await q.close();
+  await nudge();
+  const after = await status(p);
+  await shot(p, "review2-status-after-edit");
+  assert.doesNotMatch(after.text, /Another tab saved|at your next edit/, `after the edit, #status still says ${JSON.stringify(after.text)}`);
+  assert.equal(await shown(p, "#recover"), true, "the other tab's scene is offered by #recover");
+
+  // A link's message goes at the next edit.
+  await p.goto(env.url + link(NATURAL));
+  await ready(p);
+  assert.match((await status(p)).text, /^Opened the scene from the link/);
+  await nudge();
+  assert.equal((await status(p)).text, "", "the link's message is gone after an edit");
+
+  // An import's message too; and Undo counts as an edit.
+  await p.setInputFiles("#import", file("review2-import.json", NATURAL));
+  await p.waitForFunction(() => /^Imported/.test(document.getElementById("status").textContent));
+  await p.click("#undo");
+  assert.equal((await status(p)).text, "", "the import's message is gone after Undo");
+
+  // Not saved holds over edits; the edit that saves again says "Saved again.", the next clears it.
+  await p.evaluate(() => (window.__full = true));
+  await nudge();
+  assert.match((await status(p)).text, /^Not saved:/);
+  await nudge();
+  const still = await status(p);
+  assert.match(still.text, /^Not saved:/, "Not saved stays while it holds");
+  assert.ok(still.error);
+  await p.evaluate(() => (window.__full = false));
+  await nudge();
+  assert.match((await status(p)).text, /^Saved again\.$/, "the edit that saves again says so");
+  await nudge();
+  assert.equal((await status(p)).text, "", "and the edit after it clears it");
+  assert.deepEqual(p.uncaught, []);
+  await p.context().close();
+});

@@ -22,11 +22,21 @@ const UNSAVED = "Not saved: the browser's storage is full or blocked. Your scene
 
 /** Whether the last save failed: every message then says so too, until one succeeds. */
 let unsaved = false;
+/** The page's store, once made; and its change count when #status was last written. */
+let current = null;
+let reportedAt = 0;
 
+/**
+ * Write #status. A message lasts until the next change of the scene (an edit, an undo, a
+ * redo, a drag), which clears it unless it was written during that change (as "Saved
+ * again." is, inside the store's set, before its "change"); "Not saved" is written again at
+ * every change while it holds.
+ */
 function report(message, error = true) {
   if (unsaved && message !== UNSAVED) [message, error] = [`${UNSAVED} ${message}`.trim(), true];
   status.textContent = message;
   status.className = error ? "error" : "";
+  reportedAt = current?.changes ?? 0;
 }
 
 /**
@@ -57,6 +67,7 @@ async function boot() {
     else if (recovered) report("Saved again.", false);
   });
   const store = new Store(core, start.scene, { autosave });
+  current = store;
   saveState.textContent = start.saved ? "saved" : "not saved yet";
   if (start.note) report(start.note);
 
@@ -91,7 +102,7 @@ async function boot() {
     view3d.update();
     controls.render();
     if (!autosave.saved) report(UNSAVED);
-    else if (status.classList.contains("error")) report("", false);
+    else if (reportedAt < store.changes) report("", false); // said before this change: stale
   });
   store.on("notice", (message) => report(message));
   store.on("error", (e) => {
@@ -137,7 +148,10 @@ async function boot() {
     }
   });
   const recovery = bindRecovery(store, validate, report);
-  autosave.onRecovery = () => recovery.render();
+  autosave.onRecovery = () => {
+    recovery.render();
+    report("The scene another tab saved is kept: Recover brings it back.", false);
+  };
   window.addEventListener("storage", (e) => {
     if (e.key === storage.RECOVERY_KEY) recovery.render();
     if (e.key === storage.STORAGE_KEY && e.newValue !== null && e.newValue !== autosave.known) {
