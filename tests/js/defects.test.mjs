@@ -1295,6 +1295,50 @@ test("review: on the timeline the playhead follows the key it retimes, and End s
 
 // Found by the second review (fresh eyes on the fixed page).
 
+test("review 2, defect 1: Recover, then Undo, then reload: the recovered scene is offered again, never lost", async () => {
+  const p = await fresh();
+  await clickWorld(p, 900, 560);
+  const mine = await scene(p); // the person's work: 8 keys, autosaved
+  const mineText = await stored(p);
+  await p.close();
+
+  // A link displaces it (kept for Recover); a reload forgets the history.
+  const q = await tab(p, link(NATURAL));
+  await reload(q);
+  assert.equal((await scene(q)).kind, "natural");
+  assert.equal(await shown(q, "#recover"), true, "#recover offers the scene from before the link");
+  await q.click("#recover");
+  assert.deepEqual(await scene(q), mine, "Recover brings the work back");
+  assert.equal(await recovery(q), null, "the slot is emptied once the recovered scene is saved (and on screen)");
+  assert.deepEqual(JSON.parse(await stored(q)), JSON.parse(mineText), "the recovered scene is autosaved");
+
+  // Undo of the Recover: the recovered text goes back in the slot, and Recover is offered again.
+  await q.click("#undo");
+  assert.equal((await scene(q)).kind, "natural", "Undo goes back to the scene before the Recover");
+  const back = await recovery(q);
+  assert.ok(back, "after undoing a Recover, inbetween.recovery must hold the recovered scene again (it is empty: a reload would lose it)");
+  assert.deepEqual(JSON.parse(back.text), JSON.parse(mineText), "the slot holds the recovered text");
+  assert.equal(back.reason, "link", "with the reason it had");
+  assert.equal(await shown(q, "#recover"), true, "#recover is shown again");
+  // Redo of it empties the slot again (the scene is on screen and saved).
+  await q.click("#redo");
+  assert.deepEqual(await scene(q), mine);
+  assert.equal(await recovery(q), null, "Redo of the Recover empties the slot again");
+  assert.equal(await shown(q, "#recover"), false);
+  // Undo, then an edit (the Recover is no longer redoable), then reload: still offered.
+  await q.keyboard.press(`${MOD}+z`);
+  await clickWorld(q, 900, 560);
+  assert.equal((await scene(q)).keys.length, 4);
+  await reload(q);
+  assert.equal((await scene(q)).keys.length, 4, "the reload shows the last edit");
+  assert.equal(await shown(q, "#recover"), true, "after the reload #recover still offers the recovered scene");
+  await shot(q, "review2-recover-undo-reload", "#recover");
+  await q.click("#recover");
+  assert.deepEqual(await scene(q), mine, "and it comes back");
+  assert.deepEqual(q.uncaught, []);
+  await q.context().close();
+});
+
 test("review 2, defect 2: an informational status is cleared by the next edit; Saved again. and errors that hold are kept", async () => {
   const init = () => {
     const orig = Storage.prototype.setItem;

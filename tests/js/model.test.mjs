@@ -380,6 +380,12 @@ const M = {
   saved: null,
   /** The recovery slot: null or { text, reason, valid }. */
   recovery: null,
+  // A Recover marks the scene it brought back (`entry.recovered = { text, reason, seq }`):
+  // Undo back past it puts the text in the slot again, Redo of it empties the slot again
+  // (when saved). While storage is full the text is owed to the slot, put there at the next
+  // save that works.
+  owed: [],
+  recoverSeq: 0,
   recoveryAlt: null, // a recovery slot the page may write instead (see wrote)
   recoverStale: false, // another tab filled the slot: tab A shows it after its next load
   full: false, // setItem throws
@@ -408,6 +414,14 @@ function edited(obs, what) {
   wrote(obs, what);
 }
 
+/** The texts owed to the recovery slot go there (storage took them): the latest Recover's last. */
+function resolveOwed() {
+  if (!M.owed.length) return;
+  const last = M.owed.reduce((a, b) => (b.seq > a.seq ? b : a));
+  M.recovery = { text: last.text, reason: last.reason, valid: true };
+  M.owed = [];
+}
+
 /** Tab A tried to save its scene (an edit, undo or redo). */
 function wrote(obs, what) {
   if (obs.size > LIMIT) fail("size", `${what}: the scene is ${obs.size} bytes as exported, over the 256 KB limit`);
@@ -423,6 +437,7 @@ function wrote(obs, what) {
     M.saved = { doc: obs.doc };
     M.unsaved = false;
     M.stale = false;
+    resolveOwed();
   }
 }
 
@@ -864,9 +879,15 @@ async function undo() {
     obs = await observe(A);
   }
   if (M.undo.length) {
+    const left = M.cur;
     M.redo.push(M.cur);
     M.cur = M.undo.pop();
     wrote(obs, what);
+    // Back past a Recover: its text is kept for Recover again (owed while storage is full).
+    if (left.recovered) {
+      M.owed.push(left.recovered);
+      if (!M.full) resolveOwed();
+    }
   }
   checkAll(A, obs, what);
 }
@@ -890,6 +911,12 @@ async function redo() {
     pushUndo(M.cur);
     M.cur = M.redo.pop();
     wrote(obs, what);
+    // The Recover again: the slot is emptied of its text once saved; nothing is owed.
+    const rec = M.cur.recovered;
+    if (rec) {
+      M.owed = M.owed.filter((o) => o !== rec);
+      if (!M.full && M.recovery?.text === rec.text) M.recovery = null;
+    }
   }
   checkAll(A, obs, what);
 }
@@ -897,6 +924,7 @@ async function redo() {
 /** What a load with no link must show, from the saved entry; updates the model. */
 function loaded(obs, what) {
   M.recoverStale = false;
+  M.owed = []; // (the saved entry holds the scene made from the recovered one)
   M.undo = [];
   M.redo = [];
   M.unsaved = false;
@@ -974,11 +1002,13 @@ async function link() {
     M.recoverStale = false;
     M.undo = [{ doc: loadDoc() }];
     M.redo = [];
+    M.owed = [];
   } else {
     await A.goto(`${A.url().split("#")[0]}#scene=${l.data}`);
     await hashTaken(A, M.obs.raw);
     pushUndo(M.cur);
     M.redo = [];
+    resolveOwed(); // then the link's own displaced scene takes the slot
   }
   const obs = await observe(A);
   M.cur = { doc: l.doc };
@@ -1001,6 +1031,7 @@ async function badLink() {
     M.recoverStale = false;
     M.undo = [];
     M.redo = [];
+    M.owed = [];
     M.cur = { doc: loadDoc() };
   } else {
     await A.goto(`${A.url().split("#")[0]}#scene=${data}`);
@@ -1116,6 +1147,7 @@ async function storageFree() {
     M.saved = { doc: M.cur.doc };
     M.unsaved = false;
     M.stale = false;
+    resolveOwed();
     if (!/Saved again\./.test(obs.status)) fail("saved-again", `${what}: #status should say "Saved again.", says ${short(obs.status)}`);
     checkAll(A, obs, what);
     return;
@@ -1132,6 +1164,9 @@ async function recover() {
     act(what);
     await A.click("#recover-dismiss", FORCE);
     M.recovery = null;
+    // Forgotten, as asked: Recovers undone past no longer refill the slot when redone and undone.
+    for (const e of M.redo) delete e.recovered;
+    M.owed = [];
     const obs = await observe(A);
     checkAll(A, obs, what);
     return;
@@ -1141,8 +1176,9 @@ async function recover() {
   if (r.valid) {
     await A.click("#recover", FORCE);
     const obs = await observe(A);
-    M.recovery = null;
+    M.recovery = null; // saved (storage has room), so the slot is emptied; Undo puts it back
     finishEdit(obs, what, "change", (o) => diff(o.doc, JSON.parse(r.text)));
+    M.cur.recovered = { text: r.text, reason: r.reason, seq: ++M.recoverSeq };
     return;
   }
   const [download] = await Promise.all([A.waitForEvent("download", { timeout: 4000 }), A.click("#recover", FORCE)]).catch((e) => [null, e]);

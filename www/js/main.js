@@ -59,12 +59,14 @@ async function boot() {
   const validate = (spec) => new core.Animation(spec).free();
   const start = savedScene(validate);
   const saveState = $("save-state");
+  let recovery = null; // the Recover button, bound below
   const autosave = new storage.Autosave((saved, recovered) => {
     saveState.textContent = saved ? "saved" : "not saved";
     saveState.className = saved ? "" : "error";
     unsaved = !saved;
     if (!saved) report(UNSAVED);
     else if (recovered) report("Saved again.", false);
+    if (saved) recovery?.saved();
   });
   const store = new Store(core, start.scene, { autosave });
   current = store;
@@ -147,7 +149,7 @@ async function boot() {
       report("Link ready below.", false);
     }
   });
-  const recovery = bindRecovery(store, validate, report);
+  recovery = bindRecovery(store, autosave, validate, report);
   autosave.onRecovery = () => {
     recovery.render();
     report("The scene another tab saved is kept: Recover brings it back.", false);
@@ -248,8 +250,13 @@ async function boot() {
 /**
  * The Recover button: shown while the recovery slot holds a scene that something other than
  * an edit displaced. A readable one comes back as an undoable edit; any other is a download.
+ *
+ * The rule that keeps it: the recovered text is always in the slot or in the saved entry.
+ * Recover empties the slot only once the recovered scene is saved; Undo back past a Recover
+ * puts its text in the slot again (kept for Recover across reloads), and Redo of the Recover
+ * empties it again once saved. An edit made there drops the Redo, and the slot stays full.
  */
-function bindRecovery(store, validate, report) {
+function bindRecovery(store, autosave, validate, report) {
   const button = $("recover");
   const dismiss = $("recover-dismiss");
   const readable = (r) => {
@@ -259,6 +266,45 @@ function bindRecovery(store, validate, report) {
       return null;
     }
   };
+  /**
+   * The Recovers in this page's history: `r` the slot as recovered, `ahead` the undoable
+   * changes made since (-1: undone past it, -2: one more, …), `owed` while its text is to be
+   * put back in the slot (until storage takes it), `clear` when the slot may be emptied of it
+   * (just recovered or redone: emptied if it was saved, else it stays offered).
+   */
+  let marks = [];
+  /** Put back the texts owed to the slot, empty it of those saved: after each change and save. */
+  const settle = () => {
+    for (const m of marks) {
+      if (m.owed) m.owed = !storage.keepForRecovery(m.r.text, m.r.reason, m.r.at);
+      else if (m.clear) {
+        if (autosave.saved && storage.recovery()?.text === m.r.text) storage.clearRecovery();
+        m.clear = false;
+      }
+    }
+    render();
+  };
+  store.on("change", (how) => {
+    if (how === "drag" || !marks.length) return;
+    let back = null; // the Recover this Undo went back past
+    const past = store.history.past.length;
+    marks = marks.filter((m) => {
+      if (how === "edit") {
+        if (m.ahead < 0) return m.owed; // its Redo is gone: the slot keeps (or is owed) its text
+        m.ahead++;
+        return m.ahead < past; // beyond the history's reach, it can no longer be undone past
+      }
+      m.ahead += how === "undo" ? -1 : 1;
+      if (how === "undo" && m.ahead === -1) [m.owed, m.clear, back] = [true, false, m];
+      if (how === "redo" && m.ahead === 0) [m.owed, m.clear] = [false, true];
+      return true;
+    });
+    settle();
+    if (back) {
+      report(back.owed ? "Undone; the recovered scene goes back to Recover once storage has room for it."
+        : "Undone; Recover offers the recovered scene again.", false);
+    }
+  });
   const render = () => {
     const r = storage.recovery();
     button.hidden = dismiss.hidden = !r;
@@ -272,17 +318,20 @@ function bindRecovery(store, validate, report) {
     const scene = readable(r);
     if (!scene) return storage.download("inbetween-recovered.json", r.text);
     if (store.commit(scene)) {
-      storage.clearRecovery();
-      report("Recovered the earlier scene (Undo brings back the one you had).", false);
+      marks.push({ r, ahead: 0, owed: false, clear: true });
+      settle();
+      const kept = storage.recovery() ? " It is not saved yet, so Recover still offers it too." : "";
+      report(`Recovered the earlier scene (Undo brings back the one you had).${kept}`, false);
     }
     render();
   });
   dismiss.addEventListener("click", () => {
     storage.clearRecovery();
+    marks = marks.filter((m) => m.ahead >= 0); // forgotten, as asked
     render();
   });
   render();
-  return { render };
+  return { render, saved: settle };
 }
 
 /** The Mathematics panel: overlay toggles and their parameters, and the joint tooltips. */

@@ -87,9 +87,10 @@ export function load(validate) {
 }
 
 /** Keep `text` where the person can get it back: `reason` is "unreadable", "link" or
- *  "other tab" (a scene another tab saved, about to be overwritten by this one's). */
-export function keepForRecovery(text, reason) {
-  return write(RECOVERY_KEY, JSON.stringify({ text, reason, at: new Date().toISOString() }));
+ *  "other tab" (a scene another tab saved, about to be overwritten by this one's); `at`,
+ *  when it was first kept. False when storage refused it. */
+export function keepForRecovery(text, reason, at = new Date().toISOString()) {
+  return write(RECOVERY_KEY, JSON.stringify({ text, reason, at }));
 }
 
 /** The recovery slot `{ text, reason, at }`, or null. */
