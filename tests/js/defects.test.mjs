@@ -524,11 +524,12 @@ test("defect 6: the frame loop survives a throwing part, reports it in drawError
   await p.waitForTimeout(200);
   assert.ok((await objectTime()) > t0, "the object keeps moving");
 
-  // An imported scene of 100000 s: 1.2 million frames at 12 fps, more than the core gives.
+  // An imported scene of 3600 s, the longest the page keeps (an import's duration is held to
+  // the Duration field's range): 43,200 frames at 12 fps, more than the onion skin draws.
   await p.setInputFiles("#import", file("defect-6-long.json",
-    doc({ path: { kind: "natural", points: [[100, 300], [400, 120], [800, 400]] }, duration: 100000, loop: "repeat" })));
-  await p.waitForFunction(() => window.inbetween.store.scene.duration === 100000);
-  await assertFramesAdvance(p, "a 100000 s scene with the onion skin on");
+    doc({ path: { kind: "natural", points: [[100, 300], [400, 120], [800, 400]] }, duration: 3600, loop: "repeat" })));
+  await p.waitForFunction(() => window.inbetween.store.scene.kind === "natural" && window.inbetween.store.scene.duration === 3600);
+  await assertFramesAdvance(p, "a 3600 s scene with the onion skin on");
   await frames(p, 3);
   let errs = await drawErrors();
   const onion = Object.keys(errs).find((k) => /onion/i.test(k));
@@ -1397,6 +1398,44 @@ test("review 2, defect 2: an informational status is cleared by the next edit; S
   assert.match((await status(p)).text, /^Saved again\.$/, "the edit that saves again says so");
   await nudge();
   assert.equal((await status(p)).text, "", "and the edit after it clears it");
+  assert.deepEqual(p.uncaught, []);
+  await p.context().close();
+});
+
+test("review 2, defect 3: an imported or linked duration outside the Duration field's 0.1–3600 s is clamped, and said", async () => {
+  const p = await fresh();
+  const natural = (duration, keyTimes) => doc({ path: { kind: "natural", points: [[100, 100], [300, 400], [600, 150]] }, duration, ...(keyTimes ? { keyTimes } : {}), loop: "repeat" });
+  const cases = [
+    [1e8, 3600, "file"],
+    [1e-5, 0.1, "file"],
+    [5e5, 3600, "link"],
+    [1e-6, 0.1, "link"],
+  ];
+  for (const [given, want, how] of cases) {
+    await clearStatus(p);
+    if (how === "file") {
+      await p.setInputFiles("#import", file(`review2-duration-${given}.json`, natural(given, [0, given / 4, given])));
+      await p.waitForFunction(() => document.getElementById("status").textContent !== "");
+    } else {
+      await p.goto(env.url + link(natural(given)));
+      await ready(p);
+    }
+    const s = await scene(p);
+    assert.equal(s.duration, want, `${how} with duration ${given}: the scene's duration must be ${want}, is ${s.duration}`);
+    assert.equal(await num(p, "#duration"), want, `${how} with duration ${given}: the Duration field shows the value in force`);
+    if (s.keyTimes) assert.deepEqual(s.keyTimes, [0, want / 4, want], "the key times are scaled with the duration");
+    const st = await status(p);
+    assert.match(st.text, /duration/i, `${how} ${given}: #status names the field (${JSON.stringify(st.text)})`);
+    assert.match(st.text, /0\.1–3600 s/, `${how} ${given}: #status states the rule`);
+    assert.match(st.text, new RegExp(`set to ${want} s`), `${how} ${given}: #status says what it was set to`);
+    assert.equal(JSON.parse(await stored(p)).animation.duration, want, "the saved scene holds the clamped duration");
+  }
+  await shot(p, "review2-duration-clamped", "#duration");
+  // In range: kept as given, and no note.
+  await p.goto(env.url + link(natural(3600)));
+  await ready(p);
+  assert.equal((await scene(p)).duration, 3600);
+  assert.doesNotMatch((await status(p)).text, /outside/);
   assert.deepEqual(p.uncaught, []);
   await p.context().close();
 });

@@ -1056,15 +1056,43 @@ async function importFile(name, text) {
   return observe(A);
 }
 
+/**
+ * A document whose duration the core accepts (1e-6–1e9 s) but the Duration field cannot show
+ * (0.1–3600 s), its key times scaled with it; and the document the page must open instead,
+ * clamped to the field's range as the page's withDuration scales (the last key time exact).
+ */
+function outOfRange(doc) {
+  const a = doc.animation;
+  const d0 = a.duration;
+  const d = pick([1e8, 5e4, 3600.5, 0.05, 1e-5]);
+  const want = Math.min(Math.max(d, 0.1), 3600);
+  const scale = (kt, from, to) => {
+    const out = kt.map((t) => (t * to) / from);
+    out[out.length - 1] = to;
+    return out;
+  };
+  const given = { ...doc, animation: { ...a, duration: d, ...(a.keyTimes ? { keyTimes: scale(a.keyTimes, d0, d) } : {}) } };
+  const expected = { ...given, animation: { ...given.animation, duration: want, ...(a.keyTimes ? { keyTimes: scale(given.animation.keyTimes, d, want) } : {}) } };
+  return { given, expected, want };
+}
+
 async function importValid() {
   const fromLinks = M.links.filter((l) => !isDeepStrictEqual(l.doc, M.cur.doc));
   const useLink = fromLinks.length && chance(0.4);
-  const doc = useLink ? pick(fromLinks).doc : randomDoc();
+  let doc = useLink ? pick(fromLinks).doc : randomDoc();
+  const range = !useLink && chance(0.15) ? outOfRange(doc) : null;
+  if (range) doc = range.given;
   const text = chance(0.5) ? JSON.stringify(doc, null, 2) : JSON.stringify(doc);
-  const what = `import a valid file (${useLink ? "a shared scene" : "generated"}, ${doc.animation.path.kind}, ${Buffer.byteLength(text)} bytes)`;
+  const what = `import a valid file (${useLink ? "a shared scene" : "generated"}, ${doc.animation.path.kind}, ` +
+    `${range ? `duration ${doc.animation.duration}, ` : ""}${Buffer.byteLength(text)} bytes)`;
   act(what);
   const obs = await importFile("scene.json", text);
-  finishEdit(obs, what, "change", (o) => (useLink ? diff(o.doc, doc) : subset(doc, o.doc)));
+  if (range) {
+    const rule = new RegExp(`duration: .* s is outside the Duration field's 0\\.1–3600 s; set to ${range.want} s`);
+    if (!rule.test(obs.status)) fail("import-range", `${what}: #status should say the duration was set to ${range.want} s, says ${short(obs.status)}`);
+    if (Number(obs.duration) !== range.want) fail("duration-field", `${what}: the Duration field shows ${short(obs.duration)}`);
+  }
+  finishEdit(obs, what, "change", (o) => (useLink ? diff(o.doc, doc) : subset(range?.expected ?? doc, o.doc)));
 }
 
 async function importBroken() {

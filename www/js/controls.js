@@ -7,6 +7,37 @@ const DURATION = { min: 0.1, max: 3600 };
 const SCALE = { min: 0.1, max: 10 };
 const ANGLE = { min: -36000, max: 36000 };
 
+/** A number as a note shows it: 1e8 and 1e-5 rather than 100000000 and 0.00001. */
+const shown = (v) => (v !== 0 && (Math.abs(v) >= 1e6 || Math.abs(v) < 1e-3) ? v.toExponential().replace("e+", "e") : String(v));
+const clamp = (v, { min, max }) => Math.min(Math.max(v, min), max);
+
+/**
+ * A scene read from outside (a file, a link, the saved entry, the recovery slot) with every
+ * value a field of the panel shows brought into that field's range, as the field itself
+ * clamps what is typed (the core accepts more: durations of 1e-6–1e9 s, any scale). `notes`
+ * says what was changed, naming the field and its rule; key times scale with the duration.
+ */
+export function fitFields(scene) {
+  const notes = [];
+  let s = scene;
+  const d = clamp(s.duration, DURATION);
+  if (d !== s.duration) {
+    notes.push(`duration: ${shown(s.duration)} s is outside the Duration field's ${DURATION.min}–${DURATION.max} s; set to ${d} s`);
+    s = withDuration(s, d);
+  }
+  const fit = (label, range, unit, value, set) => {
+    const bad = s.keys.filter((k) => value(k) !== clamp(value(k), range)).length;
+    if (!bad) return;
+    notes.push(`${label}: ${bad === 1 ? "1 key's is" : `${bad} keys' are`} outside the ${label} field's ${range.min}–${range.max}${unit}; ` +
+      `set to the nearer end`);
+    s = { ...s, keys: s.keys.map((k) => set(k, clamp(value(k), range))) };
+  };
+  fit("Scale", SCALE, "", (k) => k.scale, (k, v) => ({ ...k, scale: v }));
+  const deg = (k) => (k.angle * 180) / Math.PI;
+  fit("Angle", ANGLE, "°", deg, (k, v) => (v === deg(k) ? k : { ...k, angle: (v * Math.PI) / 180 }));
+  return { scene: s, notes };
+}
+
 /** Eases offered besides the named ones: one of each object form. */
 const EASE_PRESETS = [
   ["accelerate 30 % / decelerate 30 %", { accelerate: 0.3, decelerate: 0.3 }],

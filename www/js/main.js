@@ -7,7 +7,7 @@ import { defaultScene } from "./scene.js";
 import { Store } from "./store.js";
 import { Editor } from "./editor.js";
 import { Timeline } from "./timeline.js";
-import { Controls } from "./controls.js";
+import { Controls, fitFields } from "./controls.js";
 import * as storage from "./storage.js";
 import { Overlays } from "./overlays.js";
 import { Plots } from "./plots.js";
@@ -39,13 +39,21 @@ function report(message, error = true) {
   reportedAt = current?.changes ?? 0;
 }
 
+/** A message and the notes of the values brought into their fields' ranges (fitFields). */
+const withNotes = (message, notes) => (notes.length ? `${message} ${notes.join("; ")}.` : message);
+
 /**
  * The scene the page opens with: the saved one, else the default. A saved entry that cannot
  * be read is moved to the recovery slot first, so nothing the person made is overwritten.
  */
 function savedScene(validate) {
   try {
-    return { scene: storage.load(validate) ?? defaultScene(), saved: storage.savedText() !== null };
+    const loaded = storage.load(validate);
+    if (!loaded) return { scene: defaultScene(), saved: false };
+    const { scene, notes } = fitFields(loaded);
+    if (!notes.length) return { scene, saved: true };
+    const note = withNotes("The saved scene had values its fields cannot show (saved as shown at your next edit):", notes);
+    return { scene, saved: false, note };
   } catch (e) {
     storage.keepForRecovery(e.text, "unreadable");
     const note = `The saved scene could not be read (${e.message}); showing the default scene. ` +
@@ -132,8 +140,8 @@ async function boot() {
     if (!file) return;
     try {
       if (file.size > storage.MAX_SCENE_BYTES) throw new Error(`scene: larger than ${storage.MAX_SCENE_BYTES / 1024} KB`);
-      const scene = storage.parseScene(await file.text(), validate);
-      if (store.commit(scene)) report(`Imported ${file.name} (Undo brings back the scene you had).`, false);
+      const { scene, notes } = fitFields(storage.parseScene(await file.text(), validate));
+      if (store.commit(scene)) report(withNotes(`Imported ${file.name} (Undo brings back the scene you had).`, notes), notes.length > 0);
     } catch (err) {
       report(`Import failed, the scene is unchanged: ${err.message}`);
     }
@@ -167,9 +175,9 @@ async function boot() {
     if (!storage.hasScene(location.hash)) return;
     const hash = location.hash;
     history.replaceState(null, "", location.pathname + location.search);
-    let scene;
+    let scene, notes;
     try {
-      scene = storage.sceneFromHash(hash, validate);
+      ({ scene, notes } = fitFields(storage.sceneFromHash(hash, validate)));
     } catch (e) {
       return report(`The link's scene could not be read (${e.message}); the scene you had is unchanged.`);
     }
@@ -180,7 +188,7 @@ async function boot() {
       storage.keepForRecovery(before, "link");
       recovery.render();
     }
-    report("Opened the scene from the link. Undo (or Recover) brings back the scene you had.", false);
+    report(withNotes("Opened the scene from the link. Undo (or Recover) brings back the scene you had.", notes), notes.length > 0);
   };
   openLink();
   window.addEventListener("hashchange", openLink);
@@ -261,7 +269,7 @@ function bindRecovery(store, autosave, validate, report) {
   const dismiss = $("recover-dismiss");
   const readable = (r) => {
     try {
-      return storage.parseScene(r.text, validate);
+      return fitFields(storage.parseScene(r.text, validate));
     } catch {
       return null;
     }
@@ -315,13 +323,13 @@ function bindRecovery(store, autosave, validate, report) {
   button.addEventListener("click", () => {
     const r = storage.recovery();
     if (!r) return render();
-    const scene = readable(r);
-    if (!scene) return storage.download("inbetween-recovered.json", r.text);
-    if (store.commit(scene)) {
+    const read = readable(r);
+    if (!read) return storage.download("inbetween-recovered.json", r.text);
+    if (store.commit(read.scene)) {
       marks.push({ r, ahead: 0, owed: false, clear: true });
       settle();
       const kept = storage.recovery() ? " It is not saved yet, so Recover still offers it too." : "";
-      report(`Recovered the earlier scene (Undo brings back the one you had).${kept}`, false);
+      report(withNotes(`Recovered the earlier scene (Undo brings back the one you had).${kept}`, read.notes), read.notes.length > 0);
     }
     render();
   });
