@@ -1431,6 +1431,16 @@ test("review 2, defect 3: an imported or linked duration outside the Duration fi
     assert.equal(JSON.parse(await stored(p)).animation.duration, want, "the saved scene holds the clamped duration");
   }
   await shot(p, "review2-duration-clamped", "#duration");
+  // A key's scale and angle are held to their fields' ranges the same way.
+  const keyed = doc({ path: { kind: "natural", points: [[100, 100], [300, 400], [600, 150]] }, duration: 3, channels: { scale: [50, 1, 0.01] }, rotations: [0, 1000, 0] });
+  await p.setInputFiles("#import", file("review2-scale.json", keyed));
+  await p.waitForFunction(() => /^Imported review2-scale/.test(document.getElementById("status").textContent));
+  const k = (await scene(p)).keys;
+  assert.deepEqual(k.map((key) => key.scale), [10, 1, 0.1], "scales outside 0.1–10 are set to the nearer end");
+  assert.ok(Math.abs(k[1].angle - 200 * Math.PI) < 1e-9, `an angle of 1000 rad (57296°) is set to 36000° (it is ${k[1].angle} rad)`);
+  const st = (await status(p)).text;
+  assert.match(st, /Scale: 2 keys outside the Scale field's 0\.1–10; set to the nearer end/, st);
+  assert.match(st, /Angle: 1 key outside the Angle field's ±36000°/, st);
   // In range: kept as given, and no note.
   await p.goto(env.url + link(natural(3600)));
   await ready(p);

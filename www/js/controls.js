@@ -28,8 +28,8 @@ export function fitFields(scene) {
   const fit = (label, range, unit, value, set) => {
     const bad = s.keys.filter((k) => value(k) !== clamp(value(k), range)).length;
     if (!bad) return;
-    notes.push(`${label}: ${bad === 1 ? "1 key's is" : `${bad} keys' are`} outside the ${label} field's ${range.min}–${range.max}${unit}; ` +
-      `set to the nearer end`);
+    const span = range.min === -range.max ? `±${range.max}` : `${range.min}–${range.max}`;
+    notes.push(`${label}: ${bad} key${bad === 1 ? "" : "s"} outside the ${label} field's ${span}${unit}; set to the nearer end`);
     s = { ...s, keys: s.keys.map((k) => set(k, clamp(value(k), range))) };
   };
   fit("Scale", SCALE, "", (k) => k.scale, (k, v) => ({ ...k, scale: v }));
