@@ -1449,3 +1449,31 @@ test("review 2, defect 3: an imported or linked duration outside the Duration fi
   assert.deepEqual(p.uncaught, []);
   await p.context().close();
 });
+
+test("review 2: the Link field is emptied by the next change (it would share the scene as it was); on a phone Recover's ✕ stays beside it", async () => {
+  const p = await fresh({ width: 390, height: 844 });
+  await p.click("#share");
+  assert.match(await p.inputValue("#share-url"), /#scene=/);
+  await p.evaluate(() => {
+    window.inbetween.store.selected = 0;
+    document.getElementById("stage").focus();
+  });
+  await p.keyboard.press("ArrowDown");
+  assert.equal(await p.inputValue("#share-url"), "", "after an edit the Link field no longer offers the old scene's link");
+  await p.click("#share");
+  const url = await p.inputValue("#share-url");
+  assert.equal(JSON.parse(Buffer.from(url.split("#scene=")[1], "base64url").toString("utf8")).animation.path.points[0][1],
+    (await scene(p)).keys[0].y, "Share link again offers the scene on screen");
+  await p.click("#undo");
+  assert.equal(await p.inputValue("#share-url"), "", "Undo empties it too");
+
+  // The longest Recover label, at 390 px: the ✕ on the same line.
+  await p.goto(env.url + link(NATURAL));
+  await ready(p);
+  const [a, b] = await p.evaluate(() => ["recover", "recover-dismiss"].map((id) => document.getElementById(id).getBoundingClientRect()));
+  await shot(p, "review2-phone-recover", "#recover");
+  assert.ok(Math.abs(a.top - b.top) < 2 && b.left > a.right, `#recover-dismiss is at (${b.left}, ${b.top}), #recover at (${a.left}, ${a.top})–${a.right}`);
+  assert.ok(b.right <= 390, "and on the screen");
+  assert.deepEqual(p.uncaught, []);
+  await p.context().close();
+});

@@ -113,6 +113,7 @@ async function boot() {
     controls.render();
     if (!autosave.saved) report(UNSAVED);
     else if (reportedAt < store.changes) report("", false); // said before this change: stale
+    $("share-url").value = ""; // a link made before this change would share the scene as it was
   });
   store.on("notice", (message) => report(message));
   store.on("error", (e) => {
