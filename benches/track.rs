@@ -9,7 +9,7 @@
 mod common;
 
 use common::{median, Rng};
-use inbetween::track::{Extrapolation, Handle, HandleMode, Key, Track};
+use inbetween::{Extrapolation, Handle, HandleMode, Key, Track};
 use std::hint::black_box;
 
 fn track(n: usize, bezier: bool, rng: &mut Rng) -> Track {

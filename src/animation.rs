@@ -13,11 +13,11 @@
 //! same segment and local `t` as the position, so they share the path's kind and timing.
 
 use crate::curve::{coordinate, Curve, MAX_COORDINATE};
-use crate::data::{self, Data, Fields};
 use crate::ease::Ease;
-use crate::error::{finite, SpecError};
-use crate::number::Num;
+use crate::export::number::Num;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
+use crate::spec::data::{self, Data, Fields};
+use crate::spec::error::{finite, SpecError};
 use crate::spec::{at_most, CurveSpec, Kind, MAX_POINTS};
 use glam::{DQuat, DVec3};
 

@@ -18,7 +18,7 @@
 //! cusps included). Queries cost `O(log m + log pieces)`.
 
 use crate::curve::Curve;
-use crate::segment::{sort_breaks, Segment};
+use crate::geom::segment::{sort_breaks, Segment};
 use glam::DVec3;
 
 /// The accuracy of each piece of the quadrature, relative to its segment's polygon length.
@@ -402,7 +402,7 @@ fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::basis::Basis;
+    use crate::geom::basis::Basis;
 
     #[test]
     fn gauss_legendre_weights_sum_to_two_and_integrate_degree_15() {

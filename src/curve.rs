@@ -10,13 +10,13 @@
 //! * 2D curves are stored with `z = 0`; `dim` says how many coordinates go out.
 
 use crate::arclen::ArcTable;
-use crate::cubic::CubicBez;
-use crate::error::{finite, SpecError};
+use crate::export::number::Num;
+use crate::geom::cubic::CubicBez;
+use crate::geom::nearest::nearest_on_cubic;
+use crate::geom::scale::{self, exponent, ldexp, ldexp3};
+use crate::geom::segment::Segment;
 use crate::kinds::{self, check_count};
-use crate::nearest::nearest_on_cubic;
-use crate::number::Num;
-use crate::scale::{self, exponent, ldexp, ldexp3};
-use crate::segment::Segment;
+use crate::spec::error::{finite, SpecError};
 use crate::spec::{CurveSpec, Kind, MAX_POINTS};
 use glam::DVec3;
 use std::cell::OnceCell;
@@ -508,7 +508,7 @@ impl Curve {
 
     /// The `u` of the curve point nearest to `p`, and the distance: exact by construction,
     /// each segment's candidates being the roots of the quintic `(Q − p)·Q′` and its ends
-    /// (see [`crate::nearest`]). The distance `d` returned is that of `Q(u)` and satisfies
+    /// (see [`crate::geom::nearest`]). The distance `d` returned is that of `Q(u)` and satisfies
     /// `d² ≤ d_min² + NEAREST_ACCURACY · S²` with `NEAREST_ACCURACY = 2⁻³⁸ ≈ 3.6e-12` and `S`
     /// the farthest Bézier control point, from `p`, of the segment holding the nearest point
     /// (`S ≤ d_min + size()`): so `d − d_min ≤ 2⁻³⁸ S² / (d + d_min)`. Any finite `p` is

@@ -4,9 +4,9 @@
 //! Every ease is written once, over [`Dual`] numbers, so its derivative (the speed
 //! profile) comes with its value and cannot disagree with it.
 
-use crate::data::{self, Data};
-use crate::error::SpecError;
-use crate::number::Num;
+use crate::export::number::Num;
+use crate::spec::data::{self, Data};
+use crate::spec::error::SpecError;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// A value and its derivative with respect to `τ`: forward-mode differentiation.

@@ -11,7 +11,7 @@
 //! The pure core knows nothing of JavaScript; `wasm` (only on `wasm32`) is the binding.
 //!
 //! ```
-//! use inbetween::{data::Data, Curve, CurveSpec};
+//! use inbetween::{Curve, CurveSpec, Data};
 //!
 //! let json = r#"{ "kind": "natural", "points": [[0, 0], [100, 80], [200, 0]] }"#;
 //! let curve = Curve::new(&CurveSpec::from_data(Data::from_json(json)?)?)?;
@@ -23,35 +23,44 @@
 // the clamps are written out as `max`/`min`.
 #![allow(clippy::manual_clamp)]
 
-pub mod animation;
-pub mod arclen;
-pub mod basis;
-pub mod cubic;
-pub mod curve;
-pub mod data;
-pub mod ease;
-pub mod error;
-pub mod gltf;
-pub mod kinds;
-pub mod nearest;
-pub mod number;
+mod animation;
+mod arclen;
+mod curve;
+mod ease;
+mod export;
+mod geom;
+mod kinds;
 pub mod rotation;
-pub mod scale;
-pub mod segment;
-pub mod spec;
-pub mod spring;
-pub mod subdivision;
-pub mod track;
+mod spec;
+mod spring;
+mod subdivision;
+mod track;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
 
-pub use basis::Basis;
-pub use cubic::CubicBez;
-pub use curve::{Continuity, Curve, Joint};
-pub use error::SpecError;
-pub use segment::Segment;
+pub use animation::{
+    Animation, AnimationSpec, LoopMode, Orient, Place, Speed, Value, CSS_POSITION_TOLERANCE,
+    JOINT_GRID, JOINT_TIME_ACCURACY, MAX_DURATION, MAX_FRAMES, MIN_DURATION, MIN_KEY_GAP,
+    UNIT_TOLERANCE,
+};
+pub use arclen::{ArcTable, ARC_ACCURACY};
+pub use curve::{Continuity, Curve, Joint, CONTINUITY_TOLERANCE, MAX_COORDINATE, ROUNDING_FLOOR};
+pub use ease::{Dual, Ease, Family, Mode, CSS_TOLERANCE, MAX_STEPS};
+pub use export::gltf::GLTF_TOLERANCE;
+pub use geom::basis::{Basis, Matrix4};
+pub use geom::cubic::CubicBez;
+pub use geom::nearest::NEAREST_ACCURACY;
+pub use geom::segment::Segment;
+pub use rotation::{QuatMode, QuatSpline};
+pub use spec::data::Data;
+pub use spec::error::SpecError;
 pub use spec::{CurveSpec, Kind, MAX_POINTS};
 pub use spring::Spring;
-pub use subdivision::Leaf;
-pub use track::{Extrapolation, Handle, HandleMode, Interpolation, Key, Track, TrackError};
+pub use subdivision::{
+    Leaf, MAX_DEPTH as MAX_FLATTEN_DEPTH, MAX_FLATTEN_POINTS, MIN_RELATIVE_TOLERANCE,
+};
+pub use track::{
+    Extrapolation, Handle, HandleMode, Interpolation, Key, Overshoot, Track, TrackError,
+    TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE, EASE_EXTREMA_SAMPLES, TIME_ACCURACY,
+};

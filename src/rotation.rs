@@ -45,8 +45,8 @@ pub fn try_unit(q: DQuat) -> Option<DQuat> {
     if !(v.is_finite() && m > 0.0) {
         return None;
     }
-    let e = crate::scale::exponent(m);
-    let s = v.to_array().map(|x| crate::scale::ldexp(x, -e));
+    let e = crate::geom::scale::exponent(m);
+    let s = v.to_array().map(|x| crate::geom::scale::ldexp(x, -e));
     let s = DVec4::from_array(s);
     Some(DQuat::from_vec4(s / s.length()))
 }

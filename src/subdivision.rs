@@ -27,9 +27,9 @@
 //! `o` beyond its ends is found the same way, and the bound is `√(h_max² + o²)`.
 
 use crate::curve::Curve;
-use crate::error::SpecError;
-use crate::number::Num;
-use crate::segment::{sort_breaks, Segment};
+use crate::export::number::Num;
+use crate::geom::segment::{sort_breaks, Segment};
+use crate::spec::error::SpecError;
 use glam::DVec3;
 
 /// The deepest [`Curve::flatten`] splits a segment: pieces of `2⁻²⁴` of a segment.

@@ -72,7 +72,7 @@
 //!   about 1e-9 relative ([`Track::continuity`] allows [`EASE_CURVATURE_TOLERANCE`] there).
 //!
 //! ```
-//! use inbetween::track::{Extrapolation, HandleMode, Interpolation, Key, Track};
+//! use inbetween::{Extrapolation, HandleMode, Interpolation, Key, Track};
 //!
 //! let keys = vec![
 //!     Key::scalar(0.0, 0.0),

@@ -4,9 +4,9 @@ mod common;
 
 use common::*;
 use glam::{DQuat, DVec3};
-use inbetween::animation::{Animation, AnimationSpec};
-use inbetween::data::Data;
-use inbetween::ease::Ease;
+use inbetween::Data;
+use inbetween::Ease;
+use inbetween::{Animation, AnimationSpec};
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;

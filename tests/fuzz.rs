@@ -8,9 +8,9 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec3;
-use inbetween::animation::{Animation, AnimationSpec, LoopMode, Orient, Speed, Value};
-use inbetween::data::Data;
-use inbetween::ease::Ease;
+use inbetween::Data;
+use inbetween::Ease;
+use inbetween::{Animation, AnimationSpec, LoopMode, Orient, Speed, Value};
 use inbetween::{Curve, CurveSpec, Kind, SpecError};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;

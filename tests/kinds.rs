@@ -5,7 +5,7 @@ mod common;
 
 use common::*;
 use glam::DVec3;
-use inbetween::data::Data;
+use inbetween::Data;
 use inbetween::{Continuity, Curve, CurveSpec, Kind};
 
 #[cfg(target_arch = "wasm32")]

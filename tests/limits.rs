@@ -3,8 +3,8 @@
 //! spec costs: the error message, no more. Native only (the allocator is the host's).
 #![cfg(not(target_arch = "wasm32"))]
 
-use inbetween::animation::{Animation, AnimationSpec};
-use inbetween::data::Data;
+use inbetween::Data;
+use inbetween::{Animation, AnimationSpec};
 use inbetween::{Curve, CurveSpec, Kind, SpecError, MAX_POINTS};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;

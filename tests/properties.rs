@@ -5,7 +5,7 @@ mod common;
 
 use common::{close, nearest_reference};
 use glam::DVec3;
-use inbetween::nearest::NEAREST_ACCURACY;
+use inbetween::NEAREST_ACCURACY;
 use inbetween::{Continuity, Curve, CurveSpec, Kind};
 use proptest::prelude::*;
 

@@ -6,8 +6,8 @@ mod common;
 
 use common::*;
 use glam::DVec3;
-use inbetween::subdivision::{MAX_DEPTH, MAX_FLATTEN_POINTS};
 use inbetween::{Curve, CurveSpec, Kind};
+use inbetween::{MAX_FLATTEN_DEPTH as MAX_DEPTH, MAX_FLATTEN_POINTS};
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;

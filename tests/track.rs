@@ -3,8 +3,8 @@
 //! themselves, dense sampling, de Casteljau's construction.
 #![cfg(not(target_arch = "wasm32"))]
 
-use inbetween::track::{Extrapolation, Handle, HandleMode, Interpolation, Key, Track};
 use inbetween::Continuity;
+use inbetween::{Extrapolation, Handle, HandleMode, Interpolation, Key, Track};
 use proptest::prelude::*;
 
 /// `n` keys at increasing times (gaps 0.05 to 5) with `dim`-component values in ±1000.

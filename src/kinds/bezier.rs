@@ -3,8 +3,8 @@
 //! Open: `3m + 1` points, segment `i` is `p[3i] … p[3i+3]`. Closed: `3m` points, and the
 //! last segment ends on `p[0]`.
 
-use crate::basis::Basis;
-use crate::segment::Segment;
+use crate::geom::basis::Basis;
+use crate::geom::segment::Segment;
 use glam::DVec3;
 
 /// The segments of a chain; the count (`3m + 1` or `3m`) is checked by the caller.

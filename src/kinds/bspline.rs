@@ -9,8 +9,8 @@
 //! * closed: the points wrap, `n` segments, segment `i` uses `B[i−1] … B[i+2]` and begins near `B[i]`.
 
 use super::wrap;
-use crate::basis::Basis;
-use crate::segment::Segment;
+use crate::geom::basis::Basis;
+use crate::geom::segment::Segment;
 use glam::DVec3;
 
 pub fn segments(b: &[DVec3], closed: bool, clamped: bool) -> Vec<Segment> {

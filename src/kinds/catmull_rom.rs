@@ -19,8 +19,8 @@
 //! the uniform spline gives the end tangents `C[1] − C[0]` and `C[n−1] − C[n−2]`.
 
 use super::wrap;
-use crate::basis::Basis;
-use crate::segment::Segment;
+use crate::geom::basis::Basis;
+use crate::geom::segment::Segment;
 use glam::DVec3;
 
 pub fn segments(c: &[DVec3], closed: bool, alpha: f64, tension: f64) -> Vec<Segment> {

@@ -3,8 +3,8 @@
 //! Segment `i` has `G = [P1, P4, R1, R4] = [C[i], C[i+1], D[i], D[i+1]]`: it starts on `C[i]`
 //! with velocity `D[i]` and ends on `C[i+1]` with velocity `D[i+1]` (per unit of local `t`).
 
-use crate::basis::Basis;
-use crate::segment::Segment;
+use crate::geom::basis::Basis;
+use crate::geom::segment::Segment;
 use glam::DVec3;
 
 /// Segments through the keys `c` with tangents `d` (same length); closed wraps to `c[0]`.

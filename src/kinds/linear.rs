@@ -1,7 +1,7 @@
 //! Linear in-betweens: `Q(t) = P0 + t (P1 − P0)` between consecutive keys.
 
-use crate::basis::Basis;
-use crate::segment::Segment;
+use crate::geom::basis::Basis;
+use crate::geom::segment::Segment;
 use glam::DVec3;
 
 /// One straight segment per pair of consecutive keys; closed adds the segment back to `p[0]`.

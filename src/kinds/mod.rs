@@ -7,7 +7,7 @@ pub mod hermite;
 pub mod linear;
 pub mod natural;
 
-use crate::error::SpecError;
+use crate::spec::error::SpecError;
 
 /// The error for too few points, or a count that does not fit the kind.
 pub(crate) fn check_count(n: usize, ok: bool, rule: &str) -> Result<(), SpecError> {

@@ -19,7 +19,7 @@
 //! correction of one tridiagonal solve. Every key moves every segment: no local control.
 
 use super::hermite;
-use crate::segment::Segment;
+use crate::geom::segment::Segment;
 use glam::DVec3;
 
 pub fn segments(c: &[DVec3], closed: bool) -> Vec<Segment> {

@@ -14,8 +14,8 @@
 
 use super::{err, MAX_STRING};
 use crate::curve::{coordinate, MAX_COORDINATE};
-use crate::data::Data;
-use crate::error::{self, finite, SpecError};
+use crate::spec::data::Data;
+use crate::spec::error::{self, finite, SpecError};
 use glam::DVec3;
 use js_sys::{Array, Float64Array, JsString};
 use wasm_bindgen::prelude::*;

@@ -4,7 +4,7 @@
 use super::args;
 use super::{coords, err, flat, set, MAX_COMB, MAX_DISTANCES, MAX_SAMPLES};
 use crate::curve::{Continuity, Curve};
-use crate::error::SpecError;
+use crate::spec::error::SpecError;
 use crate::spec::CurveSpec;
 use glam::DVec3;
 use js_sys::{Array, Float64Array, Object};

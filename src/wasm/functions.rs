@@ -2,11 +2,11 @@
 
 use super::{args, err, MAX_EASE_SAMPLES, MAX_QUATERNION_KEYS};
 use crate::animation::UNIT_TOLERANCE;
-use crate::basis::Basis;
 use crate::ease::Ease;
-use crate::error::SpecError;
-use crate::number::Num;
+use crate::export::number::Num;
+use crate::geom::basis::Basis;
 use crate::rotation::{interpolate, QuatMode};
+use crate::spec::error::SpecError;
 use crate::spec::Kind;
 use glam::DQuat;
 use js_sys::Array;

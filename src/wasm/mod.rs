@@ -26,7 +26,7 @@ pub use animation::JsAnimation;
 pub use curve::JsCurve;
 pub use functions::*;
 
-use crate::error::SpecError;
+use crate::spec::error::SpecError;
 use glam::DVec3;
 use js_sys::{Object, Reflect};
 use wasm_bindgen::prelude::*;

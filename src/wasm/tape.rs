@@ -2,7 +2,7 @@
 //! `Float64Array`, strings joined in one text. It cannot fail: a short tape reads as nulls,
 //! and a count is never taken beyond what is left of the tape.
 
-use crate::data::Data;
+use crate::spec::data::Data;
 
 pub struct Tape<'a> {
     nums: &'a [f64],

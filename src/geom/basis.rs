@@ -151,8 +151,9 @@ impl Basis {
     }
 }
 
-/// `A · B` for 4×4 matrices.
-pub fn mul(a: &Matrix4, b: &Matrix4) -> Matrix4 {
+/// `A · B` for 4×4 matrices (the tests' check of the conversions).
+#[cfg(test)]
+fn mul(a: &Matrix4, b: &Matrix4) -> Matrix4 {
     let mut c = [[0.0; 4]; 4];
     for (i, row) in c.iter_mut().enumerate() {
         for (j, cij) in row.iter_mut().enumerate() {

@@ -60,8 +60,8 @@
 //! each and one on each, against the golden-section reference: `(d² − d_min²)/S²` at most
 //! 7e-16, and `d/S` at most 5e-15 for the points on the curve.
 
-use crate::cubic::CubicBez;
-use crate::scale::{exponent, ldexp, ldexp3};
+use crate::geom::cubic::CubicBez;
+use crate::geom::scale::{exponent, ldexp, ldexp3};
 use glam::DVec3;
 
 /// The narrowest interval of `t` the root isolation halves.
@@ -261,7 +261,7 @@ pub fn nearest_on_cubic(bez: &CubicBez, p: DVec3) -> (f64, f64) {
 
 #[cfg(test)]
 mod tests {
-    use crate::cubic::CubicBez;
+    use crate::geom::cubic::CubicBez;
     use crate::{Curve, CurveSpec, Kind};
     use glam::DVec3;
 
@@ -592,8 +592,8 @@ mod tests {
             v2(1e200, -3.0),
         ] {
             let (u, d) = c.nearest(p);
-            let at = crate::scale::length(c.point_at(u) - p);
-            let far = crate::scale::length(p);
+            let at = crate::geom::scale::length(c.point_at(u) - p);
+            let far = crate::geom::scale::length(p);
             assert!(
                 d.is_finite() && (d - at).abs() <= 4.0 * f64::EPSILON * d,
                 "{p}: {d}"

@@ -5,7 +5,7 @@
 //! [`crate::ease::Ease::from_data`]) then take fields one by one with the helpers here, so
 //! every error names the field's path (`points[2][0]`) and the rule it breaks.
 
-use crate::error::SpecError;
+use crate::spec::error::SpecError;
 
 /// A JSON-like value.
 #[derive(Clone, Debug, PartialEq)]
@@ -67,7 +67,7 @@ impl Data {
         match self {
             Data::Null => "null".into(),
             Data::Bool(b) => format!("boolean `{b}`"),
-            Data::Number(x) => format!("number {}", crate::number::Num(*x)),
+            Data::Number(x) => format!("number {}", crate::export::number::Num(*x)),
             Data::String(s) => format!("string \"{s}\""),
             Data::Numbers(_) | Data::Rows { .. } | Data::Array(_) => "an array".into(),
             Data::Object(_) => "an object".into(),

@@ -4,8 +4,11 @@
 //! path of a field of the wrong type; unknown fields are rejected. Building a
 //! [`crate::Curve`] from a spec checks the rest.
 
-use crate::data::{self, Data, Fields};
-use crate::error::SpecError;
+pub mod data;
+pub mod error;
+
+use data::{Data, Fields};
+use error::SpecError;
 
 /// The most points a spec may have, and likewise tangents, rotations and the values of a
 /// channel (key times: one more, for a closed path's return). Ten times what the page's

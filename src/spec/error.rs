@@ -1,6 +1,6 @@
 //! The one error type: a specification that breaks a rule, naming the field.
 
-use crate::number::Num;
+use crate::export::number::Num;
 use std::fmt;
 
 /// A rejected specification or argument: `field` names what was wrong (`points[3][1]`,
@@ -63,7 +63,8 @@ pub fn finite(field: &str, x: f64) -> Result<f64, SpecError> {
     }
 }
 
-/// A count argument given as a JS number: an integer in `[lo, hi]`.
+/// A count argument given as a JS number: an integer in `[lo, hi]` (read by the binding).
+#[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
 pub fn count(field: &str, x: f64, lo: usize, hi: usize) -> Result<usize, SpecError> {
     if x.fract() != 0.0 || !(lo as f64..=hi as f64).contains(&x) {
         return Err(SpecError::new(

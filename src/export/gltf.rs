@@ -12,8 +12,8 @@
 
 use crate::animation::Animation;
 use crate::ease::Ease;
-use crate::error::SpecError;
-use crate::number::Num;
+use crate::export::number::Num;
+use crate::spec::error::SpecError;
 use glam::{DQuat, DVec3};
 
 /// The largest distance, relative to the path's size, of a sampled (`LINEAR`) translation.

@@ -1,7 +1,7 @@
 //! One spline segment in the basis-matrix form `Q(t) = T · M · G`.
 
-use crate::basis::{Basis, Matrix4};
-use crate::cubic::CubicBez;
+use crate::geom::basis::{Basis, Matrix4};
+use crate::geom::cubic::CubicBez;
 use glam::DVec3;
 
 /// A segment `Q(t) = T · M · G`, `t ∈ [0, 1]`.
