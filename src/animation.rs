@@ -12,13 +12,15 @@
 //! path and carries it on around a closed one. Rotations and channels are evaluated at the
 //! same segment and local `t` as the position, so they share the path's kind and timing.
 
-use crate::curve::{coordinate, Curve, MAX_COORDINATE};
+use crate::curve::{Curve, MAX_COORDINATE};
 use crate::ease::Ease;
 use crate::export::number::Num;
+use crate::kinds::Kind;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
+use crate::spec::curve::{build, coordinate};
 use crate::spec::data::{self, Data, Fields};
 use crate::spec::error::{finite, SpecError};
-use crate::spec::{at_most, CurveSpec, Kind, MAX_POINTS};
+use crate::spec::{at_most, CurveSpec, MAX_POINTS};
 use glam::{DQuat, DVec3};
 
 /// How the object's progress maps onto the path.
@@ -387,7 +389,7 @@ impl Animation {
         if s.kind == Kind::Hermite {
             s.kind = Kind::CatmullRom;
         }
-        Curve::from_vectors(&s, values, None, dim).map_err(|e| e.within(field))
+        build(&s, values, None, dim).map_err(|e| e.within(field))
     }
 
     fn rotations(spec: &AnimationSpec, path: &Curve) -> Result<Rotations, SpecError> {

@@ -15,9 +15,7 @@ use crate::geom::cubic::CubicBez;
 use crate::geom::nearest::nearest_on_cubic;
 use crate::geom::scale::{self, exponent, ldexp, ldexp3};
 use crate::geom::segment::Segment;
-use crate::kinds::{self, check_count};
-use crate::spec::error::{finite, SpecError};
-use crate::spec::{CurveSpec, Kind, MAX_POINTS};
+use crate::kinds::{self, Kind};
 use glam::DVec3;
 use std::cell::OnceCell;
 
@@ -38,7 +36,8 @@ pub const CONTINUITY_TOLERANCE: f64 = 1e-9;
 /// thousand over the rounding.
 pub const ROUNDING_FLOOR: f64 = 1e-12;
 
-/// A spline curve, built and validated from a [`CurveSpec`].
+/// A spline curve: segments over `u ∈ [0, 1]`, built by a typed constructor
+/// ([`Curve::catmull_rom`] and the like) or from a spec ([`Curve::new`]).
 #[derive(Clone, Debug)]
 pub struct Curve {
     kind: Kind,
@@ -90,172 +89,123 @@ pub struct Joint {
     pub class: Continuity,
 }
 
-/// `x` as a coordinate: finite and within ±[`MAX_COORDINATE`], or an error naming `field`.
-pub fn coordinate(field: &str, x: f64) -> Result<f64, SpecError> {
-    finite(field, x)?;
-    if x.abs() > MAX_COORDINATE {
-        return Err(SpecError::new(
-            field,
-            format!("must be within ±{}, got {}", Num(MAX_COORDINATE), Num(x)),
-        ));
-    }
-    Ok(x)
+/// Catmull-Rom's options: the knot exponent `alpha` (0 uniform, 0.5 centripetal, 1
+/// chordal) and the cardinal `tension` (tangents scaled by `1 − tension`). The default is the
+/// uniform spline at tension 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CatmullRom {
+    /// The knot exponent, in `[0, 1]`.
+    pub alpha: f64,
+    /// The tension, in `[-1, 1]`.
+    pub tension: f64,
 }
 
-/// The `dim`-coordinate points of a spec, one after another, as vectors: checked finite and
-/// within ±[`MAX_COORDINATE`].
-fn vectors(field: &str, flat: &[f64], dim: usize) -> Result<Vec<DVec3>, SpecError> {
-    if flat.len() % dim != 0 {
-        let rule = format!("must hold {dim} numbers per point, got {}", flat.len());
-        return Err(SpecError::new(field, rule));
-    }
-    let mut out = Vec::with_capacity(flat.len() / dim);
-    for (i, p) in flat.chunks_exact(dim).enumerate() {
-        let mut v = [0.0; 3];
-        for (j, &x) in p.iter().enumerate() {
-            // Named only on failure: building the name for every coordinate is slow.
-            v[j] = if x.is_finite() && x.abs() <= MAX_COORDINATE {
-                x
-            } else {
-                coordinate(&format!("{field}[{i}][{j}]"), x)?
-            };
-        }
-        out.push(DVec3::from_array(v));
-    }
-    Ok(out)
-}
-
+/// The typed constructors: each builds the curve of one kind through `points` (2D points
+/// have `z = 0`, and the curve's [`Curve::dim`] is then 2, else 3; [`Curve::with_dim`] sets
+/// it). They cannot fail; their precondition is the kind's point count
+/// ([`Kind::segment_count`] is `Some`), and they panic without it. Coordinates are expected
+/// finite and within ±[`MAX_COORDINATE`] (beyond, distances may overflow); the spec reader
+/// ([`Curve::new`]) checks all of this and says which field breaks which rule.
 impl Curve {
-    /// Build the curve a spec describes, or say which field breaks which rule.
-    pub fn new(spec: &CurveSpec) -> Result<Curve, SpecError> {
-        let dim = spec.dim;
-        if !(2..=3).contains(&dim) {
-            let rule = format!("must have 2 or 3 coordinates, got {dim}");
-            return Err(SpecError::new("points[0]", rule));
-        }
-        // A spec built in Rust rather than read: counted here, before anything is built.
-        let n = spec.points.len() / dim;
-        if n > MAX_POINTS {
-            let rule = format!("at most {MAX_POINTS} points, got {n}");
-            return Err(SpecError::new("points", rule));
-        }
-        let points = vectors("points", &spec.points, dim)?;
-        let tangents = match (spec.kind, &spec.tangents) {
-            (Kind::Hermite, None) => {
-                return Err(SpecError::new(
-                    "tangents",
-                    "hermite needs one tangent per point",
-                ))
-            }
-            (Kind::Hermite, Some(t)) if t.len() != spec.points.len() => {
-                let rule = format!(
-                    "must have one tangent per point ({n}), got {}",
-                    t.len() / dim
-                );
-                return Err(SpecError::new("tangents", rule));
-            }
-            (Kind::Hermite, Some(t)) => Some(vectors("tangents", t, dim)?),
-            _ => None,
-        };
-        Curve::from_vectors(spec, &points, tangents.as_deref(), dim)
+    /// Straight segments between consecutive points; closed adds the one back to the first.
+    pub fn linear(points: &[DVec3], closed: bool) -> Curve {
+        Curve::of_kind(Kind::Linear, points, closed, true, || {
+            kinds::linear::segments(points, closed)
+        })
     }
 
-    /// The curve of `spec`'s kind and options through `points`, vectors already checked,
-    /// of which `dim` coordinates count (1 to 3: animation channels use 1). `tangents` is
-    /// required for hermite; `spec.points` and `spec.tangents` are not read.
-    pub fn from_vectors(
-        spec: &CurveSpec,
+    /// Hermite segments through `points`, with one tangent per point (per unit of the
+    /// segment's own `t`).
+    ///
+    /// # Panics
+    /// When `tangents` and `points` differ in length, or the count is too small.
+    pub fn hermite(points: &[DVec3], tangents: &[DVec3], closed: bool) -> Curve {
+        assert_eq!(points.len(), tangents.len(), "one tangent per point");
+        Curve::of_kind(Kind::Hermite, points, closed, true, || {
+            kinds::hermite::segments(points, tangents, closed)
+        })
+    }
+
+    /// A chain of cubic Béziers, `V0 V1 V2 V3=W0 W1 …`: `3m + 1` points, or `3m` closed (the
+    /// last segment ends on the first point).
+    pub fn bezier(points: &[DVec3], closed: bool) -> Curve {
+        Curve::of_kind(Kind::Bezier, points, closed, true, || {
+            kinds::bezier::segments(points, closed)
+        })
+    }
+
+    /// The uniform cubic B-spline over the de Boor `points`; `clamped` repeats each end of
+    /// an open spline three times, so that the curve meets it.
+    pub fn bspline(points: &[DVec3], closed: bool, clamped: bool) -> Curve {
+        Curve::of_kind(Kind::BSpline, points, closed, clamped, || {
+            kinds::bspline::segments(points, closed, clamped)
+        })
+    }
+
+    /// The Catmull-Rom spline through `points` with `options` (see [`CatmullRom`]; the
+    /// ranges are a precondition, checked by the spec reader).
+    pub fn catmull_rom(points: &[DVec3], options: CatmullRom, closed: bool) -> Curve {
+        let CatmullRom { alpha, tension } = options;
+        Curve::of_kind(Kind::CatmullRom, points, closed, true, || {
+            kinds::catmull_rom::segments(points, closed, alpha, tension)
+        })
+    }
+
+    /// The natural C2 spline through `points` (zero curvature at the ends of an open one).
+    pub fn natural(points: &[DVec3], closed: bool) -> Curve {
+        Curve::of_kind(Kind::Natural, points, closed, true, || {
+            kinds::natural::segments(points, closed)
+        })
+    }
+
+    fn of_kind(
+        kind: Kind,
         points: &[DVec3],
-        tangents: Option<&[DVec3]>,
-        dim: usize,
-    ) -> Result<Curve, SpecError> {
-        let n = points.len();
-        let closed = spec.closed;
-        if closed {
-            check_count(n, n >= 3, "a closed curve needs at least 3 points")?;
-        }
-        let segments = match spec.kind {
-            Kind::Linear => {
-                check_count(n, n >= 2, "linear needs at least 2 points")?;
-                kinds::linear::segments(points, closed)
-            }
-            Kind::Hermite => {
-                check_count(n, n >= 2, "hermite needs at least 2 points")?;
-                let d =
-                    tangents.ok_or_else(|| SpecError::new("tangents", "hermite needs tangents"))?;
-                kinds::hermite::segments(points, d, closed)
-            }
-            Kind::Bezier => {
-                if closed {
-                    check_count(n, n % 3 == 0, "a closed bezier chain needs 3m points")?;
-                } else {
-                    check_count(
-                        n,
-                        n >= 4 && (n - 1) % 3 == 0,
-                        "bezier needs 3m + 1 points (4, 7, 10, …)",
-                    )?;
-                }
-                kinds::bezier::segments(points, closed)
-            }
-            Kind::BSpline => {
-                let clamped = spec.clamped.unwrap_or(true);
-                if clamped {
-                    check_count(n, n >= 2, "a clamped bspline needs at least 2 points")?;
-                } else {
-                    check_count(n, n >= 4, "an unclamped bspline needs at least 4 points")?;
-                }
-                kinds::bspline::segments(points, closed, clamped)
-            }
-            Kind::CatmullRom => {
-                check_count(n, n >= 2, "catmull-rom needs at least 2 points")?;
-                let alpha = finite("alpha", spec.alpha.unwrap_or(0.0))?;
-                if !(0.0..=1.0).contains(&alpha) {
-                    return Err(SpecError::new(
-                        "alpha",
-                        format!("must be in [0, 1], got {}", Num(alpha)),
-                    ));
-                }
-                let tension = finite("tension", spec.tension.unwrap_or(0.0))?;
-                if !(-1.0..=1.0).contains(&tension) {
-                    return Err(SpecError::new(
-                        "tension",
-                        format!("must be in [-1, 1], got {}", Num(tension)),
-                    ));
-                }
-                kinds::catmull_rom::segments(points, closed, alpha, tension)
-            }
-            Kind::Natural => {
-                check_count(n, n >= 2, "natural needs at least 2 points")?;
-                kinds::natural::segments(points, closed)
-            }
+        closed: bool,
+        clamped: bool,
+        segments: impl FnOnce() -> Vec<Segment>,
+    ) -> Curve {
+        let fits = kind.segment_count(points.len(), closed, clamped).is_some();
+        assert!(fits, "a point count the kind takes (Kind::segment_count)");
+        let dim = if points.iter().all(|p| p.z == 0.0) {
+            2
+        } else {
+            3
         };
-        Ok(Curve::from_segments(spec.kind, dim, closed, segments))
+        Curve::from_segments(kind, dim, closed, segments())
     }
 
-    /// A curve from segments already built (e.g. by [`Curve::new`]).
+    /// The same curve with `dim` coordinates going out (1 to 3: animation channels use 1);
+    /// only the output changes, and in 2D the sign of [`Curve::curvature_at`].
+    pub fn with_dim(mut self, dim: usize) -> Curve {
+        self.dim = dim;
+        self
+    }
+
+    /// A curve from segments already built.
+    ///
+    /// # Panics
+    /// When `segments` is empty: every curve has at least one.
     pub fn from_segments(kind: Kind, dim: usize, closed: bool, segments: Vec<Segment>) -> Curve {
+        assert!(!segments.is_empty(), "a curve has at least one segment");
         let (lo, hi) = segments
             .iter()
             .flat_map(|s| s.bez.to_array())
             .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| {
                 (lo.min(p), hi.max(p))
             });
-        let (size, magnitude) = if segments.is_empty() {
-            (0.0, 0.0)
-        } else {
-            (lo.distance(hi), lo.abs().max(hi.abs()).max_element())
-        };
         Curve {
             kind,
             dim,
             closed,
             segments,
-            size,
-            magnitude,
+            size: lo.distance(hi),
+            magnitude: lo.abs().max(hi.abs()).max_element(),
             arc: OnceCell::new(),
         }
     }
 
+    /// The kind the curve was built as.
     pub fn kind(&self) -> Kind {
         self.kind
     }

@@ -45,17 +45,20 @@ pub use animation::{
     UNIT_TOLERANCE,
 };
 pub use arclen::{ArcTable, ARC_ACCURACY};
-pub use curve::{Continuity, Curve, Joint, CONTINUITY_TOLERANCE, MAX_COORDINATE, ROUNDING_FLOOR};
+pub use curve::{
+    CatmullRom, Continuity, Curve, Joint, CONTINUITY_TOLERANCE, MAX_COORDINATE, ROUNDING_FLOOR,
+};
 pub use ease::{Dual, Ease, Family, Mode, CSS_TOLERANCE, MAX_STEPS};
 pub use export::gltf::GLTF_TOLERANCE;
 pub use geom::basis::{Basis, Matrix4};
 pub use geom::cubic::CubicBez;
 pub use geom::nearest::NEAREST_ACCURACY;
 pub use geom::segment::Segment;
+pub use kinds::Kind;
 pub use rotation::{QuatMode, QuatSpline};
 pub use spec::data::Data;
 pub use spec::error::SpecError;
-pub use spec::{CurveSpec, Kind, MAX_POINTS};
+pub use spec::{CurveSpec, MAX_POINTS};
 pub use spring::Spring;
 pub use subdivision::{
     Leaf, MAX_DEPTH as MAX_FLATTEN_DEPTH, MAX_FLATTEN_POINTS, MIN_RELATIVE_TOLERANCE,

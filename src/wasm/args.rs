@@ -13,7 +13,8 @@
 //! Each error is an `Error` whose message starts with the argument's name and a colon.
 
 use super::{err, MAX_STRING};
-use crate::curve::{coordinate, MAX_COORDINATE};
+use crate::curve::MAX_COORDINATE;
+use crate::spec::curve::coordinate;
 use crate::spec::data::Data;
 use crate::spec::error::{self, finite, SpecError};
 use glam::DVec3;

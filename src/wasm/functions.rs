@@ -5,9 +5,9 @@ use crate::animation::UNIT_TOLERANCE;
 use crate::ease::Ease;
 use crate::export::number::Num;
 use crate::geom::basis::Basis;
+use crate::kinds::Kind;
 use crate::rotation::{interpolate, QuatMode};
 use crate::spec::error::SpecError;
-use crate::spec::Kind;
 use glam::DQuat;
 use js_sys::Array;
 use wasm_bindgen::prelude::*;
@@ -98,13 +98,7 @@ fn basis_of(kind: &JsValue) -> Result<Basis, JsError> {
         let rule = format!("must be one of {}, got \"{name}\"", names.join(", "));
         err(SpecError::new("kind", rule))
     })?;
-    Ok(match kind {
-        Kind::Linear => Basis::Linear,
-        Kind::Hermite | Kind::Natural => Basis::Hermite,
-        Kind::Bezier => Basis::Bezier,
-        Kind::BSpline => Basis::BSpline,
-        Kind::CatmullRom => Basis::Cardinal(0.0),
-    })
+    Ok(kind.basis())
 }
 
 /// The kind's basis matrix `M` as 4 rows of 4 numbers (natural splines use Hermite's).
