@@ -15,6 +15,7 @@
 use crate::curve::{Curve, MAX_COORDINATE};
 use crate::ease::Ease;
 use crate::export::number::Num;
+use crate::geom::numeric::halve_until;
 use crate::kinds::Kind;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
 use crate::spec::curve::{build, coordinate};
@@ -892,23 +893,15 @@ impl Animation {
     pub(crate) fn sample_times(&self, end: f64, tol: f64) -> Vec<f64> {
         let tol = tol.max(self.path.resolution());
         let mut out = vec![0.0];
-        self.halve(0.0, end, tol, 0, &mut out);
+        let strays = &mut |a: f64, b: f64| {
+            let (pa, pb) = (self.position_at(a), self.position_at(b));
+            (1..8).any(|k| {
+                let s = k as f64 / 8.0;
+                self.position_at(a + (b - a) * s).distance(pa.lerp(pb, s)) > 0.9 * tol
+            })
+        };
+        halve_until(0.0, end, 18, strays, &mut |b| out.push(b));
         out
-    }
-
-    fn halve(&self, a: f64, b: f64, tol: f64, depth: u32, out: &mut Vec<f64>) {
-        let (pa, pb) = (self.position_at(a), self.position_at(b));
-        let strays = (1..8).any(|k| {
-            let s = k as f64 / 8.0;
-            self.position_at(a + (b - a) * s).distance(pa.lerp(pb, s)) > 0.9 * tol
-        });
-        if strays && depth < 18 {
-            let m = 0.5 * (a + b);
-            self.halve(a, m, tol, depth + 1, out);
-            self.halve(m, b, tol, depth + 1, out);
-        } else {
-            out.push(b);
-        }
     }
 
     /// The channels at time `t`: name, whether a scalar, and the value's components.

@@ -18,6 +18,7 @@
 //! cusps included). Queries cost `O(log m + log pieces)`.
 
 use crate::curve::Curve;
+use crate::geom::numeric::{gauss_legendre5, gauss_legendre8, solve_increasing, Tolerance};
 use crate::geom::segment::{sort_breaks, Segment};
 use glam::DVec3;
 
@@ -30,29 +31,9 @@ const MAX_DEPTH: u32 = 40;
 /// The most pieces one segment's quadrature splits into (a near-cusp takes a few dozen).
 const MAX_SPLITS: usize = 1 << 12;
 
-/// 8-point Gauss–Legendre nodes on [−1, 1] (positive half) and weights.
-const GL8_X: [f64; 4] = [
-    0.183_434_642_495_649_8,
-    0.525_532_409_916_329,
-    0.796_666_477_413_626_7,
-    0.960_289_856_497_536_3,
-];
-const GL8_W: [f64; 4] = [
-    0.362_683_783_378_362,
-    0.313_706_645_877_887_3,
-    0.222_381_034_453_374_5,
-    0.101_228_536_290_376_3,
-];
-
 /// `∫ₐᵇ |Q′(t)| dt` by 8-point Gauss–Legendre.
 pub fn gauss_length(seg: &Segment, a: f64, b: f64) -> f64 {
-    let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
-    let mut sum = 0.0;
-    for k in 0..4 {
-        let dx = h * GL8_X[k];
-        sum += GL8_W[k] * (seg.deriv(c - dx).length() + seg.deriv(c + dx).length());
-    }
-    sum * h
+    gauss_legendre8(|t| seg.deriv(t).length(), a, b)
 }
 
 /// The arc-length table of a curve: built once, queried in `O(log)`.
@@ -188,7 +169,7 @@ fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
     if s >= sb {
         return tb;
     }
-    let (mut lo, mut hi) = (ta, tb);
+    let (lo, hi) = (ta, tb);
     let (h, u) = (sb - sa, (s - sa) / (sb - sa));
     let (va, vb) = (seg.deriv(ta).length(), seg.deriv(tb).length());
     let mut t = if va > 0.0 && vb > 0.0 {
@@ -204,37 +185,21 @@ fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
         t = ta + (tb - ta) * u;
     }
     let done = 1e-14 * (sb - sa);
-    for _ in 0..60 {
-        let f = sa + gauss_length(seg, ta, t) - s;
-        if f.abs() <= done {
-            return t;
-        }
-        if f < 0.0 {
-            lo = t;
-        } else {
-            hi = t;
-        }
-        let speed = seg.deriv(t).length();
-        let newton = t - f / speed;
-        let next = if speed > 0.0 && newton > lo && newton < hi {
-            // After this step the arc length is off by at most max|v′| f² / (2v²), where
-            // |v′| = |Q′·Q″| / |Q′| ≤ |Q″|, which is linear in t and so largest at an end of
-            // the step. Within half of `done`, the step is the answer, and checking it would
-            // cost another quadrature.
-            let q2 = seg.deriv2(t).length().max(seg.deriv2(newton).length());
-            if q2 * f * f <= done * speed * speed {
-                return newton;
-            }
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if (next - t).abs() <= 1e-16 * (1.0 + t.abs()) || hi - lo <= 1e-15 {
-            return next;
-        }
-        t = next;
-    }
-    t
+    // After a Newton step the arc length is off by at most max|v′| f² / (2v²), where
+    // |v′| = |Q′·Q″| / |Q′| ≤ |Q″|, which is linear in t and so largest at an end of the
+    // step: within half of `done`, the step is the answer, and checking it would cost
+    // another quadrature.
+    let tol = Tolerance {
+        value: done,
+        step_error: 0.5 * done,
+        step: 1e-16 * (1.0 + tb.abs()),
+        width: 1e-15,
+        iterations: 60,
+    };
+    let f = |t: f64| sa + gauss_length(seg, ta, t) - s;
+    let speed = |t: f64| seg.deriv(t).length();
+    let bound = |t: f64| seg.deriv2(t).length();
+    solve_increasing(f, speed, bound, t, (lo, hi), &tol).0
 }
 
 impl Curve {
@@ -339,22 +304,9 @@ impl Curve {
     }
 }
 
-/// 5-point Gauss–Legendre nodes (positive half, centre first) and weights.
-const GL5_X: [f64; 3] = [0.0, 0.538_469_310_105_683_1, 0.906_179_845_938_664];
-const GL5_W: [f64; 3] = [
-    0.568_888_888_888_888_9,
-    0.478_628_670_499_366_5,
-    0.236_926_885_056_189_1,
-];
-
+/// `∫ₐᵇ |Q′(t)| dt` by 5-point Gauss–Legendre, for short steps.
 fn gauss5_length(seg: &Segment, a: f64, b: f64) -> f64 {
-    let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
-    let mut sum = GL5_W[0] * seg.deriv(c).length();
-    for k in 1..3 {
-        let dx = h * GL5_X[k];
-        sum += GL5_W[k] * (seg.deriv(c - dx).length() + seg.deriv(c + dx).length());
-    }
-    sum * h
+    gauss_legendre5(|t| seg.deriv(t).length(), a, b)
 }
 
 /// The `t` at arc length `ds` past `t0` in `seg` (whose length is `seg_len`), or `None`
@@ -403,15 +355,6 @@ fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
 mod tests {
     use super::*;
     use crate::geom::basis::Basis;
-
-    #[test]
-    fn gauss_legendre_weights_sum_to_two_and_integrate_degree_15() {
-        let w: f64 = GL8_W.iter().sum::<f64>() * 2.0;
-        assert!((w - 2.0).abs() < 1e-15);
-        // ∫₋₁¹ x¹⁴ dx = 2/15.
-        let s: f64 = (0..4).map(|k| 2.0 * GL8_W[k] * GL8_X[k].powi(14)).sum();
-        assert!((s - 2.0 / 15.0).abs() < 1e-15);
-    }
 
     #[test]
     fn a_straight_segment_is_its_chord() {

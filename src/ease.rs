@@ -5,6 +5,7 @@
 //! profile) comes with its value and cannot disagree with it.
 
 use crate::export::number::Num;
+use crate::geom::numeric::{halve_until, solve_increasing, Tolerance};
 use crate::spec::data::{self, Data};
 use crate::spec::error::SpecError;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
@@ -280,36 +281,27 @@ impl CubicEase {
     /// The `s ∈ [lo, 1]` with `|x(s) − τ| ≤ 1e-15`, starting from `s0`: `x` is monotone for
     /// `x1, x2 ∈ [0, 1]`, so Newton's method, with bisection of the bracket as the fallback.
     fn solve(self, tau: f64, lo: f64, s0: f64) -> f64 {
-        let (mut lo, mut hi, mut s) = (lo, 1.0, s0);
-        for _ in 0..100 {
-            let f = self.x.at(s) - tau;
-            if f.abs() <= 1e-15 {
-                break;
-            }
-            if f < 0.0 {
-                lo = s;
-            } else {
-                hi = s;
-            }
-            let d = self.x.slope(s);
-            let newton = s - f / d;
-            if d > 0.0 && newton > lo && newton < hi {
-                // After the step |x(s) − τ| ≤ max|x″| f² / (2x′²), the max over the step
-                // (x″ is linear, so at one of its ends): within half the tolerance, the step
-                // is the answer without another evaluation.
-                let x2 = self.x.second(s).abs().max(self.x.second(newton).abs());
-                if x2 * f * f <= 1e-15 * d * d {
-                    return newton;
-                }
-                s = newton;
-            } else {
-                s = 0.5 * (lo + hi);
-            }
-            if hi - lo <= 1e-15 {
-                break;
-            }
-        }
-        s
+        // After a Newton step |x(s) − τ| ≤ max|x″| f² / (2x′²), the max over the step (x″
+        // is linear, so at one of its ends): within half the tolerance, the step is the
+        // answer without another evaluation.
+        let tol = Tolerance {
+            value: 1e-15,
+            step_error: 0.5e-15,
+            step: 0.0,
+            width: 1e-15,
+            iterations: 100,
+        };
+        let x = self.x;
+        let f = |s: f64| x.at(s) - tau;
+        solve_increasing(
+            f,
+            |s| x.slope(s),
+            |s| x.second(s).abs(),
+            s0,
+            (lo, 1.0),
+            &tol,
+        )
+        .0
     }
 
     /// The ease at `t` from the solution `s`, with `dy/dτ = y′(s) / x′(s)` chained onto
@@ -589,29 +581,21 @@ impl Ease {
             return format!("cubic-bezier({x1}, {y1}, {x2}, {y2})");
         }
         let mut stops = vec![(0.0, 0.0)];
-        self.css_stops(0.0, 1.0, 0, &mut stops);
+        // Halved while the chord strays (checked at 16 points of every piece), 12 deep at most.
+        let strays = &mut |a: f64, b: f64| {
+            let (va, vb) = (self.eval(a), self.eval(b));
+            (1..16).any(|k| {
+                let t = a + (b - a) * k as f64 / 16.0;
+                let chord = va + (vb - va) * (t - a) / (b - a);
+                (self.eval(t) - chord).abs() > 0.9 * CSS_TOLERANCE
+            })
+        };
+        halve_until(0.0, 1.0, 12, strays, &mut |b| stops.push((b, self.eval(b))));
         let body: Vec<String> = stops
             .iter()
             .map(|(t, v)| format!("{} {}%", Num(round6(*v)), Num(round6(100.0 * t))))
             .collect();
         format!("linear({})", body.join(", "))
-    }
-
-    /// Append the stops after `a` up to `b`, halving while the chord strays.
-    fn css_stops(&self, a: f64, b: f64, depth: u32, out: &mut Vec<(f64, f64)>) {
-        let (va, vb) = (self.eval(a), self.eval(b));
-        let strays = (1..16).any(|k| {
-            let t = a + (b - a) * k as f64 / 16.0;
-            let chord = va + (vb - va) * (t - a) / (b - a);
-            (self.eval(t) - chord).abs() > 0.9 * CSS_TOLERANCE
-        });
-        if strays && depth < 12 {
-            let m = 0.5 * (a + b);
-            self.css_stops(a, m, depth + 1, out);
-            self.css_stops(m, b, depth + 1, out);
-        } else {
-            out.push((b, vb));
-        }
     }
 }
 

@@ -5,5 +5,6 @@
 pub mod basis;
 pub mod cubic;
 pub mod nearest;
+pub mod numeric;
 pub mod scale;
 pub mod segment;

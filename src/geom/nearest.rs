@@ -61,6 +61,7 @@
 //! 7e-16, and `d/S` at most 5e-15 for the points on the curve.
 
 use crate::geom::cubic::CubicBez;
+use crate::geom::numeric::{solve_increasing, Tolerance};
 use crate::geom::scale::{exponent, ldexp, ldexp3};
 use glam::DVec3;
 
@@ -137,31 +138,22 @@ fn polish(c: &[f64; 6]) -> f64 {
     } else {
         0.5
     };
-    let (mut lo, mut hi, mut s) = (0.0, 1.0, s0);
-    for _ in 0..100 {
+    // `quintic` gives the value and the slope at once; the solver asks for the slope only
+    // right after the value at the same `s`.
+    let slope = std::cell::Cell::new(0.0);
+    let f = |s: f64| {
         let (f, fp) = quintic(c, s);
-        if f < 0.0 {
-            lo = s;
-        } else if f > 0.0 {
-            hi = s;
-        } else {
-            return s;
-        }
-        let step = f / fp;
-        if fp > 0.0 && step.abs() <= f64::EPSILON {
-            // Converged: the step is below an ulp of 1.
-            return (s - step).max(0.0).min(1.0);
-        }
-        s = if fp > 0.0 && s - step > lo && s - step < hi {
-            s - step
-        } else {
-            0.5 * (lo + hi)
-        };
-        if hi - lo <= f64::EPSILON {
-            return s;
-        }
-    }
-    s
+        slope.set(fp);
+        f
+    };
+    let tol = Tolerance {
+        value: 0.0,
+        step_error: 0.0,
+        step: f64::EPSILON,
+        width: f64::EPSILON,
+        iterations: 100,
+    };
+    solve_increasing(f, |_| slope.get(), |_| f64::INFINITY, s0, (0.0, 1.0), &tol).0
 }
 
 /// The number of sign changes of `c`, zeros skipped, and the sign of its first non-zero

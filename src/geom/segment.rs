@@ -2,6 +2,7 @@
 
 use crate::geom::basis::{Basis, Matrix4};
 use crate::geom::cubic::CubicBez;
+use crate::geom::numeric::{solve_increasing, Tolerance};
 use glam::DVec3;
 
 /// A segment `Q(t) = T · M · G`, `t ∈ [0, 1]`.
@@ -77,26 +78,16 @@ impl Segment {
             let next = (t, f(t));
             if found < 2 && prev.1 < 0.0 && next.1 >= 0.0 {
                 // Newton's method from the secant, kept in the bracket.
-                let (mut lo, mut hi) = (prev.0, next.0);
-                let mut r = lo - prev.1 * (hi - lo) / (next.1 - prev.1);
-                for _ in 0..30 {
-                    let (fr, d) = (f(r), df(r));
-                    if fr < 0.0 {
-                        lo = r;
-                    } else {
-                        hi = r;
-                    }
-                    let step = if d > 0.0 { fr / d } else { f64::INFINITY };
-                    let next_r = r - step;
-                    r = if next_r > lo && next_r < hi {
-                        next_r
-                    } else {
-                        0.5 * (lo + hi)
-                    };
-                    if step.abs() <= 1e-16 || hi - lo <= 1e-16 {
-                        break;
-                    }
-                }
+                let (lo, hi) = (prev.0, next.0);
+                let r0 = lo - prev.1 * (hi - lo) / (next.1 - prev.1);
+                let tol = Tolerance {
+                    value: 0.0,
+                    step_error: 0.0,
+                    step: 1e-16,
+                    width: 1e-16,
+                    iterations: 30,
+                };
+                let (r, _) = solve_increasing(f, df, |_| f64::INFINITY, r0, (lo, hi), &tol);
                 roots[found] = Some(r);
                 found += 1;
             }

@@ -14,6 +14,7 @@
 //! * `Ease`: `v = c₀ + c₁ · ease(τ)`.
 
 use crate::ease::Ease;
+use crate::geom::numeric::{solve_increasing, Tolerance};
 use glam::DVec4;
 
 /// The time solve of a Bézier stretch ends with `|τ(s) − τ| ≤ TIME_ACCURACY` (in units of
@@ -106,39 +107,24 @@ pub(crate) fn solve_counted(x: &[f64; 3], tau: f64, guess: f64) -> (f64, u32) {
         return (1.0, 0);
     }
     let [a, b, c] = *x;
-    let (mut lo, mut hi) = (0.0f64, 1.0f64);
-    let mut s = guess.max(0.0).min(1.0);
-    for n in 1..=100 {
-        let f = ((a * s + b) * s + c) * s - tau;
-        let d = (3.0 * a * s + 2.0 * b) * s + c;
-        if f.abs() <= TIME_ACCURACY {
-            return (s, n);
-        }
-        if f < 0.0 {
-            lo = s;
-        } else {
-            hi = s;
-        }
-        let newton = s - f / d;
-        if d > 0.0 && newton > lo && newton < hi {
-            // After the step |τ(s) − τ| ≤ max|τ″| f² / (2τ′²), the max over the step (τ″
-            // is linear, so at one of its ends): within the tolerance, the step is the
-            // answer without another evaluation.
-            let x2 = (6.0 * a * s + 2.0 * b)
-                .abs()
-                .max((6.0 * a * newton + 2.0 * b).abs());
-            if x2 * f * f <= 2.0 * TIME_ACCURACY * d * d {
-                return (newton, n);
-            }
-            s = newton;
-        } else {
-            s = 0.5 * (lo + hi);
-        }
-        if hi - lo <= f64::EPSILON * 0.5 {
-            return (s, n);
-        }
-    }
-    (s, 100)
+    // After a Newton step |τ(s) − τ| ≤ max|τ″| f² / (2τ′²), the max over the step (τ″ is
+    // linear, so at one of its ends): within the tolerance, the step is the answer without
+    // another evaluation.
+    let tol = Tolerance {
+        value: TIME_ACCURACY,
+        step_error: TIME_ACCURACY,
+        step: 0.0,
+        width: f64::EPSILON * 0.5,
+        iterations: 100,
+    };
+    solve_increasing(
+        |s| ((a * s + b) * s + c) * s - tau,
+        |s| (3.0 * a * s + 2.0 * b) * s + c,
+        |s| (6.0 * a * s + 2.0 * b).abs(),
+        guess.max(0.0).min(1.0),
+        (0.0, 1.0),
+        &tol,
+    )
 }
 
 /// `dv/dτ` and `d²v/dτ²` of the parametric cubic `(τ(s), v(s))` from the derivatives of
