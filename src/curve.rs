@@ -100,6 +100,23 @@ pub struct CatmullRom {
     pub tension: f64,
 }
 
+/// The options of the kinds that have them: a B-spline's `clamped` (default true) and
+/// Catmull-Rom's [`CatmullRom`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Options {
+    pub clamped: bool,
+    pub catmull_rom: CatmullRom,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            clamped: true,
+            catmull_rom: CatmullRom::default(),
+        }
+    }
+}
+
 /// The typed constructors: each builds the curve of one kind through `points` (2D points
 /// have `z = 0`, and the curve's [`Curve::dim`] is then 2, else 3; [`Curve::with_dim`] sets
 /// it). They cannot fail; their precondition is the kind's point count
@@ -109,9 +126,7 @@ pub struct CatmullRom {
 impl Curve {
     /// Straight segments between consecutive points; closed adds the one back to the first.
     pub fn linear(points: &[DVec3], closed: bool) -> Curve {
-        Curve::of_kind(Kind::Linear, points, closed, true, || {
-            kinds::linear::segments(points, closed)
-        })
+        Curve::of_kind(Kind::Linear, points, &[], closed, Options::default(), None)
     }
 
     /// Hermite segments through `points`, with one tangent per point (per unit of the
@@ -120,59 +135,86 @@ impl Curve {
     /// # Panics
     /// When `tangents` and `points` differ in length, or the count is too small.
     pub fn hermite(points: &[DVec3], tangents: &[DVec3], closed: bool) -> Curve {
-        assert_eq!(points.len(), tangents.len(), "one tangent per point");
-        Curve::of_kind(Kind::Hermite, points, closed, true, || {
-            kinds::hermite::segments(points, tangents, closed)
-        })
+        Curve::of_kind(
+            Kind::Hermite,
+            points,
+            tangents,
+            closed,
+            Options::default(),
+            None,
+        )
     }
 
     /// A chain of cubic Béziers, `V0 V1 V2 V3=W0 W1 …`: `3m + 1` points, or `3m` closed (the
     /// last segment ends on the first point).
     pub fn bezier(points: &[DVec3], closed: bool) -> Curve {
-        Curve::of_kind(Kind::Bezier, points, closed, true, || {
-            kinds::bezier::segments(points, closed)
-        })
+        Curve::of_kind(Kind::Bezier, points, &[], closed, Options::default(), None)
     }
 
     /// The uniform cubic B-spline over the de Boor `points`; `clamped` repeats each end of
     /// an open spline three times, so that the curve meets it.
     pub fn bspline(points: &[DVec3], closed: bool, clamped: bool) -> Curve {
-        Curve::of_kind(Kind::BSpline, points, closed, clamped, || {
-            kinds::bspline::segments(points, closed, clamped)
-        })
+        let options = Options {
+            clamped,
+            ..Options::default()
+        };
+        Curve::of_kind(Kind::BSpline, points, &[], closed, options, None)
     }
 
     /// The Catmull-Rom spline through `points` with `options` (see [`CatmullRom`]; the
     /// ranges are a precondition, checked by the spec reader).
     pub fn catmull_rom(points: &[DVec3], options: CatmullRom, closed: bool) -> Curve {
-        let CatmullRom { alpha, tension } = options;
-        Curve::of_kind(Kind::CatmullRom, points, closed, true, || {
-            kinds::catmull_rom::segments(points, closed, alpha, tension)
-        })
+        let options = Options {
+            catmull_rom: options,
+            ..Options::default()
+        };
+        Curve::of_kind(Kind::CatmullRom, points, &[], closed, options, None)
     }
 
     /// The natural C2 spline through `points` (zero curvature at the ends of an open one).
     pub fn natural(points: &[DVec3], closed: bool) -> Curve {
-        Curve::of_kind(Kind::Natural, points, closed, true, || {
-            kinds::natural::segments(points, closed)
-        })
+        Curve::of_kind(Kind::Natural, points, &[], closed, Options::default(), None)
     }
 
-    fn of_kind(
+    /// The curve of `kind` through `points` (`tangents`: hermite's), with `dim` coordinates
+    /// going out, or 2 when every `z` is 0 and else 3. One body for every kind, which the
+    /// constructors and the spec reader share.
+    pub(crate) fn of_kind(
         kind: Kind,
         points: &[DVec3],
+        tangents: &[DVec3],
         closed: bool,
-        clamped: bool,
-        segments: impl FnOnce() -> Vec<Segment>,
+        options: Options,
+        dim: Option<usize>,
     ) -> Curve {
-        let fits = kind.segment_count(points.len(), closed, clamped).is_some();
-        assert!(fits, "a point count the kind takes (Kind::segment_count)");
-        let dim = if points.iter().all(|p| p.z == 0.0) {
-            2
-        } else {
-            3
+        let Options {
+            clamped,
+            catmull_rom: CatmullRom { alpha, tension },
+        } = options;
+        if kind.segment_count(points.len(), closed, clamped).is_none() {
+            panic!("a point count the kind takes (Kind::segment_count)");
+        }
+        let segments = match kind {
+            Kind::Linear => kinds::linear::segments(points, closed),
+            Kind::Hermite => {
+                if tangents.len() != points.len() {
+                    panic!("one tangent per point");
+                }
+                kinds::hermite::segments(points, tangents, closed)
+            }
+            Kind::Bezier => kinds::bezier::segments(points, closed),
+            Kind::BSpline => kinds::bspline::segments(points, closed, clamped),
+            Kind::CatmullRom => kinds::catmull_rom::segments(points, closed, alpha, tension),
+            Kind::Natural => kinds::natural::segments(points, closed),
         };
-        Curve::from_segments(kind, dim, closed, segments())
+        let dim = dim.unwrap_or_else(|| {
+            if points.iter().all(|p| p.z == 0.0) {
+                2
+            } else {
+                3
+            }
+        });
+        Curve::from_segments(kind, dim, closed, segments)
     }
 
     /// The same curve with `dim` coordinates going out (1 to 3: animation channels use 1);
@@ -187,7 +229,9 @@ impl Curve {
     /// # Panics
     /// When `segments` is empty: every curve has at least one.
     pub fn from_segments(kind: Kind, dim: usize, closed: bool, segments: Vec<Segment>) -> Curve {
-        assert!(!segments.is_empty(), "a curve has at least one segment");
+        if segments.is_empty() {
+            panic!("a curve has at least one segment");
+        }
         let (lo, hi) = segments
             .iter()
             .flat_map(|s| s.bez.to_array())

@@ -4,7 +4,7 @@
 use super::data::{self, Data, Fields};
 use super::error::{finite, SpecError};
 use super::{at_most, MAX_POINTS};
-use crate::curve::{CatmullRom, Curve, MAX_COORDINATE};
+use crate::curve::{CatmullRom, Curve, Options, MAX_COORDINATE};
 use crate::export::number::Num;
 use crate::kinds::Kind;
 use glam::DVec3;
@@ -196,34 +196,35 @@ pub(crate) fn build(
     if spec.kind.segment_count(n, closed, clamped).is_none() {
         return Err(count_error(spec.kind, n, closed, clamped));
     }
-    let curve = match spec.kind {
-        Kind::Linear => Curve::linear(points, closed),
-        Kind::Hermite => {
-            let d = tangents.ok_or_else(|| SpecError::new("tangents", "hermite needs tangents"))?;
-            Curve::hermite(points, d, closed)
+    let tangents = match (spec.kind, tangents) {
+        (Kind::Hermite, None) => {
+            return Err(SpecError::new("tangents", "hermite needs tangents"));
         }
-        Kind::Bezier => Curve::bezier(points, closed),
-        Kind::BSpline => Curve::bspline(points, closed, clamped),
-        Kind::CatmullRom => {
-            let alpha = finite("alpha", spec.alpha.unwrap_or(0.0))?;
-            if !(0.0..=1.0).contains(&alpha) {
-                return Err(SpecError::new(
-                    "alpha",
-                    format!("must be in [0, 1], got {}", Num(alpha)),
-                ));
-            }
-            let tension = finite("tension", spec.tension.unwrap_or(0.0))?;
-            if !(-1.0..=1.0).contains(&tension) {
-                return Err(SpecError::new(
-                    "tension",
-                    format!("must be in [-1, 1], got {}", Num(tension)),
-                ));
-            }
-            Curve::catmull_rom(points, CatmullRom { alpha, tension }, closed)
-        }
-        Kind::Natural => Curve::natural(points, closed),
+        (_, t) => t.unwrap_or(&[]),
     };
-    Ok(curve.with_dim(dim))
+    let mut options = Options {
+        clamped,
+        ..Options::default()
+    };
+    if spec.kind == Kind::CatmullRom {
+        let alpha = finite("alpha", spec.alpha.unwrap_or(0.0))?;
+        if !(0.0..=1.0).contains(&alpha) {
+            return Err(SpecError::new(
+                "alpha",
+                format!("must be in [0, 1], got {}", Num(alpha)),
+            ));
+        }
+        let tension = finite("tension", spec.tension.unwrap_or(0.0))?;
+        if !(-1.0..=1.0).contains(&tension) {
+            return Err(SpecError::new(
+                "tension",
+                format!("must be in [-1, 1], got {}", Num(tension)),
+            ));
+        }
+        options.catmull_rom = CatmullRom { alpha, tension };
+    }
+    let curve = Curve::of_kind(spec.kind, points, tangents, closed, options, Some(dim));
+    Ok(curve)
 }
 
 /// The rule that `n` points of `kind` break, naming `points`: `"points: bezier needs 3m + 1
