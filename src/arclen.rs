@@ -17,7 +17,6 @@
 //! `1e-12` of the curve's length (tested against closed forms at `1e-10`, loops and
 //! cusps included). Queries cost `O(log m + log pieces)`.
 
-use crate::curve::Curve;
 use crate::geom::numeric::{gauss_legendre5, gauss_legendre8, solve_increasing, Tolerance};
 use crate::geom::segment::{sort_breaks, Segment};
 use glam::DVec3;
@@ -122,6 +121,71 @@ impl ArcTable {
         let k = nodes.partition_point(|n| n.s < s).clamp(1, nodes.len() - 1);
         (i, solve(&segments[i], nodes[k - 1], nodes[k], s))
     }
+
+    /// `count ≥ 2` points equally spaced along the curve of `segs` (closed or not), both
+    /// ends included, appended to `out` with `dim` coordinates each.
+    ///
+    /// The points are found in order, each from the last: a second-order step of the
+    /// inverse, `Δt = Δs/v − v′Δs²/(2v³)` (`v = |Q′|`), then one Newton correction with the
+    /// arc length of the short step by 5-point Gauss–Legendre. Where that would not be
+    /// safe (near zero speed, across a segment's end, or a correction that is not small),
+    /// the table's own search is used instead. Either way the spacing is within the
+    /// table's error bound.
+    pub fn sample_evenly_into(
+        &self,
+        segs: &[Segment],
+        closed: bool,
+        dim: usize,
+        count: usize,
+        out: &mut Vec<f64>,
+    ) {
+        let table = self;
+        let len = table.length();
+        let m = segs.len();
+        out.reserve(count * dim);
+        let push = |p: DVec3, out: &mut Vec<f64>| out.extend_from_slice(&p.to_array()[..dim]);
+        push(segs[0].bez.p0, out);
+        let step = len / (count - 1) as f64;
+        // The last point found: segment, local t, arc length from the start; and the
+        // table's piece that holds it.
+        let (mut i, mut t, mut s) = (0usize, 0.0f64, 0.0f64);
+        let mut piece = table.first[0];
+        for k in 1..count - 1 {
+            let target = step * k as f64;
+            while i + 1 < m && table.seg_start[i + 1] < target {
+                i += 1;
+                (t, s) = (0.0, table.seg_start[i]);
+                piece = table.first[i];
+            }
+            while piece + 2 < table.first[i + 1] && table.nodes[piece + 1].s < target {
+                piece += 1;
+            }
+            // Step from whichever is nearer below the target: the last point or the piece's start.
+            let Node { t: pt, s: ps, .. } = table.nodes[piece];
+            if ps > s {
+                (t, s) = (pt, ps);
+            }
+            let seg = &segs[i];
+            let next = step_along(
+                seg,
+                t,
+                target - s,
+                table.seg_start[i + 1] - table.seg_start[i],
+            );
+            t = match next {
+                Some(t1) => t1,
+                None => table.locate(segs, target).1,
+            };
+            s = target;
+            push(seg.eval(t), out);
+        }
+        let end = if closed {
+            segs[0].bez.p0
+        } else {
+            segs[m - 1].bez.p3
+        };
+        push(end, out);
+    }
 }
 
 /// The adaptive quadrature of one segment, appending the ends of accepted pieces.
@@ -200,108 +264,6 @@ fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
     let speed = |t: f64| seg.deriv(t).length();
     let bound = |t: f64| seg.deriv2(t).length();
     solve_increasing(f, speed, bound, t, (lo, hi), &tol).0
-}
-
-impl Curve {
-    /// The arc-length table, built on first use.
-    pub fn arc_table(&self) -> &ArcTable {
-        self.arc.get_or_init(|| ArcTable::new(self.segments()))
-    }
-
-    /// The curve's length.
-    pub fn length(&self) -> f64 {
-        self.arc_table().length()
-    }
-
-    /// Arc length from the start to `u` (clamped or wrapped as for `point_at`).
-    pub fn distance_at(&self, u: f64) -> f64 {
-        let (i, t) = self.locate(u);
-        self.arc_table().distance_at(self.segments(), i, t)
-    }
-
-    /// `s` clamped to `[0, length]` (open) or wrapped (closed).
-    pub fn normalize_distance(&self, s: f64) -> f64 {
-        let len = self.length();
-        if self.is_closed() && len > 0.0 {
-            s.rem_euclid(len)
-        } else {
-            s.max(0.0).min(len)
-        }
-    }
-
-    /// The `u` at arc length `s` from the start.
-    pub fn u_at_distance(&self, s: f64) -> f64 {
-        let s = self.normalize_distance(s);
-        let (i, t) = self.arc_table().locate(self.segments(), s);
-        self.u_of(i, t)
-    }
-
-    /// The point at arc length `s` from the start.
-    pub fn point_at_distance(&self, s: f64) -> DVec3 {
-        let s = self.normalize_distance(s);
-        let (i, t) = self.arc_table().locate(self.segments(), s);
-        self.segments()[i].eval(t)
-    }
-
-    /// `count ≥ 2` points equally spaced along the curve, both ends included, appended to
-    /// `out` with `dim` coordinates each.
-    ///
-    /// The points are found in order, each from the last: a second-order step of the
-    /// inverse, `Δt = Δs/v − v′Δs²/(2v³)` (`v = |Q′|`), then one Newton correction with the
-    /// arc length of the short step by 5-point Gauss–Legendre. Where that would not be
-    /// safe (near zero speed, across a segment's end, or a correction that is not small),
-    /// the table's own search is used instead. Either way the spacing is within the
-    /// table's error bound.
-    pub fn sample_evenly_into(&self, count: usize, out: &mut Vec<f64>) {
-        let table = self.arc_table();
-        let segs = self.segments();
-        let len = table.length();
-        let dim = self.dim();
-        let m = segs.len();
-        out.reserve(count * dim);
-        let push = |p: DVec3, out: &mut Vec<f64>| out.extend_from_slice(&p.to_array()[..dim]);
-        push(segs[0].bez.p0, out);
-        let step = len / (count - 1) as f64;
-        // The last point found: segment, local t, arc length from the start; and the
-        // table's piece that holds it.
-        let (mut i, mut t, mut s) = (0usize, 0.0f64, 0.0f64);
-        let mut piece = table.first[0];
-        for k in 1..count - 1 {
-            let target = step * k as f64;
-            while i + 1 < m && table.seg_start[i + 1] < target {
-                i += 1;
-                (t, s) = (0.0, table.seg_start[i]);
-                piece = table.first[i];
-            }
-            while piece + 2 < table.first[i + 1] && table.nodes[piece + 1].s < target {
-                piece += 1;
-            }
-            // Step from whichever is nearer below the target: the last point or the piece's start.
-            let Node { t: pt, s: ps, .. } = table.nodes[piece];
-            if ps > s {
-                (t, s) = (pt, ps);
-            }
-            let seg = &segs[i];
-            let next = step_along(
-                seg,
-                t,
-                target - s,
-                table.seg_start[i + 1] - table.seg_start[i],
-            );
-            t = match next {
-                Some(t1) => t1,
-                None => table.locate(segs, target).1,
-            };
-            s = target;
-            push(seg.eval(t), out);
-        }
-        let end = if self.is_closed() {
-            segs[0].bez.p0
-        } else {
-            segs[m - 1].bez.p3
-        };
-        push(end, out);
-    }
 }
 
 /// `∫ₐᵇ |Q′(t)| dt` by 5-point Gauss–Legendre, for short steps.

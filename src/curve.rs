@@ -17,7 +17,6 @@ use crate::geom::scale::{self, exponent, ldexp, ldexp3};
 use crate::geom::segment::Segment;
 use crate::kinds::{self, Kind};
 use glam::DVec3;
-use std::cell::OnceCell;
 
 /// The largest coordinate magnitude accepted, so that squared distances cannot overflow.
 pub const MAX_COORDINATE: f64 = 1e100;
@@ -36,6 +35,31 @@ pub const CONTINUITY_TOLERANCE: f64 = 1e-9;
 /// thousand over the rounding.
 pub const ROUNDING_FLOOR: f64 = 1e-12;
 
+/// Where a curve keeps its arc table, built on first use: a `std::sync::OnceLock`, so that
+/// curves are `Send + Sync`, except on wasm32 without the `atomics` feature, where no memory
+/// is shared between threads and a `OnceCell` does the same in 0.4 KB less of the download.
+#[cfg(not(all(target_arch = "wasm32", not(target_feature = "atomics"))))]
+type ArcCell = std::sync::OnceLock<ArcTable>;
+
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+#[derive(Clone, Debug)]
+struct ArcCell(std::cell::OnceCell<ArcTable>);
+
+// SAFETY: wasm32 without the `atomics` feature runs one thread: nothing is ever shared.
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+unsafe impl Sync for ArcCell {}
+
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+impl ArcCell {
+    fn new() -> Self {
+        ArcCell(std::cell::OnceCell::new())
+    }
+
+    fn get_or_init(&self, f: impl FnOnce() -> ArcTable) -> &ArcTable {
+        self.0.get_or_init(f)
+    }
+}
+
 /// A spline curve: segments over `u ∈ [0, 1]`, built by a typed constructor
 /// ([`Curve::catmull_rom`] and the like) or from a spec ([`Curve::new`]).
 #[derive(Clone, Debug)]
@@ -48,7 +72,7 @@ pub struct Curve {
     /// The largest coordinate magnitude of the control points.
     magnitude: f64,
     /// The arc-length table, built on first use (see [`crate::arclen`]).
-    pub(crate) arc: OnceCell<ArcTable>,
+    arc: ArcCell,
 }
 
 /// The continuity class of a joint, from strongest to weakest.
@@ -98,6 +122,20 @@ pub struct CatmullRom {
     pub alpha: f64,
     /// The tension, in `[-1, 1]`.
     pub tension: f64,
+}
+
+/// A broken precondition of a constructor: a panic with `rule` natively; in the wasm, where
+/// a panic's message reaches no one and the spec reader has checked the rule before, the
+/// same abort without the message's bytes.
+#[cold]
+fn precondition(rule: &'static str) -> ! {
+    #[cfg(target_arch = "wasm32")]
+    {
+        let _ = rule;
+        std::process::abort()
+    }
+    #[cfg(not(target_arch = "wasm32"))]
+    panic!("{rule}")
 }
 
 /// The options of the kinds that have them: a B-spline's `clamped` (default true) and
@@ -192,13 +230,13 @@ impl Curve {
             catmull_rom: CatmullRom { alpha, tension },
         } = options;
         if kind.segment_count(points.len(), closed, clamped).is_none() {
-            panic!("a point count the kind takes (Kind::segment_count)");
+            precondition("a point count the kind takes (Kind::segment_count)");
         }
         let segments = match kind {
             Kind::Linear => kinds::linear::segments(points, closed),
             Kind::Hermite => {
                 if tangents.len() != points.len() {
-                    panic!("one tangent per point");
+                    precondition("one tangent per point");
                 }
                 kinds::hermite::segments(points, tangents, closed)
             }
@@ -230,7 +268,7 @@ impl Curve {
     /// When `segments` is empty: every curve has at least one.
     pub fn from_segments(kind: Kind, dim: usize, closed: bool, segments: Vec<Segment>) -> Curve {
         if segments.is_empty() {
-            panic!("a curve has at least one segment");
+            precondition("a curve has at least one segment");
         }
         let (lo, hi) = segments
             .iter()
@@ -245,7 +283,7 @@ impl Curve {
             segments,
             size: lo.distance(hi),
             magnitude: lo.abs().max(hi.abs()).max_element(),
-            arc: OnceCell::new(),
+            arc: ArcCell::new(),
         }
     }
 
@@ -498,6 +536,53 @@ impl Curve {
                 }
             })
             .collect()
+    }
+
+    /// The arc-length table, built on first use.
+    pub fn arc_table(&self) -> &ArcTable {
+        self.arc.get_or_init(|| ArcTable::new(&self.segments))
+    }
+
+    /// The curve's length.
+    pub fn length(&self) -> f64 {
+        self.arc_table().length()
+    }
+
+    /// Arc length from the start to `u` (clamped or wrapped as for `point_at`).
+    pub fn distance_at(&self, u: f64) -> f64 {
+        let (i, t) = self.locate(u);
+        self.arc_table().distance_at(self.segments(), i, t)
+    }
+
+    /// `s` clamped to `[0, length]` (open) or wrapped (closed).
+    pub fn normalize_distance(&self, s: f64) -> f64 {
+        let len = self.length();
+        if self.is_closed() && len > 0.0 {
+            s.rem_euclid(len)
+        } else {
+            s.max(0.0).min(len)
+        }
+    }
+
+    /// The `u` at arc length `s` from the start.
+    pub fn u_at_distance(&self, s: f64) -> f64 {
+        let s = self.normalize_distance(s);
+        let (i, t) = self.arc_table().locate(self.segments(), s);
+        self.u_of(i, t)
+    }
+
+    /// The point at arc length `s` from the start.
+    pub fn point_at_distance(&self, s: f64) -> DVec3 {
+        let s = self.normalize_distance(s);
+        let (i, t) = self.arc_table().locate(self.segments(), s);
+        self.segments()[i].eval(t)
+    }
+
+    /// `count ≥ 2` points equally spaced along the curve, both ends included, appended to
+    /// `out` with `dim` coordinates each (see [`ArcTable::sample_evenly_into`]).
+    pub fn sample_evenly_into(&self, count: usize, out: &mut Vec<f64>) {
+        self.arc_table()
+            .sample_evenly_into(&self.segments, self.closed, self.dim, count, out);
     }
 
     /// The `u` of the curve point nearest to `p`, and the distance: exact by construction,

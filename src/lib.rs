@@ -67,3 +67,16 @@ pub use track::{
     Extrapolation, Handle, HandleMode, Interpolation, Key, Overshoot, Track, TrackError,
     TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE, EASE_EXTREMA_SAMPLES, TIME_ACCURACY,
 };
+
+/// The types are `Send + Sync`: a curve's arc table is built once, on first use, behind a
+/// `std::sync::OnceLock`, so curves and animations may be shared between threads. Checked
+/// when the crate compiles.
+const _: () = {
+    const fn send_sync<T: Send + Sync>() {}
+    send_sync::<Curve>();
+    send_sync::<Animation>();
+    send_sync::<Track>();
+    send_sync::<Ease>();
+    send_sync::<Spring>();
+    send_sync::<Segment>();
+};
