@@ -12,16 +12,13 @@
 //! path and carries it on around a closed one. Rotations and channels are evaluated at the
 //! same segment and local `t` as the position, so they share the path's kind and timing.
 
-use crate::curve::{Curve, MAX_COORDINATE};
+use crate::curve::Curve;
 use crate::ease::Ease;
 use crate::export::number::Num;
 use crate::geom::numeric::halve_until;
 use crate::kinds::Kind;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
-use crate::spec::curve::{build, coordinate};
-use crate::spec::data::{self, Data, Fields};
-use crate::spec::error::{finite, SpecError};
-use crate::spec::{at_most, CurveSpec, MAX_POINTS};
+use crate::spec::error::SpecError;
 use glam::{DQuat, DVec3};
 
 /// How the object's progress maps onto the path.
@@ -55,147 +52,6 @@ pub enum Orient {
     Path,
 }
 
-/// A keyed value: a number or a vector of numbers.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Value {
-    Scalar(f64),
-    Vector(Vec<f64>),
-}
-
-impl Value {
-    fn as_slice(&self) -> &[f64] {
-        match self {
-            Value::Scalar(x) => std::slice::from_ref(x),
-            Value::Vector(v) => v,
-        }
-    }
-
-    /// Per-point values at `field`: numbers, or arrays of numbers; `None` for null.
-    fn read_all(field: &str, d: Data) -> Result<Option<Vec<Value>>, SpecError> {
-        match d {
-            Data::Null => Ok(None),
-            Data::Numbers(v) => Ok(Some(v.into_iter().map(Value::Scalar).collect())),
-            Data::Rows { width, values } => Ok(Some(
-                values
-                    .chunks_exact(width)
-                    .map(|r| Value::Vector(r.to_vec()))
-                    .collect(),
-            )),
-            Data::Array(items) => {
-                let mut out = Vec::with_capacity(items.len());
-                for (i, item) in items.into_iter().enumerate() {
-                    out.push(match item {
-                        Data::Number(x) => Value::Scalar(x),
-                        Data::Numbers(v) => Value::Vector(v),
-                        d => {
-                            let field = format!("{field}[{i}]");
-                            return Err(data::invalid(
-                                &field,
-                                &d,
-                                "a number or an array of numbers",
-                            ));
-                        }
-                    });
-                }
-                Ok(Some(out))
-            }
-            d => Err(data::invalid(field, &d, "an array, one value per point")),
-        }
-    }
-}
-
-/// An animation: `{ path, duration, keyTimes?, speed?, ease?, loop?, orient?, rotations?, channels? }`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AnimationSpec {
-    pub path: CurveSpec,
-    pub duration: f64,
-    pub key_times: Option<Vec<f64>>,
-    pub speed: Speed,
-    pub ease: Option<Ease>,
-    /// `loop` in specs.
-    pub looping: LoopMode,
-    pub orient: Orient,
-    pub rotations: Option<Vec<Value>>,
-    /// Named channels, in the order given.
-    pub channels: Option<Vec<(String, Vec<Value>)>>,
-}
-
-impl AnimationSpec {
-    /// The fields an animation spec may have (see [`CurveSpec::FIELDS`]).
-    pub const FIELDS: &'static [&'static str] = &[
-        "path",
-        "duration",
-        "keyTimes",
-        "speed",
-        "ease",
-        "loop",
-        "orient",
-        "rotations",
-        "channels",
-    ];
-
-    /// Read a spec, naming the bad field (`path.points[1]`, `keyTimes`), or `spec` for the
-    /// object itself.
-    pub fn from_data(d: Data) -> Result<Self, SpecError> {
-        Self::read(d).map_err(|e| e.or_whole("spec"))
-    }
-
-    fn read(d: Data) -> Result<Self, SpecError> {
-        let what = "an animation spec object { path, duration, … }";
-        let mut f = Fields::new(d, Self::FIELDS, what)?;
-        // Every list is counted before any is read (reading copies them, rotations and
-        // channels one value at a time). A closed path of MAX_POINTS points has one key time
-        // more.
-        let key_times = f.take("keyTimes");
-        at_most("keyTimes", &key_times, MAX_POINTS + 1, "times")?;
-        let rotations = f.take("rotations");
-        at_most("rotations", &rotations, MAX_POINTS, "rotations")?;
-        let channels = f.take("channels");
-        if let Data::Object(fields) = &channels {
-            for (name, values) in fields {
-                at_most(&format!("channels.{name}"), values, MAX_POINTS, "values")?;
-            }
-        }
-        let path = CurveSpec::read(f.require("path")?).map_err(|e| e.within("path"))?;
-        let duration = data::number("duration", f.require("duration")?)?.unwrap_or(f64::NAN);
-        let speeds = [("keyed", Speed::Keyed), ("constant", Speed::Constant)];
-        let loops = [
-            ("once", LoopMode::Once),
-            ("repeat", LoopMode::Repeat),
-            ("pingpong", LoopMode::Pingpong),
-        ];
-        let orients = [("fixed", Orient::Fixed), ("path", Orient::Path)];
-        let ease = match f.take("ease") {
-            Data::Null => None,
-            d => Some(Ease::from_data(d)?),
-        };
-        let channels = match channels {
-            Data::Null => None,
-            Data::Object(fields) => {
-                let mut out = Vec::with_capacity(fields.len());
-                for (name, values) in fields {
-                    let field = format!("channels.{name}");
-                    let values = Value::read_all(&field, values)?;
-                    out.push((name, values.unwrap_or_default()));
-                }
-                Some(out)
-            }
-            d => return Err(data::invalid("channels", &d, "an object { name: values }")),
-        };
-        Ok(AnimationSpec {
-            path,
-            duration,
-            key_times: data::numbers("keyTimes", key_times)?,
-            speed: data::choice("speed", f.take("speed"), &speeds)?.unwrap_or_default(),
-            ease,
-            looping: data::choice("loop", f.take("loop"), &loops)?.unwrap_or_default(),
-            orient: data::choice("orient", f.take("orient"), &orients)?.unwrap_or_default(),
-            rotations: Value::read_all("rotations", rotations)?,
-            channels,
-        })
-    }
-}
-
 /// The shortest and longest durations accepted, in seconds: beyond them speeds and key
 /// times lose their meaning in f64.
 pub const MIN_DURATION: f64 = 1e-6;
@@ -217,9 +73,6 @@ pub const JOINT_TIME_ACCURACY: f64 = 1.0 / (1u64 << 44) as f64;
 
 /// The most frames `inbetweens` returns.
 pub const MAX_FRAMES: usize = 1 << 20;
-
-/// The largest quaternion norm error accepted for a "unit" quaternion key.
-pub const UNIT_TOLERANCE: f64 = 1e-6;
 
 /// Frames of the rotation-minimizing table per segment (3D, `orient: "path"`).
 const FRAMES_PER_SEGMENT: usize = 32;
@@ -264,7 +117,8 @@ pub struct Place {
     pub direction: f64,
 }
 
-/// A validated, ready-to-query animation.
+/// A ready-to-query animation: built by [`Animation::from_path`] and the `with_` methods,
+/// or from a spec ([`Animation::new`]).
 #[derive(Clone, Debug)]
 pub struct Animation {
     path: Curve,
@@ -279,243 +133,117 @@ pub struct Animation {
     frames: Vec<DQuat>,
 }
 
-fn increasing(field: &str, v: &[f64], first: f64, last: f64) -> Result<(), SpecError> {
-    // Named only on failure: a name for each of a million times is slow to build.
-    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-        finite(&format!("{field}[{i}]"), v[i])?;
-    }
-    if v[0] != first {
-        return Err(SpecError::new(
-            format!("{field}[0]"),
-            format!("must be 0, got {}", Num(v[0])),
-        ));
-    }
-    let n = v.len();
-    if v[n - 1] != last {
-        let rule = format!("must equal duration ({}), got {}", Num(last), Num(v[n - 1]));
-        return Err(SpecError::new(format!("{field}[{}]", n - 1), rule));
-    }
-    for i in 1..n {
-        if v[i] <= v[i - 1] {
-            let rule = format!(
-                "must be strictly increasing, got {} after {}",
-                Num(v[i]),
-                Num(v[i - 1])
-            );
-            return Err(SpecError::new(format!("{field}[{i}]"), rule));
-        }
-        if v[i] - v[i - 1] < MIN_KEY_GAP * last {
-            let rule = format!(
-                "must be at least {} of the duration after the one before",
-                Num(MIN_KEY_GAP)
-            );
-            return Err(SpecError::new(format!("{field}[{i}]"), rule));
-        }
-    }
-    Ok(())
+/// The timing of an animation: how long a cycle lasts, when the keys are passed, how the
+/// progress maps onto the path, the ease, and what happens after a cycle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Timing {
+    /// One cycle, in seconds: within [[`MIN_DURATION`], [`MAX_DURATION`]].
+    pub duration: f64,
+    /// The time the object passes each joint of the path, `m + 1` for `m` segments: from 0
+    /// to `duration`, increasing by at least [`MIN_KEY_GAP`] of it. `None`: equal steps.
+    pub key_times: Option<Vec<f64>>,
+    /// Keyed or constant speed.
+    pub speed: Speed,
+    /// The ease of each cycle.
+    pub ease: Ease,
+    /// What happens after one cycle.
+    pub looping: LoopMode,
 }
 
+impl Timing {
+    /// One cycle of `duration` seconds, keyed, equal key steps, the linear ease, once.
+    pub fn new(duration: f64) -> Self {
+        Timing {
+            duration,
+            key_times: None,
+            speed: Speed::Keyed,
+            ease: Ease::Linear,
+            looping: LoopMode::Once,
+        }
+    }
+}
+
+/// The typed constructors: they cannot fail, and their preconditions are documented on
+/// [`Timing`] and each method; the spec reader ([`Animation::new`]) checks them all and says
+/// which field breaks which rule.
 impl Animation {
-    pub fn new(spec: &AnimationSpec) -> Result<Animation, SpecError> {
-        let path = Curve::new(&spec.path).map_err(|e| e.within("path"))?;
-        let duration = finite("duration", spec.duration)?;
-        if duration <= 0.0 {
-            return Err(SpecError::new(
-                "duration",
-                format!("must be > 0, got {}", Num(duration)),
-            ));
-        }
-        if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
-            let rule = format!(
-                "must be in [{}, {}] seconds, got {}",
-                Num(MIN_DURATION),
-                Num(MAX_DURATION),
-                Num(duration)
-            );
-            return Err(SpecError::new("duration", rule));
-        }
+    /// The object moved along `path` with `timing`, turned as `orient` says.
+    pub fn from_path(path: Curve, timing: Timing, orient: Orient) -> Animation {
         let m = path.segment_count();
-        let key_times = match &spec.key_times {
-            None => (0..=m).map(|i| duration * i as f64 / m as f64).collect(),
-            Some(kt) => {
-                if kt.len() != m + 1 {
-                    let rule = format!(
-                        "must have one time per key{} ({}), got {}",
-                        if path.is_closed() {
-                            " and one for the return to the first"
-                        } else {
-                            ""
-                        },
-                        m + 1,
-                        kt.len()
-                    );
-                    return Err(SpecError::new("keyTimes", rule));
-                }
-                increasing("keyTimes", kt, 0.0, duration)?;
-                kt.clone()
-            }
-        };
-        let rotations = Self::rotations(spec, &path)?;
-        let mut channels = Vec::new();
-        for (name, values) in spec.channels.iter().flatten() {
-            channels.push(Self::channel(spec, name, values)?);
-        }
+        let Timing {
+            duration,
+            key_times,
+            speed,
+            ease,
+            looping,
+        } = timing;
+        let key_times =
+            key_times.unwrap_or_else(|| (0..=m).map(|i| duration * i as f64 / m as f64).collect());
         let mut anim = Animation {
             path,
             duration,
             key_times,
-            speed: spec.speed,
-            ease: spec.ease.unwrap_or(Ease::Linear),
-            looping: spec.looping,
-            orient: spec.orient,
-            rotations,
-            channels,
+            speed,
+            ease,
+            looping,
+            orient,
+            rotations: Rotations::None,
+            channels: Vec::new(),
             frames: Vec::new(),
         };
         if anim.orient == Orient::Path && anim.path.dim() == 3 {
             anim.frames = anim.frame_table();
         }
-        Ok(anim)
+        anim
     }
 
-    /// A curve of the path's kind and options through per-point values (hermite, which has
-    /// no tangents for them, gives them Catmull-Rom's).
-    fn keyed_curve(
-        spec: &AnimationSpec,
+    /// 2D key rotations: one angle in radians per point of the path, unwrapped (each turn
+    /// the shorter way round) and interpolated like the path.
+    pub fn with_angles(mut self, angles: &[f64]) -> Animation {
+        let n = angles.len();
+        let mut un = unwrap_angles(angles);
+        // A closed path carries its winding (a whole number of turns) separately, as
+        // `winding · u`, so that the angle curve itself is periodic.
+        let winding = if self.path.is_closed() {
+            let last = un[n - 1];
+            last + wrap_angle(un[0] - last) - un[0]
+        } else {
+            0.0
+        };
+        for (i, a) in un.iter_mut().enumerate() {
+            *a -= winding * i as f64 / n as f64;
+        }
+        let pts: Vec<DVec3> = un.iter().map(|a| DVec3::new(*a, 0.0, 0.0)).collect();
+        let curve = self.path.keyed(&pts, 1);
+        self.rotations = Rotations::Angles { curve, winding };
+        self
+    }
+
+    /// 3D key rotations: one unit quaternion per point of a path through its points (not
+    /// Bézier or B-spline), interpolated by slerp (linear paths) or the quaternion spline.
+    pub fn with_quaternions(mut self, keys: &[DQuat]) -> Animation {
+        let quats: Vec<DQuat> = keys.iter().map(|q| q.normalize()).collect();
+        let smooth = self.path.kind() != Kind::Linear;
+        self.rotations = Rotations::Quats(QuatSpline::new(&quats, self.path.is_closed(), smooth));
+        self
+    }
+
+    /// A keyed channel `name`: one value of `dim` components (1 to 3) per point of the path,
+    /// interpolated like the path; `scalar` says whether it reads as a number or a vector.
+    pub fn with_channel(
+        mut self,
+        name: &str,
         values: &[DVec3],
         dim: usize,
-        field: &str,
-    ) -> Result<Curve, SpecError> {
-        let mut s = spec.path.clone();
-        if s.kind == Kind::Hermite {
-            s.kind = Kind::CatmullRom;
-        }
-        build(&s, values, None, dim).map_err(|e| e.within(field))
-    }
-
-    fn rotations(spec: &AnimationSpec, path: &Curve) -> Result<Rotations, SpecError> {
-        let Some(keys) = &spec.rotations else {
-            return Ok(Rotations::None);
-        };
-        let n = spec.path.point_count();
-        if keys.len() != n {
-            let rule = format!("must have one rotation per point ({n}), got {}", keys.len());
-            return Err(SpecError::new("rotations", rule));
-        }
-        if path.dim() == 2 {
-            let mut angles = Vec::with_capacity(n);
-            for (i, k) in keys.iter().enumerate() {
-                match k {
-                    Value::Scalar(a) if a.is_finite() && a.abs() <= MAX_COORDINATE => {
-                        angles.push(*a)
-                    }
-                    Value::Scalar(a) => {
-                        coordinate(&format!("rotations[{i}]"), *a)?;
-                    }
-                    Value::Vector(_) => {
-                        let rule = "a 2D rotation is an angle in radians";
-                        return Err(SpecError::new(format!("rotations[{i}]"), rule));
-                    }
-                }
-            }
-            let mut un = unwrap_angles(&angles);
-            let closed = path.is_closed();
-            // A closed path carries its winding (a whole number of turns) separately, as
-            // `winding · u`, so that the angle curve itself is periodic.
-            let winding = if closed {
-                let last = un[n - 1];
-                last + wrap_angle(un[0] - last) - un[0]
-            } else {
-                0.0
-            };
-            for (i, a) in un.iter_mut().enumerate() {
-                *a -= winding * i as f64 / n as f64;
-            }
-            let pts: Vec<DVec3> = un.iter().map(|a| DVec3::new(*a, 0.0, 0.0)).collect();
-            let curve = Self::keyed_curve(spec, &pts, 1, "rotations")?;
-            return Ok(Rotations::Angles { curve, winding });
-        }
-        if !spec.path.kind.is_interpolating() {
-            let rule =
-                "3D rotations need a path through its keys (linear, hermite, catmull-rom, natural)";
-            return Err(SpecError::new("rotations", rule));
-        }
-        let smooth = spec.path.kind != Kind::Linear;
-        let mut quats = Vec::with_capacity(n);
-        for (i, k) in keys.iter().enumerate() {
-            // Named only on failure.
-            let field = || format!("rotations[{i}]");
-            let v = match k {
-                Value::Vector(v) if v.len() == 4 => v,
-                _ => {
-                    return Err(SpecError::new(
-                        field(),
-                        "a 3D rotation is a unit quaternion [x, y, z, w]",
-                    ))
-                }
-            };
-            if let Some(j) = v.iter().position(|x| !x.is_finite()) {
-                finite(&format!("{}[{j}]", field()), v[j])?;
-            }
-            let q = DQuat::from_xyzw(v[0], v[1], v[2], v[3]);
-            if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
-                let rule = format!(
-                    "must be a unit quaternion (|q| = 1 ± {}), got |q| = {}",
-                    Num(UNIT_TOLERANCE),
-                    Num(q.length())
-                );
-                return Err(SpecError::new(field(), rule));
-            }
-            quats.push(q.normalize());
-        }
-        Ok(Rotations::Quats(QuatSpline::new(
-            &quats,
-            path.is_closed(),
-            smooth,
-        )))
-    }
-
-    fn channel(spec: &AnimationSpec, name: &str, values: &[Value]) -> Result<Channel, SpecError> {
-        let field = format!("channels.{name}");
-        let n = spec.path.point_count();
-        if values.len() != n {
-            let rule = format!("must have one value per point ({n}), got {}", values.len());
-            return Err(SpecError::new(field, rule));
-        }
-        let dim = values[0].as_slice().len();
-        if !(1..=3).contains(&dim) {
-            return Err(SpecError::new(
-                format!("{field}[0]"),
-                format!("must have 1 to 3 components, got {dim}"),
-            ));
-        }
-        let scalar = matches!(values[0], Value::Scalar(_));
-        let mut pts = Vec::with_capacity(n);
-        for (i, v) in values.iter().enumerate() {
-            let s = v.as_slice();
-            if s.len() != dim || matches!(v, Value::Scalar(_)) != scalar {
-                return Err(SpecError::new(
-                    format!("{field}[{i}]"),
-                    format!("must be like {field}[0]"),
-                ));
-            }
-            let mut p = [0.0; 3];
-            for (j, &x) in s.iter().enumerate() {
-                // Named only on failure.
-                p[j] = if x.is_finite() && x.abs() <= MAX_COORDINATE {
-                    x
-                } else {
-                    coordinate(&format!("{field}[{i}]"), x)?
-                };
-            }
-            pts.push(DVec3::from_array(p));
-        }
-        let curve = Self::keyed_curve(spec, &pts, dim, &field)?;
-        Ok(Channel {
+        scalar: bool,
+    ) -> Animation {
+        let curve = self.path.keyed(values, dim);
+        self.channels.push(Channel {
             name: name.to_string(),
             scalar,
             curve,
-        })
+        });
+        self
     }
 
     /// Rotation-minimizing frames at `FRAMES_PER_SEGMENT` steps of `u` per segment, at most
@@ -805,20 +533,15 @@ impl Animation {
         self.frames[k].slerp(self.frames[k + 1], x - k as f64)
     }
 
-    /// The frame times `k / fps` of one cycle, `k = 0 … ⌈duration · fps⌉ − 1`.
-    pub fn frame_times(&self, fps: f64) -> Result<Vec<f64>, SpecError> {
-        if !(fps.is_finite() && fps > 0.0) {
-            return Err(SpecError::new(
-                "fps",
-                format!("must be a finite number > 0, got {}", Num(fps)),
-            ));
-        }
+    /// The frame times `k / fps` of one cycle, `k = 0 … ⌈duration · fps⌉ − 1`, for a
+    /// finite `fps > 0`; `None` when they would be more than [`MAX_FRAMES`]. (The checked
+    /// form, naming `fps`, is [`Animation::frame_times`].)
+    pub fn try_frame_times(&self, fps: f64) -> Option<Vec<f64>> {
         let count = (self.duration * fps).ceil();
         if count > MAX_FRAMES as f64 {
-            let rule = format!("too high for this duration: more than {MAX_FRAMES} frames");
-            return Err(SpecError::new("fps", rule));
+            return None;
         }
-        Ok((0..count as usize).map(|k| k as f64 / fps).collect())
+        Some((0..count as usize).map(|k| k as f64 / fps).collect())
     }
 
     /// CSS `@keyframes` named `name` that move an element along one cycle: `translate`

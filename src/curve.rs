@@ -67,6 +67,8 @@ pub struct Curve {
     kind: Kind,
     dim: usize,
     closed: bool,
+    /// The kind's options, for curves of the same kind through other values ([`Curve::keyed`]).
+    options: Options,
     segments: Vec<Segment>,
     size: f64,
     /// The largest coordinate magnitude of the control points.
@@ -252,7 +254,20 @@ impl Curve {
                 3
             }
         });
-        Curve::from_segments(kind, dim, closed, segments)
+        let mut curve = Curve::from_segments(kind, dim, closed, segments);
+        curve.options = options;
+        curve
+    }
+
+    /// A curve of this one's kind and options through other values, one per point of this
+    /// curve (an animation's rotations and channels), with `dim` coordinates going out.
+    /// Hermite, which has no tangents for them, gives them Catmull-Rom's.
+    pub(crate) fn keyed(&self, values: &[DVec3], dim: usize) -> Curve {
+        let kind = match self.kind {
+            Kind::Hermite => Kind::CatmullRom,
+            k => k,
+        };
+        Curve::of_kind(kind, values, &[], self.closed, self.options, Some(dim))
     }
 
     /// The same curve with `dim` coordinates going out (1 to 3: animation channels use 1);
@@ -280,6 +295,7 @@ impl Curve {
             kind,
             dim,
             closed,
+            options: Options::default(),
             segments,
             size: lo.distance(hi),
             magnitude: lo.abs().max(hi.abs()).max_element(),

@@ -40,9 +40,8 @@ mod track;
 pub mod wasm;
 
 pub use animation::{
-    Animation, AnimationSpec, LoopMode, Orient, Place, Speed, Value, CSS_POSITION_TOLERANCE,
-    JOINT_GRID, JOINT_TIME_ACCURACY, MAX_DURATION, MAX_FRAMES, MIN_DURATION, MIN_KEY_GAP,
-    UNIT_TOLERANCE,
+    Animation, LoopMode, Orient, Place, Speed, Timing, CSS_POSITION_TOLERANCE, JOINT_GRID,
+    JOINT_TIME_ACCURACY, MAX_DURATION, MAX_FRAMES, MIN_DURATION, MIN_KEY_GAP,
 };
 pub use arclen::{ArcTable, ARC_ACCURACY};
 pub use curve::{
@@ -55,10 +54,11 @@ pub use geom::cubic::CubicBez;
 pub use geom::nearest::NEAREST_ACCURACY;
 pub use geom::segment::Segment;
 pub use kinds::Kind;
+pub use rotation::UNIT_TOLERANCE;
 pub use rotation::{QuatMode, QuatSpline};
 pub use spec::data::Data;
 pub use spec::error::SpecError;
-pub use spec::{CurveSpec, MAX_POINTS};
+pub use spec::{AnimationSpec, CurveSpec, Value, MAX_POINTS};
 pub use spring::Spring;
 pub use subdivision::{
     Leaf, MAX_DEPTH as MAX_FLATTEN_DEPTH, MAX_FLATTEN_POINTS, MIN_RELATIVE_TOLERANCE,

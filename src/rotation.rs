@@ -12,6 +12,14 @@
 use glam::{DMat3, DQuat, DVec3, DVec4};
 use std::f64::consts::{PI, TAU};
 
+/// The largest quaternion norm error accepted for a "unit" quaternion key.
+pub const UNIT_TOLERANCE: f64 = 1e-6;
+
+/// Whether `q` is a unit quaternion to within [`UNIT_TOLERANCE`].
+pub fn is_unit(q: DQuat) -> bool {
+    (q.length() - 1.0).abs() <= UNIT_TOLERANCE
+}
+
 /// `a` wrapped into `(−π, π]`.
 pub fn wrap_angle(a: f64) -> f64 {
     let r = a.rem_euclid(TAU);

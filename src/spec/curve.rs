@@ -206,25 +206,40 @@ pub(crate) fn build(
         clamped,
         ..Options::default()
     };
-    if spec.kind == Kind::CatmullRom {
-        let alpha = finite("alpha", spec.alpha.unwrap_or(0.0))?;
-        if !(0.0..=1.0).contains(&alpha) {
-            return Err(SpecError::new(
-                "alpha",
-                format!("must be in [0, 1], got {}", Num(alpha)),
-            ));
+    match spec.kind {
+        Kind::CatmullRom => options.catmull_rom = catmull_rom(spec)?,
+        // Unchecked: hermite has no use for them, unless an animation gives its rotations
+        // and channels Catmull-Rom curves, and checks them then.
+        Kind::Hermite => {
+            options.catmull_rom = CatmullRom {
+                alpha: spec.alpha.unwrap_or(0.0),
+                tension: spec.tension.unwrap_or(0.0),
+            }
         }
-        let tension = finite("tension", spec.tension.unwrap_or(0.0))?;
-        if !(-1.0..=1.0).contains(&tension) {
-            return Err(SpecError::new(
-                "tension",
-                format!("must be in [-1, 1], got {}", Num(tension)),
-            ));
-        }
-        options.catmull_rom = CatmullRom { alpha, tension };
+        _ => {}
     }
     let curve = Curve::of_kind(spec.kind, points, tangents, closed, options, Some(dim));
     Ok(curve)
+}
+
+/// The Catmull-Rom options of `spec`, checked: `alpha` in [0, 1] (default 0), `tension` in
+/// [-1, 1] (default 0).
+pub(crate) fn catmull_rom(spec: &CurveSpec) -> Result<CatmullRom, SpecError> {
+    let alpha = finite("alpha", spec.alpha.unwrap_or(0.0))?;
+    if !(0.0..=1.0).contains(&alpha) {
+        return Err(SpecError::new(
+            "alpha",
+            format!("must be in [0, 1], got {}", Num(alpha)),
+        ));
+    }
+    let tension = finite("tension", spec.tension.unwrap_or(0.0))?;
+    if !(-1.0..=1.0).contains(&tension) {
+        return Err(SpecError::new(
+            "tension",
+            format!("must be in [-1, 1], got {}", Num(tension)),
+        ));
+    }
+    Ok(CatmullRom { alpha, tension })
 }
 
 /// The rule that `n` points of `kind` break, naming `points`: `"points: bezier needs 3m + 1

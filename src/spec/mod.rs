@@ -4,10 +4,13 @@
 //! path of a field of the wrong type; unknown fields are rejected. Building a
 //! [`crate::Curve`] from a spec checks the rest.
 
+pub(crate) mod animation;
 pub(crate) mod curve;
 pub(crate) mod data;
+pub(crate) mod ease;
 pub(crate) mod error;
 
+pub use animation::{AnimationSpec, Value};
 pub use curve::CurveSpec;
 use data::Data;
 use error::SpecError;

@@ -2,7 +2,8 @@
 //! returns states as `Float64Array`s, or as views of the view arena (`view`).
 
 use super::{args, coords, err, set, view, MAX_TIMES, MAX_VIEW_TIMES};
-use crate::animation::{Animation, AnimationSpec};
+use crate::animation::Animation;
+use crate::spec::AnimationSpec;
 use js_sys::{Float64Array, Object};
 use wasm_bindgen::prelude::*;
 

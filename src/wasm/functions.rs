@@ -1,12 +1,11 @@
 //! The exported functions: eases, bases, quaternions.
 
 use super::{args, err, MAX_EASE_SAMPLES, MAX_QUATERNION_KEYS};
-use crate::animation::UNIT_TOLERANCE;
 use crate::ease::Ease;
 use crate::export::number::Num;
 use crate::geom::basis::Basis;
 use crate::kinds::Kind;
-use crate::rotation::{interpolate, QuatMode};
+use crate::rotation::{interpolate, is_unit, QuatMode};
 use crate::spec::error::SpecError;
 use glam::DQuat;
 use js_sys::Array;
@@ -57,7 +56,7 @@ pub fn interpolate_quaternions(
     let mut qs = Vec::with_capacity(keys.len() / 4);
     for (i, c) in keys.chunks_exact(4).enumerate() {
         let q = DQuat::from_xyzw(c[0], c[1], c[2], c[3]);
-        if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
+        if !is_unit(q) {
             return Err(err(SpecError::new(
                 format!("keys[{i}]"),
                 "must be a unit quaternion",
