@@ -258,7 +258,7 @@ impl Animation {
 
     /// The path's tangent direction at `u`, falling back to the neighbourhood where it vanishes.
     fn tangent(&self, u: f64) -> DVec3 {
-        let d = self.path.derivative_at(u, 1);
+        let d = self.path.deriv(u);
         if d.length_squared() > 0.0 {
             return d;
         }

@@ -372,13 +372,17 @@ impl Curve {
         self.segments[i].eval(t)
     }
 
-    /// `dQ/dt` (order 1) or `d²Q/dt²` (order 2) of the segment that holds `u`.
-    pub fn derivative_at(&self, u: f64, order: u8) -> DVec3 {
+    /// `dQ/dt` at `u`: the derivative in the local `t` of the segment that holds `u` (see
+    /// the module's conventions for joints).
+    pub fn deriv(&self, u: f64) -> DVec3 {
         let (i, t) = self.locate(u);
-        match order {
-            1 => self.segments[i].deriv(t),
-            _ => self.segments[i].deriv2(t),
-        }
+        self.segments[i].deriv(t)
+    }
+
+    /// `d²Q/dt²` at `u`, as for [`Curve::deriv`].
+    pub fn deriv2(&self, u: f64) -> DVec3 {
+        let (i, t) = self.locate(u);
+        self.segments[i].deriv2(t)
     }
 
     /// The curvature vector `κ N = (Q′ × Q″) × Q′ / |Q′|⁴` at `u` (zero where the speed is).

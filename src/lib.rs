@@ -61,7 +61,7 @@ pub use spec::error::SpecError;
 pub use spec::{AnimationSpec, CurveSpec, Value, MAX_POINTS};
 pub use spring::Spring;
 pub use subdivision::{
-    Leaf, MAX_DEPTH as MAX_FLATTEN_DEPTH, MAX_FLATTEN_POINTS, MIN_RELATIVE_TOLERANCE,
+    FlattenError, Leaf, MAX_DEPTH as MAX_FLATTEN_DEPTH, MAX_FLATTEN_POINTS, MIN_RELATIVE_TOLERANCE,
 };
 pub use track::{
     Extrapolation, Handle, HandleMode, Interpolation, Key, Overshoot, Track, TrackError,

@@ -29,8 +29,8 @@
 use crate::curve::Curve;
 use crate::export::number::Num;
 use crate::geom::segment::{sort_breaks, Segment};
-use crate::spec::error::SpecError;
 use glam::DVec3;
+use std::fmt;
 
 /// The deepest [`Curve::flatten`] splits a segment: pieces of `2⁻²⁴` of a segment.
 pub const MAX_DEPTH: u32 = 24;
@@ -62,27 +62,44 @@ pub struct Leaf {
     pub to: DVec3,
 }
 
-fn too_many(field: &str) -> SpecError {
-    SpecError::new(
-        field,
-        format!("too small for this curve: the polyline would exceed {MAX_FLATTEN_POINTS} points"),
-    )
+/// A flattening refused: its argument (`field`, `"epsilon"` or `"tolerance"`) is not a
+/// finite number > 0, or too small for the curve (a tolerance below
+/// [`MIN_RELATIVE_TOLERANCE`] of its size, or a polyline of more than
+/// [`MAX_FLATTEN_POINTS`] points); `rule` says which, as `"field: rule"` when displayed.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct FlattenError {
+    /// The argument: `"epsilon"` or `"tolerance"`.
+    pub field: &'static str,
+    /// What it must be.
+    pub rule: String,
 }
 
-fn positive(field: &str, x: f64) -> Result<f64, SpecError> {
+impl fmt::Display for FlattenError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        write!(f, "{}: {}", self.field, self.rule)
+    }
+}
+
+impl std::error::Error for FlattenError {}
+
+fn too_many(field: &'static str) -> FlattenError {
+    let rule =
+        format!("too small for this curve: the polyline would exceed {MAX_FLATTEN_POINTS} points");
+    FlattenError { field, rule }
+}
+
+fn positive(field: &'static str, x: f64) -> Result<f64, FlattenError> {
     if x.is_finite() && x > 0.0 {
         Ok(x)
     } else {
-        Err(SpecError::new(
-            field,
-            format!("must be a finite number > 0, got {}", Num(x)),
-        ))
+        let rule = format!("must be a finite number > 0, got {}", Num(x));
+        Err(FlattenError { field, rule })
     }
 }
 
 impl Curve {
     /// The leaves of the flatness recursion with ratio `1 + epsilon`, in curve order.
-    pub fn flatten_tree(&self, epsilon: f64) -> Result<Vec<Leaf>, SpecError> {
+    pub fn flatten_tree(&self, epsilon: f64) -> Result<Vec<Leaf>, FlattenError> {
         let eps = positive("epsilon", epsilon)?;
         let tiny = eps * self.size() / 1024.0;
         let mut leaves = Vec::new();
@@ -119,7 +136,7 @@ impl Curve {
     }
 
     /// The polyline of [`Curve::flatten_tree`]: the first point, then each leaf's end.
-    pub fn flatten(&self, epsilon: f64) -> Result<Vec<DVec3>, SpecError> {
+    pub fn flatten(&self, epsilon: f64) -> Result<Vec<DVec3>, FlattenError> {
         let leaves = self.flatten_tree(epsilon)?;
         let mut out = Vec::with_capacity(leaves.len() + 1);
         out.push(self.segments()[0].bez.p0);
@@ -129,7 +146,7 @@ impl Curve {
 
     /// A polyline within `tolerance` (in the points' units) of the curve, with close to the
     /// fewest segments; see the module documentation.
-    pub fn flatten_tolerance(&self, tolerance: f64) -> Result<Vec<DVec3>, SpecError> {
+    pub fn flatten_tolerance(&self, tolerance: f64) -> Result<Vec<DVec3>, FlattenError> {
         let tol = positive("tolerance", tolerance)?;
         if tol < MIN_RELATIVE_TOLERANCE * self.size() {
             let rule = format!(
@@ -138,7 +155,10 @@ impl Curve {
                 Num(self.size()),
                 Num(tol)
             );
-            return Err(SpecError::new("tolerance", rule));
+            return Err(FlattenError {
+                field: "tolerance",
+                rule,
+            });
         }
         // Wang's formula bounds the chords of equal steps of t from above, cheaply; only when
         // it passes the cap are the estimates needed before the work.
@@ -336,7 +356,7 @@ fn segment_polyline(
     dim: usize,
     budget: usize,
     out: &mut Vec<DVec3>,
-) -> Result<(), SpecError> {
+) -> Result<(), FlattenError> {
     // Start a little above the estimate: the κL²/8 model is asymptotic, and a first try
     // that passes saves a second pass over the segment.
     let first = (estimate(table, tol) * START_MARGIN).ceil().max(1.0);

@@ -375,11 +375,11 @@ fn path_orientation_follows_the_tangent_in_2d() {
     .unwrap();
     let mut s = Vec::new();
     a.state_into(0.0, &mut s);
-    let d = a.path().derivative_at(0.0, 1);
+    let d = a.path().deriv(0.0);
     assert!((s[2] - d.y.atan2(d.x)).abs() < 1e-12);
     s.clear();
     a.state_into(2.0, &mut s);
-    let d = a.path().derivative_at(1.0, 1);
+    let d = a.path().deriv(1.0);
     assert!(
         (s[2] - (d.y.atan2(d.x) + 1.0)).abs() < 1e-12,
         "key rotation on top"

@@ -115,7 +115,7 @@ fn finite(v: DVec3) -> bool {
 /// Every query on a built curve, with finite arguments (the binding rejects the others).
 fn exercise(c: &Curve, u: f64, count: usize, p: DVec3) -> Result<(), TestCaseError> {
     prop_assert!(finite(c.point_at(u)));
-    prop_assert!(finite(c.derivative_at(u, 1)) && finite(c.derivative_at(u, 2)));
+    prop_assert!(finite(c.deriv(u)) && finite(c.deriv2(u)));
     let mut out = Vec::new();
     c.sample_into(count, &mut out);
     prop_assert!(out.iter().all(|x| x.is_finite()));

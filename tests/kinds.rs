@@ -135,9 +135,9 @@ fn hermite_meets_positions_and_tangents() {
     let c = Curve::new(&s).unwrap();
     close(c.point_at(0.0), v2(0.0, 0.0), 0.0);
     close(c.point_at(0.5), v2(4.0, 0.0), 0.0);
-    close(c.derivative_at(0.0, 1), v2(3.0, 3.0), 1e-14);
-    close(c.derivative_at(0.5, 1), v2(0.0, 2.0), 1e-14);
-    close(c.derivative_at(1.0, 1), v2(-1.0, 0.0), 1e-14);
+    close(c.deriv(0.0), v2(3.0, 3.0), 1e-14);
+    close(c.deriv(0.5), v2(0.0, 2.0), 1e-14);
+    close(c.deriv(1.0), v2(-1.0, 0.0), 1e-14);
     // Closed form of the first segment at t = ½: h00 = h01 = ½, h10 = ⅛, h11 = −⅛.
     let want =
         0.5 * v2(0.0, 0.0) + 0.5 * v2(4.0, 0.0) + 0.125 * v2(3.0, 3.0) - 0.125 * v2(0.0, 2.0);
@@ -201,16 +201,16 @@ fn catmull_rom_tangents_and_ends() {
     for (i, k) in KEYS.iter().enumerate() {
         close(c.point_at(i as f64 / m), v2(k[0], k[1]), 1e-14);
     }
-    close(c.derivative_at(0.0, 1), v2(2.0, 3.0), 1e-14);
-    close(c.derivative_at(1.0, 1), v2(2.0, 3.0), 1e-14);
+    close(c.deriv(0.0), v2(2.0, 3.0), 1e-14);
+    close(c.deriv(1.0), v2(2.0, 3.0), 1e-14);
     // Interior tangent at key 2: (C3 − C1)/2.
-    close(c.derivative_at(2.0 / m, 1), v2(2.0, -1.25), 1e-14);
+    close(c.deriv(2.0 / m), v2(2.0, -1.25), 1e-14);
     // Tension 1 makes every tangent zero.
     let mut s = CurveSpec::from_2d(Kind::CatmullRom, &KEYS);
     s.tension = Some(1.0);
     let tight = Curve::new(&s).unwrap();
     close(
-        tight.derivative_at(0.4, 1) * 0.0 + tight.derivative_at(2.0 / m, 1),
+        tight.deriv(0.4) * 0.0 + tight.deriv(2.0 / m),
         DVec3::ZERO,
         1e-14,
     );
@@ -240,7 +240,7 @@ fn repeated_points_give_no_nan() {
             let c = Curve::new(&s).unwrap();
             for k in 0..=100 {
                 assert!(c.point_at(k as f64 / 100.0).is_finite(), "alpha {alpha}");
-                assert!(c.derivative_at(k as f64 / 100.0, 2).is_finite());
+                assert!(c.deriv2(k as f64 / 100.0).is_finite());
             }
         }
     }
@@ -260,8 +260,8 @@ fn natural_spline_solves_its_system() {
         close(c.point_at(i as f64 / m), v2(k[0], k[1]), 1e-14);
     }
     let size = c.size();
-    close(c.derivative_at(0.0, 2), DVec3::ZERO, 1e-12 * size);
-    close(c.derivative_at(1.0, 2), DVec3::ZERO, 1e-12 * size);
+    close(c.deriv2(0.0), DVec3::ZERO, 1e-12 * size);
+    close(c.deriv2(1.0), DVec3::ZERO, 1e-12 * size);
     for j in c.continuity() {
         assert_eq!(j.class, Continuity::C2, "{j:?}");
     }
@@ -289,7 +289,7 @@ fn periodic_natural_spline_is_symmetric_on_a_regular_polygon() {
     let theta = std::f64::consts::TAU / n as f64;
     let want = 6.0 * theta.sin() / (4.0 + 2.0 * theta.cos());
     for (i, key) in poly.iter().enumerate() {
-        let d = c.derivative_at(i as f64 / n as f64, 1);
+        let d = c.deriv(i as f64 / n as f64);
         assert!((d.length() - want).abs() < 1e-14, "{}", d.length());
         assert!(d.dot(v2(key[0], key[1])).abs() < 1e-14);
     }
@@ -441,7 +441,7 @@ fn nearest_finds_the_closest_point() {
         let (u, d) = cr.nearest(p);
         let q = cr.point_at(u);
         assert!((q.distance(p) - d).abs() < 1e-12);
-        let tan = cr.derivative_at(u, 1).normalize();
+        let tan = cr.deriv(u).normalize();
         assert!((q - p).normalize().dot(tan).abs() < 1e-9, "{p}");
         for k in 0..=2000 {
             assert!(cr.point_at(k as f64 / 2000.0).distance(p) >= d - 1e-12);

@@ -367,11 +367,7 @@ mod tests {
             assert!(d * d <= d_exact * d_exact + ACC * s * s, "{d} vs {d_exact}");
             // A simple minimum: d² − d_min² ≈ f′(t*) δt² with f′ = |Q′|² + (Q − p)·Q″, so the
             // bound on d² bounds δt (measured: 1e-16).
-            let (q, d1, d2) = (
-                c.point_at(u) - p,
-                c.derivative_at(u, 1),
-                c.derivative_at(u, 2),
-            );
+            let (q, d1, d2) = (c.point_at(u) - p, c.deriv(u), c.deriv2(u));
             let fp = d1.length_squared() + q.dot(d2);
             assert!(
                 (u - u_exact).abs() <= s * (ACC / fp).sqrt(),

@@ -1,6 +1,7 @@
 //! The one error type: a specification that breaks a rule, naming the field.
 
 use crate::export::number::Num;
+use crate::subdivision::FlattenError;
 use std::fmt;
 
 /// A rejected specification or argument: `field` names what was wrong (`points[3][1]`,
@@ -50,6 +51,12 @@ impl fmt::Display for SpecError {
 }
 
 impl std::error::Error for SpecError {}
+
+impl From<FlattenError> for SpecError {
+    fn from(e: FlattenError) -> Self {
+        SpecError::new(e.field, e.rule)
+    }
+}
 
 /// `Ok(x)` when `x` is finite, else an error naming `field`.
 pub fn finite(field: &str, x: f64) -> Result<f64, SpecError> {

@@ -78,10 +78,12 @@ impl JsCurve {
     ) -> Result<Vec<f64>, JsError> {
         let u = args::number(u, "u")?;
         let order = args::count(order, "order", 1, 2)?;
-        Ok(coords(
-            self.inner.derivative_at(u, order as u8),
-            self.inner.dim(),
-        ))
+        let d = if order == 1 {
+            self.inner.deriv(u)
+        } else {
+            self.inner.deriv2(u)
+        };
+        Ok(coords(d, self.inner.dim()))
     }
 
     /// `count` points at `u = k/(count − 1)`, interleaved; `count` an integer in [2, 2^22].
@@ -207,7 +209,7 @@ impl JsCurve {
         #[wasm_bindgen(unchecked_param_type = "number")] epsilon: &JsValue,
     ) -> Result<Vec<f64>, JsError> {
         let epsilon = args::any_number(epsilon, "epsilon")?;
-        let points = self.inner.flatten(epsilon).map_err(err)?;
+        let points = self.inner.flatten(epsilon).map_err(|e| err(e.into()))?;
         Ok(flat(&points, self.inner.dim()))
     }
 
@@ -220,7 +222,10 @@ impl JsCurve {
     ) -> Result<Vec<f64>, JsError> {
         let epsilon = args::any_number(epsilon, "epsilon")?;
         let dim = self.inner.dim();
-        let leaves = self.inner.flatten_tree(epsilon).map_err(err)?;
+        let leaves = self
+            .inner
+            .flatten_tree(epsilon)
+            .map_err(|e| err(e.into()))?;
         let mut out = Vec::with_capacity(leaves.len() * (4 + 2 * dim));
         for l in &leaves {
             out.extend_from_slice(&[l.segment as f64, l.t0, l.t1, l.depth as f64]);
@@ -237,7 +242,10 @@ impl JsCurve {
         #[wasm_bindgen(unchecked_param_type = "number")] tolerance: &JsValue,
     ) -> Result<Vec<f64>, JsError> {
         let tolerance = args::any_number(tolerance, "tolerance")?;
-        let points = self.inner.flatten_tolerance(tolerance).map_err(err)?;
+        let points = self
+            .inner
+            .flatten_tolerance(tolerance)
+            .map_err(|e| err(e.into()))?;
         Ok(flat(&points, self.inner.dim()))
     }
 
