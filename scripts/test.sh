@@ -6,6 +6,8 @@ cd "$(dirname "$0")/.."
 
 step() { printf '\n\033[1m== %s\033[0m\n' "$*" >&2; }
 
+step "import layers (scripts/layers.mjs)"
+node scripts/layers.mjs
 step "rustfmt"
 cargo fmt --check
 step "clippy (native)"

@@ -14,11 +14,9 @@
 
 use crate::curve::Curve;
 use crate::ease::Ease;
-use crate::export::number::Num;
 use crate::geom::numeric::halve_until;
 use crate::kinds::Kind;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
-use crate::spec::error::SpecError;
 use glam::{DQuat, DVec3};
 
 /// How the object's progress maps onto the path.
@@ -59,9 +57,6 @@ pub const MAX_DURATION: f64 = 1e9;
 
 /// The smallest gap between key times, as a fraction of the duration.
 pub const MIN_KEY_GAP: f64 = 1e-9;
-
-/// How far CSS keyframes may stray from the animation, relative to the path's size.
-pub const CSS_POSITION_TOLERANCE: f64 = 0.005;
 
 /// The steps of `τ` on which [`Animation::joint_times`] looks for each joint's first
 /// arrival before bisecting.
@@ -290,6 +285,11 @@ impl Animation {
 
     pub fn ease(&self) -> Ease {
         self.ease
+    }
+
+    /// What happens after one cycle.
+    pub fn looping(&self) -> LoopMode {
+        self.looping
     }
 
     /// The times within one cycle, `0 ≤ t ≤ duration`, at which the object first reaches
@@ -542,71 +542,6 @@ impl Animation {
             return None;
         }
         Some((0..count as usize).map(|k| k as f64 / fps).collect())
-    }
-
-    /// CSS `@keyframes` named `name` that move an element along one cycle: `translate`
-    /// (and `rotate`) keyframes, linear between them, placed by halving the cycle until the
-    /// straight moves between keyframes stay within [`CSS_POSITION_TOLERANCE`] of the
-    /// path's size of the animation (checked at 8 points of every piece), and at least
-    /// the path's [`Curve::resolution`] (a path of size 0 gets two keyframes). A comment gives
-    /// the `animation` declaration that plays it with this loop mode.
-    pub fn to_css_keyframes(&self, name: &str) -> Result<String, SpecError> {
-        let ident = name.len() <= 100
-            && name
-                .chars()
-                .next()
-                .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-            && name
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
-        if !ident {
-            let rule =
-                "must be a CSS name: a letter or _, then letters, digits, - or _ (at most 100)";
-            return Err(SpecError::new("name", rule));
-        }
-        let d = self.duration;
-        let tol = self.path.relative_tolerance(CSS_POSITION_TOLERANCE);
-        let times = self.sample_times(d * (1.0 - 1e-12), tol);
-        let count = match self.looping {
-            LoopMode::Once => "1 forwards",
-            LoopMode::Repeat => "infinite",
-            LoopMode::Pingpong => "infinite alternate",
-        };
-        let mut css = format!(
-            "/* animation: {name} {}s linear {count}; */\n@keyframes {name} {{\n",
-            Num(d)
-        );
-        let mut state = Vec::with_capacity(7);
-        for &t in &times {
-            state.clear();
-            self.state_into(t, &mut state);
-            let pct = Num((100.0 * t / d * 1e4).round() / 1e4);
-            let r = |x: f64| Num((x * 1e4).round() / 1e4);
-            let transform = if self.path.dim() == 2 {
-                format!(
-                    "translate({}px, {}px) rotate({}rad)",
-                    r(state[0]),
-                    r(state[1]),
-                    r(state[2])
-                )
-            } else {
-                let q = DQuat::from_xyzw(state[3], state[4], state[5], state[6]);
-                let (axis, angle) = q.to_axis_angle();
-                format!(
-                    "translate3d({}px, {}px, {}px) rotate3d({}, {}, {}, {}rad)",
-                    r(state[0]),
-                    r(state[1]),
-                    r(state[2]),
-                    r(axis.x),
-                    r(axis.y),
-                    r(axis.z),
-                    r(angle)
-                )
-            };
-            css += &format!("  {pct}% {{ transform: {transform}; }}\n");
-        }
-        css += "}\n";
-        Ok(css)
     }
 
     /// Times from 0 to `end`, halving until the straight moves between consecutive times stay

@@ -10,7 +10,6 @@
 //! * 2D curves are stored with `z = 0`; `dim` says how many coordinates go out.
 
 use crate::arclen::ArcTable;
-use crate::export::number::Num;
 use crate::geom::cubic::CubicBez;
 use crate::geom::nearest::nearest_on_cubic;
 use crate::geom::scale::{self, exponent, ldexp, ldexp3};
@@ -486,28 +485,6 @@ impl Curve {
                 out.extend_from_slice(&p.to_array()[..dim]);
             }
         }
-    }
-
-    /// The SVG path data of the curve as exact cubic Béziers: `M x y C x1 y1 x2 y2 x y …`,
-    /// closed curves ending in `Z`. 2D curves only (`None` in 3D). Numbers are written in
-    /// the shortest form that reads back to the same f64.
-    pub fn to_svg_path(&self) -> Option<String> {
-        if self.dim != 2 {
-            return None;
-        }
-        let v = self.to_bezier();
-        let mut d = format!("M{} {}", Num(v[0].x), Num(v[0].y));
-        for c in v[1..].chunks(3) {
-            d += " C";
-            for (k, p) in c.iter().enumerate() {
-                let sep = if k == 0 { "" } else { " " };
-                d += &format!("{sep}{} {}", Num(p.x), Num(p.y));
-            }
-        }
-        if self.closed {
-            d += " Z";
-        }
-        Some(d)
     }
 
     /// The segment holding `u` as a Bézier cubic, and the local `t`.

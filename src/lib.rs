@@ -40,14 +40,15 @@ mod track;
 pub mod wasm;
 
 pub use animation::{
-    Animation, LoopMode, Orient, Place, Speed, Timing, CSS_POSITION_TOLERANCE, JOINT_GRID,
-    JOINT_TIME_ACCURACY, MAX_DURATION, MAX_FRAMES, MIN_DURATION, MIN_KEY_GAP,
+    Animation, LoopMode, Orient, Place, Speed, Timing, JOINT_GRID, JOINT_TIME_ACCURACY,
+    MAX_DURATION, MAX_FRAMES, MIN_DURATION, MIN_KEY_GAP,
 };
 pub use arclen::{ArcTable, ARC_ACCURACY};
 pub use curve::{
     CatmullRom, Continuity, Curve, Joint, CONTINUITY_TOLERANCE, MAX_COORDINATE, ROUNDING_FLOOR,
 };
-pub use ease::{Dual, Ease, Family, Mode, CSS_TOLERANCE, MAX_STEPS};
+pub use ease::{Dual, Ease, Family, Mode, MAX_STEPS};
+pub use export::css::{CSS_POSITION_TOLERANCE, CSS_TOLERANCE};
 pub use export::gltf::GLTF_TOLERANCE;
 pub use geom::basis::{Basis, Matrix4};
 pub use geom::cubic::CubicBez;
