@@ -217,9 +217,8 @@ impl Animation {
     /// 3D key rotations: one unit quaternion per point of a path through its points (not
     /// Bézier or B-spline), interpolated by slerp (linear paths) or the quaternion spline.
     pub fn with_quaternions(mut self, keys: &[DQuat]) -> Animation {
-        let quats: Vec<DQuat> = keys.iter().map(|q| q.normalize()).collect();
         let smooth = self.path.kind() != Kind::Linear;
-        self.rotations = Rotations::Quats(QuatSpline::new(&quats, self.path.is_closed(), smooth));
+        self.rotations = Rotations::Quats(QuatSpline::new(keys, self.path.is_closed(), smooth));
         self
     }
 

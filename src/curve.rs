@@ -139,6 +139,15 @@ fn precondition(rule: &'static str) -> ! {
     panic!("{rule}")
 }
 
+/// The typed constructors' `dim`: 2 when every `z` is 0, else 3.
+fn dim_of(points: &[DVec3]) -> usize {
+    if points.iter().all(|p| p.z == 0.0) {
+        2
+    } else {
+        3
+    }
+}
+
 /// The options of the kinds that have them: a B-spline's `clamped` (default true) and
 /// Catmull-Rom's [`CatmullRom`].
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -165,7 +174,14 @@ impl Default for Options {
 impl Curve {
     /// Straight segments between consecutive points; closed adds the one back to the first.
     pub fn linear(points: &[DVec3], closed: bool) -> Curve {
-        Curve::of_kind(Kind::Linear, points, &[], closed, Options::default(), None)
+        Curve::of_kind(
+            Kind::Linear,
+            points,
+            &[],
+            closed,
+            Options::default(),
+            dim_of(points),
+        )
     }
 
     /// Hermite segments through `points`, with one tangent per point (per unit of the
@@ -180,14 +196,21 @@ impl Curve {
             tangents,
             closed,
             Options::default(),
-            None,
+            dim_of(points),
         )
     }
 
     /// A chain of cubic Béziers, `V0 V1 V2 V3=W0 W1 …`: `3m + 1` points, or `3m` closed (the
     /// last segment ends on the first point).
     pub fn bezier(points: &[DVec3], closed: bool) -> Curve {
-        Curve::of_kind(Kind::Bezier, points, &[], closed, Options::default(), None)
+        Curve::of_kind(
+            Kind::Bezier,
+            points,
+            &[],
+            closed,
+            Options::default(),
+            dim_of(points),
+        )
     }
 
     /// The uniform cubic B-spline over the de Boor `points`; `clamped` repeats each end of
@@ -197,7 +220,7 @@ impl Curve {
             clamped,
             ..Options::default()
         };
-        Curve::of_kind(Kind::BSpline, points, &[], closed, options, None)
+        Curve::of_kind(Kind::BSpline, points, &[], closed, options, dim_of(points))
     }
 
     /// The Catmull-Rom spline through `points` with `options` (see [`CatmullRom`]; the
@@ -207,16 +230,30 @@ impl Curve {
             catmull_rom: options,
             ..Options::default()
         };
-        Curve::of_kind(Kind::CatmullRom, points, &[], closed, options, None)
+        Curve::of_kind(
+            Kind::CatmullRom,
+            points,
+            &[],
+            closed,
+            options,
+            dim_of(points),
+        )
     }
 
     /// The natural C2 spline through `points` (zero curvature at the ends of an open one).
     pub fn natural(points: &[DVec3], closed: bool) -> Curve {
-        Curve::of_kind(Kind::Natural, points, &[], closed, Options::default(), None)
+        Curve::of_kind(
+            Kind::Natural,
+            points,
+            &[],
+            closed,
+            Options::default(),
+            dim_of(points),
+        )
     }
 
     /// The curve of `kind` through `points` (`tangents`: hermite's), with `dim` coordinates
-    /// going out, or 2 when every `z` is 0 and else 3. One body for every kind, which the
+    /// going out. One body for every kind, which the
     /// constructors and the spec reader share.
     pub(crate) fn of_kind(
         kind: Kind,
@@ -224,7 +261,7 @@ impl Curve {
         tangents: &[DVec3],
         closed: bool,
         options: Options,
-        dim: Option<usize>,
+        dim: usize,
     ) -> Curve {
         let Options {
             clamped,
@@ -246,13 +283,6 @@ impl Curve {
             Kind::CatmullRom => kinds::catmull_rom::segments(points, closed, alpha, tension),
             Kind::Natural => kinds::natural::segments(points, closed),
         };
-        let dim = dim.unwrap_or_else(|| {
-            if points.iter().all(|p| p.z == 0.0) {
-                2
-            } else {
-                3
-            }
-        });
         let mut curve = Curve::from_segments(kind, dim, closed, segments);
         curve.options = options;
         curve
@@ -266,7 +296,7 @@ impl Curve {
             Kind::Hermite => Kind::CatmullRom,
             k => k,
         };
-        Curve::of_kind(kind, values, &[], self.closed, self.options, Some(dim))
+        Curve::of_kind(kind, values, &[], self.closed, self.options, dim)
     }
 
     /// The same curve with `dim` coordinates going out (1 to 3: animation channels use 1);

@@ -6,6 +6,7 @@ use crate::ease::{Ease, Family, Mode};
 use crate::geom::numeric::halve_until;
 use crate::spec::error::SpecError;
 use glam::DQuat;
+use std::fmt::Write;
 
 /// How far CSS keyframes may stray from the animation, relative to the path's size.
 pub const CSS_POSITION_TOLERANCE: f64 = 0.005;
@@ -48,11 +49,13 @@ impl Ease {
             })
         };
         halve_until(0.0, 1.0, 12, strays, &mut |b| stops.push((b, self.eval(b))));
-        let body: Vec<String> = stops
-            .iter()
-            .map(|(t, v)| format!("{} {}%", Num(round6(*v)), Num(round6(100.0 * t))))
-            .collect();
-        format!("linear({})", body.join(", "))
+        let mut css = String::from("linear(");
+        for (i, (t, v)) in stops.iter().enumerate() {
+            let sep = if i == 0 { "" } else { ", " };
+            // Writing to a String cannot fail.
+            let _ = write!(css, "{sep}{} {}%", Num(round6(*v)), Num(round6(100.0 * t)));
+        }
+        css + ")"
     }
 }
 
@@ -100,9 +103,11 @@ impl Animation {
             self.state_into(t, &mut state);
             let pct = Num((100.0 * t / d * 1e4).round() / 1e4);
             let r = |x: f64| Num((x * 1e4).round() / 1e4);
-            let transform = if self.path().dim() == 2 {
-                format!(
-                    "translate({}px, {}px) rotate({}rad)",
+            // Writing to a String cannot fail.
+            let _ = if self.path().dim() == 2 {
+                writeln!(
+                    css,
+                    "  {pct}% {{ transform: translate({}px, {}px) rotate({}rad); }}",
                     r(state[0]),
                     r(state[1]),
                     r(state[2])
@@ -110,8 +115,9 @@ impl Animation {
             } else {
                 let q = DQuat::from_xyzw(state[3], state[4], state[5], state[6]);
                 let (axis, angle) = q.to_axis_angle();
-                format!(
-                    "translate3d({}px, {}px, {}px) rotate3d({}, {}, {}, {}rad)",
+                writeln!(
+                    css,
+                    "  {pct}% {{ transform: translate3d({}px, {}px, {}px) rotate3d({}, {}, {}, {}rad); }}",
                     r(state[0]),
                     r(state[1]),
                     r(state[2]),
@@ -121,7 +127,6 @@ impl Animation {
                     r(angle)
                 )
             };
-            css += &format!("  {pct}% {{ transform: {transform}; }}\n");
         }
         css += "}\n";
         Ok(css)

@@ -15,6 +15,7 @@ use crate::ease::Ease;
 use crate::export::number::Num;
 use crate::spec::error::SpecError;
 use glam::{DQuat, DVec3};
+use std::fmt::{self, Write};
 
 /// The largest distance, relative to the path's size, of a sampled (`LINEAR`) translation.
 pub const GLTF_TOLERANCE: f64 = 1e-4;
@@ -185,63 +186,94 @@ impl Animation {
             )
         });
 
-        let views: Vec<String> = buf
-            .blocks
-            .iter()
-            .map(|b| {
-                let len = b.count
-                    * 4
-                    * match b.kind {
-                        "SCALAR" => 1,
-                        "VEC3" => 3,
-                        _ => 4,
-                    };
-                format!(
-                    r#"{{"buffer":0,"byteOffset":{},"byteLength":{len}}}"#,
-                    b.offset
-                )
-            })
-            .collect();
-        let accessors: Vec<String> = buf
-            .blocks
-            .iter()
-            .enumerate()
-            .map(|(i, b)| {
-                let range = b.min_max.map_or(String::new(), |(lo, hi)| {
-                    // An f32 widened exactly: its shortest f64 digits read back as the same f32.
-                    let (lo, hi) = (Num(f64::from(lo)), Num(f64::from(hi)));
-                    format!(r#","min":[{lo}],"max":[{hi}]"#)
-                });
-                format!(
-                    r#"{{"bufferView":{i},"componentType":5126,"count":{},"type":"{}"{range}}}"#,
-                    b.count, b.kind
-                )
-            })
-            .collect();
-        let mut samplers = vec![format!(
-            r#"{{"input":{t_acc},"output":{v_acc},"interpolation":"{interpolation}"}}"#
-        )];
-        let mut channels =
-            vec![r#"{"sampler":0,"target":{"node":0,"path":"translation"}}"#.to_string()];
-        if let Some((rt, rv)) = rotation {
-            samplers.push(format!(
-                r#"{{"input":{rt},"output":{rv},"interpolation":"LINEAR"}}"#
-            ));
-            channels.push(r#"{"sampler":1,"target":{"node":0,"path":"rotation"}}"#.to_string());
+        let mut j = Json(String::with_capacity(buf.bytes.len() * 4 / 3 + 1024));
+        j.raw(r#"{"asset":{"version":"2.0","generator":"inbetween"},"scene":0,"#);
+        j.raw(r#""scenes":[{"nodes":[0]}],"nodes":[{"name":"object"}],"#);
+        j.raw(r#""buffers":[{"byteLength":"#);
+        j.num(buf.bytes.len());
+        j.raw(r#","uri":"data:application/octet-stream;base64,"#);
+        j.raw(&base64(&buf.bytes));
+        j.raw(r#""}],"bufferViews":["#);
+        for (i, b) in buf.blocks.iter().enumerate() {
+            let per = match b.kind {
+                "SCALAR" => 1,
+                "VEC3" => 3,
+                _ => 4,
+            };
+            j.comma(i);
+            j.raw(r#"{"buffer":0,"byteOffset":"#);
+            j.num(b.offset);
+            j.raw(r#","byteLength":"#);
+            j.num(b.count * 4 * per);
+            j.raw("}");
         }
-        Ok(format!(
-            concat!(
-                r#"{{"asset":{{"version":"2.0","generator":"inbetween"}},"scene":0,"scenes":[{{"nodes":[0]}}],"#,
-                r#""nodes":[{{"name":"object"}}],"buffers":[{{"byteLength":{},"uri":"data:application/octet-stream;base64,{}"}}],"#,
-                r#""bufferViews":[{}],"accessors":[{}],"animations":[{{"name":"inbetween","samplers":[{}],"channels":[{}]}}]}}"#
-            ),
-            buf.bytes.len(),
-            base64(&buf.bytes),
-            views.join(","),
-            accessors.join(","),
-            samplers.join(","),
-            channels.join(",")
-        ))
+        j.raw(r#"],"accessors":["#);
+        for (i, b) in buf.blocks.iter().enumerate() {
+            j.comma(i);
+            j.raw(r#"{"bufferView":"#);
+            j.num(i);
+            j.raw(r#","componentType":5126,"count":"#);
+            j.num(b.count);
+            j.raw(r#","type":""#);
+            j.raw(b.kind);
+            j.raw("\"");
+            if let Some((lo, hi)) = b.min_max {
+                // An f32 widened exactly: its shortest f64 digits read back as the same f32.
+                j.raw(r#","min":["#);
+                j.num(Num(f64::from(lo)));
+                j.raw(r#"],"max":["#);
+                j.num(Num(f64::from(hi)));
+                j.raw("]");
+            }
+            j.raw("}");
+        }
+        j.raw(r#"],"animations":[{"name":"inbetween","samplers":["#);
+        j.sampler(t_acc, v_acc, interpolation);
+        if let Some((rt, rv)) = rotation {
+            j.raw(",");
+            j.sampler(rt, rv, "LINEAR");
+        }
+        j.raw(r#"],"channels":[{"sampler":0,"target":{"node":0,"path":"translation"}}"#);
+        if rotation.is_some() {
+            j.raw(r#",{"sampler":1,"target":{"node":0,"path":"rotation"}}"#);
+        }
+        j.raw("]}]}");
+        Ok(j.0)
+    }
+}
+
+/// The JSON of the document, written in order: constant parts as they are, numbers
+/// (`usize`, or [`Num`] for the shortest digits that read back) typed.
+struct Json(String);
+
+impl Json {
+    // Out of line: each call is then a few bytes of the download, not a copy of push_str.
+    #[inline(never)]
+    fn raw(&mut self, s: &str) {
+        self.0.push_str(s);
+    }
+
+    #[inline(never)]
+    fn num(&mut self, n: impl fmt::Display) {
+        // Writing to a String cannot fail.
+        let _ = write!(self.0, "{n}");
+    }
+
+    /// The comma before every item of a list but its first (`i = 0`).
+    fn comma(&mut self, i: usize) {
+        if i > 0 {
+            self.0.push(',');
+        }
+    }
+
+    fn sampler(&mut self, input: usize, output: usize, interpolation: &str) {
+        self.raw(r#"{"input":"#);
+        self.num(input);
+        self.raw(r#","output":"#);
+        self.num(output);
+        self.raw(r#","interpolation":""#);
+        self.raw(interpolation);
+        self.raw(r#""}"#);
     }
 }
 

@@ -2,6 +2,7 @@
 
 use super::number::Num;
 use crate::curve::Curve;
+use std::fmt::Write;
 
 impl Curve {
     /// The SVG path data of the curve as exact cubic Béziers: `M x y C x1 y1 x2 y2 x y …`,
@@ -17,7 +18,8 @@ impl Curve {
             d += " C";
             for (k, p) in c.iter().enumerate() {
                 let sep = if k == 0 { "" } else { " " };
-                d += &format!("{sep}{} {}", Num(p.x), Num(p.y));
+                // Writing to a String cannot fail.
+                let _ = write!(d, "{sep}{} {}", Num(p.x), Num(p.y));
             }
         }
         if self.is_closed() {

@@ -344,7 +344,7 @@ fn rotations(spec: &AnimationSpec, path: &Curve) -> Result<Rotations, SpecError>
             );
             return Err(SpecError::new(field(), rule));
         }
-        quats.push(q);
+        quats.push(q.normalize());
     }
     Ok(Rotations::Quats(quats))
 }

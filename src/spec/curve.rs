@@ -218,7 +218,7 @@ pub(crate) fn build(
         }
         _ => {}
     }
-    let curve = Curve::of_kind(spec.kind, points, tangents, closed, options, Some(dim));
+    let curve = Curve::of_kind(spec.kind, points, tangents, closed, options, dim);
     Ok(curve)
 }
 

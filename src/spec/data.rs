@@ -192,14 +192,25 @@ pub fn choice<T: Copy>(
     match choices.iter().find(|(n, _)| *n == name) {
         Some((_, v)) => Ok(Some(*v)),
         None => {
-            let names: Vec<String> = choices.iter().map(|(n, _)| format!("`{n}`")).collect();
-            let rule = format!(
-                "unknown variant `{name}`, expected one of {}",
-                names.join(", ")
-            );
+            let names = list(choices.iter().map(|(n, _)| *n), "`");
+            let rule = format!("unknown variant `{name}`, expected one of {names}");
             Err(SpecError::new(field, rule))
         }
     }
+}
+
+/// `items` joined by `", "`, each between `quote`s: ``"`a`, `b`"``.
+pub(crate) fn list<'a>(items: impl IntoIterator<Item = &'a str>, quote: &str) -> String {
+    let mut out = String::new();
+    for (i, item) in items.into_iter().enumerate() {
+        if i > 0 {
+            out.push_str(", ");
+        }
+        out.push_str(quote);
+        out.push_str(item);
+        out.push_str(quote);
+    }
+    out
 }
 
 /// An object's fields, taken one at a time. Errors about the object itself (a wrong type,
@@ -214,11 +225,8 @@ impl Fields {
             d => return Err(invalid("", &d, what)),
         };
         if let Some((key, _)) = fields.iter().find(|(k, _)| !names.contains(&k.as_str())) {
-            let names: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
-            let rule = format!(
-                "unknown field `{key}`, expected one of {}",
-                names.join(", ")
-            );
+            let names = list(names.iter().copied(), "`");
+            let rule = format!("unknown field `{key}`, expected one of {names}");
             return Err(SpecError::new("", rule));
         }
         Ok(Fields(fields))

@@ -73,7 +73,7 @@ impl Ease {
         let fields = match d {
             Data::String(s) => {
                 return Ease::try_from_name(&s).ok_or_else(|| {
-                    let names = Ease::names().join(", ");
+                    let names = data::list(Ease::names().iter().map(String::as_str), "");
                     format!("unknown ease \"{s}\", expected one of {names}")
                 })
             }

@@ -78,10 +78,12 @@ impl JsCurve {
     ) -> Result<Vec<f64>, JsError> {
         let u = args::number(u, "u")?;
         let order = args::count(order, "order", 1, 2)?;
+        let (i, t) = self.inner.locate(u);
+        let seg = &self.inner.segments()[i];
         let d = if order == 1 {
-            self.inner.deriv(u)
+            seg.deriv(t)
         } else {
-            self.inner.deriv2(u)
+            seg.deriv2(t)
         };
         Ok(coords(d, self.inner.dim()))
     }

@@ -6,6 +6,7 @@ use crate::export::number::Num;
 use crate::geom::basis::Basis;
 use crate::kinds::Kind;
 use crate::rotation::{interpolate, is_unit, QuatMode};
+use crate::spec::data::list;
 use crate::spec::error::SpecError;
 use glam::DQuat;
 use js_sys::Array;
@@ -93,8 +94,8 @@ pub fn ease_names() -> Vec<String> {
 fn basis_of(kind: &JsValue) -> Result<Basis, JsError> {
     let name = args::string(kind, "kind")?;
     let kind = Kind::try_from_name(&name).ok_or_else(|| {
-        let names: Vec<String> = Kind::ALL.iter().map(|k| k.name().to_string()).collect();
-        let rule = format!("must be one of {}, got \"{name}\"", names.join(", "));
+        let names = list(Kind::ALL.iter().map(|k| k.name()), "");
+        let rule = format!("must be one of {names}, got \"{name}\"");
         err(SpecError::new("kind", rule))
     })?;
     Ok(kind.basis())
