@@ -162,8 +162,9 @@ impl Timing {
 /// [`Timing`] and each method; the spec reader ([`Animation::new`]) checks them all and says
 /// which field breaks which rule.
 impl Animation {
-    /// The object moved along `path` with `timing`, turned as `orient` says.
-    pub fn from_path(path: Curve, timing: Timing, orient: Orient) -> Animation {
+    /// The object moved along `path` with `timing`, turned only by key rotations (see
+    /// [`Animation::with_orient`]).
+    pub fn from_path(path: Curve, timing: Timing) -> Animation {
         let m = path.segment_count();
         let Timing {
             duration,
@@ -174,22 +175,31 @@ impl Animation {
         } = timing;
         let key_times =
             key_times.unwrap_or_else(|| (0..=m).map(|i| duration * i as f64 / m as f64).collect());
-        let mut anim = Animation {
+        Animation {
             path,
             duration,
             key_times,
             speed,
             ease,
             looping,
-            orient,
+            orient: Orient::Fixed,
             rotations: Rotations::None,
             channels: Vec::new(),
             frames: Vec::new(),
-        };
-        if anim.orient == Orient::Path && anim.path.dim() == 3 {
-            anim.frames = anim.frame_table();
         }
-        anim
+    }
+
+    /// The object turned as `orient` says: along the path's tangent (in 3D by
+    /// rotation-minimizing frames, tabulated here), with the key rotations on top, or by
+    /// the key rotations only.
+    pub fn with_orient(mut self, orient: Orient) -> Animation {
+        self.orient = orient;
+        self.frames = if orient == Orient::Path && self.path.dim() == 3 {
+            self.frame_table()
+        } else {
+            Vec::new()
+        };
+        self
     }
 
     /// 2D key rotations: one angle in radians per point of the path, unwrapped (each turn

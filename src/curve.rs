@@ -125,18 +125,15 @@ pub struct CatmullRom {
     pub tension: f64,
 }
 
-/// A broken precondition of a constructor: a panic with `rule` natively; in the wasm, where
-/// a panic's message reaches no one and the spec reader has checked the rule before, the
-/// same abort without the message's bytes.
-#[cold]
-fn precondition(rule: &'static str) -> ! {
-    #[cfg(target_arch = "wasm32")]
-    {
-        let _ = rule;
-        std::process::abort()
+/// Checks a constructor's precondition `ok`, panicking with `rule` when it is broken. Only
+/// natively: in the wasm the spec reader has checked every rule before, and a broken one
+/// would trap there anyway (`panic = "abort"`), so the check would be bytes of the download
+/// that never act.
+#[inline]
+fn precondition(ok: bool, rule: &'static str) {
+    if cfg!(not(target_arch = "wasm32")) && !ok {
+        panic!("{rule}")
     }
-    #[cfg(not(target_arch = "wasm32"))]
-    panic!("{rule}")
 }
 
 /// The typed constructors' `dim`: 2 when every `z` is 0, else 3.
@@ -267,15 +264,12 @@ impl Curve {
             clamped,
             catmull_rom: CatmullRom { alpha, tension },
         } = options;
-        if kind.segment_count(points.len(), closed, clamped).is_none() {
-            precondition("a point count the kind takes (Kind::segment_count)");
-        }
+        let fits = kind.segment_count(points.len(), closed, clamped).is_some();
+        precondition(fits, "a point count the kind takes (Kind::segment_count)");
         let segments = match kind {
             Kind::Linear => kinds::linear::segments(points, closed),
             Kind::Hermite => {
-                if tangents.len() != points.len() {
-                    precondition("one tangent per point");
-                }
+                precondition(tangents.len() == points.len(), "one tangent per point");
                 kinds::hermite::segments(points, tangents, closed)
             }
             Kind::Bezier => kinds::bezier::segments(points, closed),
@@ -311,9 +305,7 @@ impl Curve {
     /// # Panics
     /// When `segments` is empty: every curve has at least one.
     pub fn from_segments(kind: Kind, dim: usize, closed: bool, segments: Vec<Segment>) -> Curve {
-        if segments.is_empty() {
-            precondition("a curve has at least one segment");
-        }
+        precondition(!segments.is_empty(), "a curve has at least one segment");
         let (lo, hi) = segments
             .iter()
             .flat_map(|s| s.bez.to_array())

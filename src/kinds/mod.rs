@@ -72,35 +72,64 @@ impl Kind {
         }
     }
 
-    /// The fewest points a curve of this kind takes: 2 (open) and 3 (closed) for every
-    /// kind but Bézier, whose open chain takes 4 (one cubic); an unclamped B-spline takes
-    /// 4, open or closed. `clamped` counts for B-splines only.
-    pub fn min_points(self, closed: bool, clamped: bool) -> usize {
-        match self {
+    /// The rule of the kind's point count, open or `closed` (`clamped` counts for
+    /// B-splines only): `n ≥ min_points` points, with `n + offset` a multiple of `per`, make
+    /// `(n + offset) / per` segments. A closed curve has one segment per point (a closed
+    /// Bézier chain one per three); an open one `n − 1`, except a Bézier chain's
+    /// `(n − 1) / 3` (so `3m + 1` points) and a B-spline's `n + 1` (clamped: each end
+    /// repeated) or `n − 3`. Every kind takes at least 2 points open and 3 closed; an open
+    /// Bézier chain 4 (one cubic), an unclamped B-spline 4.
+    pub const fn count_rule(self, closed: bool, clamped: bool) -> CountRule {
+        let min_points = match self {
             Kind::BSpline if !clamped => 4,
             Kind::Bezier if !closed => 4,
             _ if closed => 3,
             _ => 2,
+        };
+        let (per, offset) = match (self, closed) {
+            (Kind::Bezier, true) => (3, 0),
+            (Kind::Bezier, false) => (3, -1),
+            (_, true) => (1, 0),
+            (Kind::BSpline, false) if clamped => (1, 1),
+            (Kind::BSpline, false) => (1, -3),
+            _ => (1, -1),
+        };
+        CountRule {
+            min_points,
+            per,
+            offset,
         }
+    }
+
+    /// The fewest points a curve of this kind takes ([`Kind::count_rule`]).
+    pub fn min_points(self, closed: bool, clamped: bool) -> usize {
+        self.count_rule(closed, clamped).min_points
     }
 
     /// How many segments `n` points make, or `None` when a curve of this kind cannot have
     /// `n` points: fewer than [`Kind::min_points`], or a Bézier chain of other than `3m + 1`
-    /// points (`3m` closed). A closed curve has one segment per point (a closed Bézier
-    /// chain one per three); an open one `n − 1`, except a Bézier chain's `(n − 1) / 3`
-    /// and a B-spline's `n + 1` (clamped: each end repeated) or `n − 3`.
+    /// points (`3m` closed). See [`Kind::count_rule`].
     pub fn segment_count(self, n: usize, closed: bool, clamped: bool) -> Option<usize> {
-        if n < self.min_points(closed, clamped) {
-            return None;
-        }
-        match (self, closed) {
-            (Kind::Bezier, true) => (n % 3 == 0).then_some(n / 3),
-            (Kind::Bezier, false) => ((n - 1) % 3 == 0).then_some((n - 1) / 3),
-            (_, true) => Some(n),
-            (Kind::BSpline, false) if clamped => Some(n + 1),
-            (Kind::BSpline, false) => Some(n - 3),
-            _ => Some(n - 1),
-        }
+        self.count_rule(closed, clamped).segments(n)
+    }
+}
+
+/// A kind's rule of point counts ([`Kind::count_rule`]).
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct CountRule {
+    /// The fewest points.
+    pub min_points: usize,
+    /// `n + offset` must be a multiple of this (3 for Bézier chains, else 1).
+    pub per: usize,
+    /// Added to the point count before dividing by `per`.
+    pub offset: isize,
+}
+
+impl CountRule {
+    /// The segments `n` points make, or `None` when the rule does not take `n`.
+    pub fn segments(self, n: usize) -> Option<usize> {
+        let k = n as isize + self.offset;
+        (n >= self.min_points && k % self.per as isize == 0).then(|| k as usize / self.per)
     }
 }
 

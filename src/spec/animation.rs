@@ -230,11 +230,6 @@ impl Animation {
             }
             increasing("keyTimes", kt, 0.0, duration)?;
         }
-        let rotations = rotations(spec, &path)?;
-        let mut channels = Vec::new();
-        for (name, values) in spec.channels.iter().flatten() {
-            channels.push((name, channel(spec, name, values)?));
-        }
         let timing = Timing {
             duration,
             key_times: spec.key_times.clone(),
@@ -242,16 +237,19 @@ impl Animation {
             ease: spec.ease.unwrap_or(Ease::Linear),
             looping: spec.looping,
         };
-        let mut anim = Animation::from_path(path, timing, spec.orient);
-        anim = match rotations {
+        // Each part is checked, then added; the orientation last, as its frames are the
+        // work.
+        let mut anim = Animation::from_path(path, timing);
+        anim = match rotations(spec, anim.path())? {
             Rotations::None => anim,
             Rotations::Angles(a) => anim.with_angles(&a),
             Rotations::Quats(q) => anim.with_quaternions(&q),
         };
-        for (name, (pts, dim, scalar)) in channels {
+        for (name, values) in spec.channels.iter().flatten() {
+            let (pts, dim, scalar) = channel(spec, name, values)?;
             anim = anim.with_channel(name, &pts, dim, scalar);
         }
-        Ok(anim)
+        Ok(anim.with_orient(spec.orient))
     }
 }
 

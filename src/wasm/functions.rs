@@ -101,6 +101,30 @@ fn basis_of(kind: &JsValue) -> Result<Basis, JsError> {
     Ok(kind.basis())
 }
 
+/// The kinds' rules of point counts, the core's own (`Kind::count_rule`): for each kind in
+/// the order of `Kind` (linear, hermite, bezier, bspline, catmull-rom, natural), for each of
+/// open, closed, open unclamped and closed unclamped (unclamped counts for bspline only),
+/// `minPoints, per, offset`: `n ≥ minPoints` points, with `n + offset` a multiple of `per`,
+/// make `(n + offset) / per` segments. 72 numbers.
+#[wasm_bindgen(js_name = kindRules)]
+pub fn kind_rules() -> Vec<f64> {
+    KIND_RULES.iter().map(|&x| f64::from(x)).collect()
+}
+
+/// [`kind_rules`]' table, computed when the crate compiles.
+const KIND_RULES: [i8; 72] = {
+    let mut out = [0; 72];
+    let mut k = 0;
+    while k < 24 {
+        let r = Kind::ALL[k / 4].count_rule(k % 2 == 1, k % 4 < 2);
+        out[3 * k] = r.min_points as i8;
+        out[3 * k + 1] = r.per as i8;
+        out[3 * k + 2] = r.offset as i8;
+        k += 1;
+    }
+    out
+};
+
 /// The kind's basis matrix `M` as 4 rows of 4 numbers (natural splines use Hermite's).
 #[wasm_bindgen(js_name = basisMatrix, unchecked_return_type = "number[][]")]
 pub fn basis_matrix(
