@@ -5,6 +5,8 @@
 // beside them: a tangent per key for hermite, two inner control points per segment for
 // bezier. Converting between kinds uses the core (toBezier, derivativeAt), never page math.
 
+import { kindRules } from "../pkg/inbetween.js";
+
 export const FORMAT = "inbetween-scene";
 export const VERSION = 1;
 
@@ -41,11 +43,30 @@ export function defaultScene() {
   return structuredClone(DEFAULT_SCENE);
 }
 
-/** Segments of the scene's path. */
+let rules = null;
+
+/**
+ * The core's rule of point counts for the scene's kind and shape (`kindRules()`, read once
+ * the core is loaded): `n ≥ minPoints` points, with `n + offset` a multiple of `per`, make
+ * `(n + offset) / per` segments.
+ */
+export function countRule(scene) {
+  rules ??= kindRules();
+  const shape = (scene.closed ? 1 : 0) + (scene.kind === "bspline" && !scene.clamped ? 2 : 0);
+  const i = 3 * (4 * KIND_NAMES.indexOf(scene.kind) + shape);
+  return { minPoints: rules[i], per: rules[i + 1], offset: rules[i + 2] };
+}
+
+/** How many points the core is given for `n` keys: bezier's keys carry two handles each. */
+function pointsFor(scene, n) {
+  if (scene.kind !== "bezier") return n;
+  return scene.closed ? 3 * n : 3 * n - 2;
+}
+
+/** Segments of the scene's path, by the core's rule. */
 export function segmentCount(scene) {
-  const n = scene.keys.length;
-  if (scene.kind === "bspline" && !scene.closed) return scene.clamped ? n + 1 : n - 3;
-  return scene.closed ? n : n - 1;
+  const r = countRule(scene);
+  return (pointsFor(scene, scene.keys.length) + r.offset) / r.per;
 }
 
 /** The points the core is given: keys, with bezier's inner control points between them. */
@@ -223,8 +244,13 @@ export function straightHandles(p, q, core) {
   return [[v[2], v[3]], [v[4], v[5]]];
 }
 
-/** The fewest keys the scene's kind accepts. */
+/**
+ * The fewest keys the scene's kind accepts: the core's fewest points, in keys; and a closed
+ * Bézier chain keeps two keys, two segments making a lens (one would loop from a key to
+ * itself).
+ */
 export function minKeys(scene) {
-  if (scene.closed) return scene.kind === "bezier" ? 2 : 3; // two Bézier segments make a lens
-  return scene.kind === "bspline" && !scene.clamped ? 4 : 2;
+  let n = 1;
+  while (pointsFor(scene, n) < countRule(scene).minPoints) n++;
+  return scene.kind === "bezier" && scene.closed ? Math.max(n, 2) : n;
 }
