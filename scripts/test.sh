@@ -14,6 +14,8 @@ step "clippy (native)"
 cargo clippy --all-targets -- -D warnings
 step "clippy (wasm32)"
 cargo clippy --lib --tests --target wasm32-unknown-unknown -- -D warnings  # benches are native tools
+step "cargo doc (no warnings)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 step "native unit and integration tests"
 cargo test
 step "wasm tests in headless Chromium"

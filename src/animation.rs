@@ -23,7 +23,9 @@ use glam::{DQuat, DVec3};
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Speed {
     #[default]
+    /// Segment `i` is traversed by its own `t` between `keyTimes[i]` and `keyTimes[i + 1]`.
     Keyed,
+    /// Arc length proportional to the eased time: constant speed for the linear ease.
     Constant,
 }
 
@@ -53,6 +55,7 @@ pub enum Orient {
 /// The shortest and longest durations accepted, in seconds: beyond them speeds and key
 /// times lose their meaning in f64.
 pub const MIN_DURATION: f64 = 1e-6;
+/// See [`MIN_DURATION`].
 pub const MAX_DURATION: f64 = 1e9;
 
 /// The smallest gap between key times, as a fraction of the duration.
@@ -100,7 +103,9 @@ struct Channel {
 /// Where the object is at a moment: the segment, its local `t`, and how fast `t` runs.
 #[derive(Clone, Copy, Debug)]
 pub struct Place {
+    /// The segment of the path.
     pub segment: usize,
+    /// The local `t` in that segment.
     pub t: f64,
     /// `u` on the path.
     pub u: f64,
@@ -280,18 +285,22 @@ impl Animation {
         }
     }
 
+    /// The path.
     pub fn path(&self) -> &Curve {
         &self.path
     }
 
+    /// One cycle, in seconds.
     pub fn duration(&self) -> f64 {
         self.duration
     }
 
+    /// The time the object passes each joint, `m + 1` of them.
     pub fn key_times(&self) -> &[f64] {
         &self.key_times
     }
 
+    /// The ease of each cycle.
     pub fn ease(&self) -> Ease {
         self.ease
     }
@@ -480,6 +489,7 @@ impl Animation {
         }
     }
 
+    /// The object's position at time `t`.
     pub fn position_at(&self, t: f64) -> DVec3 {
         let p = self.place(t);
         self.path.segments()[p.segment].eval(p.t)

@@ -54,6 +54,7 @@ struct Node {
 }
 
 impl ArcTable {
+    /// The table of `segments`' arc length, integrated to [`ARC_ACCURACY`].
     pub fn new(segments: &[Segment]) -> Self {
         let mut table = ArcTable {
             seg_start: vec![0.0],

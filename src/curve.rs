@@ -92,6 +92,7 @@ pub enum Continuity {
 }
 
 impl Continuity {
+    /// `"none"`, `"C0"`, `"G1"`, `"C1"` or `"C2"`.
     pub fn name(self) -> &'static str {
         match self {
             Continuity::None => "none",
@@ -108,9 +109,13 @@ impl Continuity {
 pub struct Joint {
     /// Joint `k` lies between segments `k − 1` and `k`; joint 0 is a closed curve's seam.
     pub joint: usize,
+    /// The distance between the segments' ends.
     pub position: f64,
+    /// The length of the jump in `dQ/dt`.
     pub first: f64,
+    /// The length of the jump in `d²Q/dt²`.
     pub second: f64,
+    /// The continuity class these jumps make (see [`CONTINUITY_TOLERANCE`]).
     pub class: Continuity,
 }
 
@@ -334,14 +339,17 @@ impl Curve {
         self.dim
     }
 
+    /// Whether the curve loops back to its first point.
     pub fn is_closed(&self) -> bool {
         self.closed
     }
 
+    /// How many segments: `m`.
     pub fn segment_count(&self) -> usize {
         self.segments.len()
     }
 
+    /// The segments, in order of `u`.
     pub fn segments(&self) -> &[Segment] {
         &self.segments
     }

@@ -10,14 +10,18 @@ use std::f64::consts::{FRAC_PI_2, PI, TAU};
 /// A value and its derivative with respect to `τ`: forward-mode differentiation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dual {
+    /// The value.
     pub v: f64,
+    /// The derivative.
     pub d: f64,
 }
 
 impl Dual {
+    /// The value `v` with derivative `d`.
     pub const fn new(v: f64, d: f64) -> Self {
         Dual { v, d }
     }
+    /// A constant: derivative 0.
     pub const fn constant(v: f64) -> Self {
         Dual { v, d: 0.0 }
     }
@@ -82,23 +86,36 @@ impl std::ops::Neg for Dual {
 /// Robert Penner's easing families.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Family {
+    /// `τ²`.
     Quad,
+    /// `τ³`.
     Cubic,
+    /// `τ⁴`.
     Quart,
+    /// `τ⁵`.
     Quint,
+    /// `1 − cos(πτ/2)`.
     Sine,
+    /// `2^(10(τ − 1))`.
     Expo,
+    /// `1 − √(1 − τ²)`.
     Circ,
+    /// Overshooting back first (Penner's `s = 1.70158`).
     Back,
+    /// A decaying spring (period 0.3).
     Elastic,
+    /// Bounces (Penner's four arcs).
     Bounce,
 }
 
 /// Which end of the motion a Penner ease shapes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
+    /// The family's curve.
     In,
+    /// Mirrored: `1 − f(1 − τ)`.
     Out,
+    /// The first half in, the second out.
     InOut,
 }
 
@@ -114,13 +131,32 @@ pub enum Ease {
     /// Constant acceleration over the first fraction `a` of the time, cruise, constant
     /// deceleration over the last `d`; the velocity is continuous (Parent, *Computer
     /// Animation*, §3.2.4).
-    Accelerate { a: f64, d: f64 },
+    Accelerate {
+        /// The fraction of the time spent accelerating.
+        a: f64,
+        /// The fraction spent decelerating (`a + d ≤ 1`).
+        d: f64,
+    },
     /// Sinusoidal ease-in to `k1`, constant speed, sinusoidal ease-out from `k2` (Parent,
     /// *Computer Animation*, §3.2.4), velocity continuous.
-    SineCruise { k1: f64, k2: f64 },
+    SineCruise {
+        /// The end of the ease-in (`0 ≤ k1 ≤ k2 ≤ 1`).
+        k1: f64,
+        /// The start of the ease-out.
+        k2: f64,
+    },
     /// CSS's `cubic-bezier(x1, y1, x2, y2)`: the Bézier from (0, 0) to (1, 1), `y` at the
     /// parameter whose `x` is `τ`, solved to 1e-12.
-    CubicBezier { x1: f64, y1: f64, x2: f64, y2: f64 },
+    CubicBezier {
+        /// The first control point's time, in `[0, 1]`.
+        x1: f64,
+        /// Its value.
+        y1: f64,
+        /// The second control point's time, in `[0, 1]`.
+        x2: f64,
+        /// Its value.
+        y2: f64,
+    },
     /// CSS's `steps(n)` (jump-end): `⌊nτ⌋ / n`.
     Steps(u32),
     /// A Penner ease with his constants.

@@ -54,11 +54,17 @@ const START_MARGIN: f64 = 1.03;
 /// reached after `depth` halvings.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Leaf {
+    /// The segment.
     pub segment: usize,
+    /// Where the piece starts, in the segment's `t`.
     pub t0: f64,
+    /// Where it ends.
     pub t1: f64,
+    /// How many halvings reached it.
     pub depth: u32,
+    /// `Q(t0)`.
     pub from: DVec3,
+    /// `Q(t1)`.
     pub to: DVec3,
 }
 

@@ -69,7 +69,7 @@ impl Animation {
     /// (and `rotate`) keyframes, linear between them, placed by halving the cycle until the
     /// straight moves between keyframes stay within [`CSS_POSITION_TOLERANCE`] of the
     /// path's size of the animation (checked at 8 points of every piece), and at least
-    /// the path's [`Curve::resolution`] (a path of size 0 gets two keyframes). A comment gives
+    /// the path's [`crate::Curve::resolution`] (a path of size 0 gets two keyframes). A comment gives
     /// the `animation` declaration that plays it with this loop mode.
     pub fn to_css_keyframes(&self, name: &str) -> Result<String, SpecError> {
         let ident = name.len() <= 100

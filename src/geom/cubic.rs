@@ -9,21 +9,28 @@ use glam::DVec3;
 /// 2D curves use `z = 0` throughout.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct CubicBez {
+    /// The start point.
     pub p0: DVec3,
+    /// The first control point.
     pub p1: DVec3,
+    /// The second control point.
     pub p2: DVec3,
+    /// The end point.
     pub p3: DVec3,
 }
 
 impl CubicBez {
+    /// The cubic of four points.
     pub const fn new(p0: DVec3, p1: DVec3, p2: DVec3, p3: DVec3) -> Self {
         CubicBez { p0, p1, p2, p3 }
     }
 
+    /// The cubic of `[p0, p1, p2, p3]`.
     pub const fn from_array(p: [DVec3; 4]) -> Self {
         CubicBez::new(p[0], p[1], p[2], p[3])
     }
 
+    /// `[p0, p1, p2, p3]`.
     pub const fn to_array(self) -> [DVec3; 4] {
         [self.p0, self.p1, self.p2, self.p3]
     }

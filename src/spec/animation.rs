@@ -19,7 +19,9 @@ use glam::{DQuat, DVec3};
 /// A keyed value: a number or a vector of numbers.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Value {
+    /// One number.
     Scalar(f64),
+    /// Numbers.
     Vector(Vec<f64>),
 }
 
@@ -68,14 +70,21 @@ impl Value {
 /// An animation: `{ path, duration, keyTimes?, speed?, ease?, loop?, orient?, rotations?, channels? }`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AnimationSpec {
+    /// The path.
     pub path: CurveSpec,
+    /// One cycle, in seconds.
     pub duration: f64,
+    /// The time of each joint (default: equal steps).
     pub key_times: Option<Vec<f64>>,
+    /// `keyed` (default) or `constant`.
     pub speed: Speed,
+    /// The ease (default linear).
     pub ease: Option<Ease>,
     /// `loop` in specs.
     pub looping: LoopMode,
+    /// `fixed` (default) or `path`.
     pub orient: Orient,
+    /// One rotation per point: an angle (2D) or a unit quaternion (3D).
     pub rotations: Option<Vec<Value>>,
     /// Named channels, in the order given.
     pub channels: Option<Vec<(String, Vec<Value>)>>,

@@ -12,6 +12,7 @@ use glam::DVec3;
 /// A curve: `{ kind, points, closed?, tangents?, alpha?, tension?, clamped? }`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct CurveSpec {
+    /// The kind.
     pub kind: Kind,
     /// The coordinates of each point: 2 or 3.
     pub dim: usize,
@@ -109,7 +110,7 @@ impl CurveSpec {
 }
 
 /// `x` as a coordinate: finite and within ±[`MAX_COORDINATE`], or an error naming `field`.
-pub fn coordinate(field: &str, x: f64) -> Result<f64, SpecError> {
+pub(crate) fn coordinate(field: &str, x: f64) -> Result<f64, SpecError> {
     finite(field, x)?;
     if x.abs() > MAX_COORDINATE {
         return Err(SpecError::new(

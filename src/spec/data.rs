@@ -12,15 +12,20 @@ use crate::spec::error::SpecError;
 pub enum Data {
     /// `null`, `undefined`, or a field that is not there.
     Null,
+    /// `true` or `false`.
     Bool(bool),
+    /// A number.
     Number(f64),
+    /// A string.
     String(String),
     /// An array whose items are all numbers, the empty array included.
     Numbers(Vec<f64>),
     /// An array whose items are all arrays of `width ≥ 1` numbers (points, say), row
     /// after row.
     Rows {
+        /// The numbers per row.
         width: usize,
+        /// The rows, one after another.
         values: Vec<f64>,
     },
     /// Any other array.
@@ -75,7 +80,7 @@ impl Data {
         }
     }
 
-    /// Read a JSON text (RFC 8259), nested at most [`MAX_DEPTH`] deep.
+    /// Read a JSON text (RFC 8259), nested at most 64 deep (`MAX_DEPTH`).
     pub fn from_json(text: &str) -> Result<Data, SpecError> {
         let mut p = Json {
             s: text.as_bytes(),

@@ -8,11 +8,14 @@ use std::fmt;
 /// `keyTimes`, `count`), `rule` says what it must be.
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct SpecError {
+    /// What was wrong: `points[3][1]`, `keyTimes`, `count`.
     pub field: String,
+    /// What it must be.
     pub rule: String,
 }
 
 impl SpecError {
+    /// The error naming `field`, with its `rule`.
     pub fn new(field: impl Into<String>, rule: impl Into<String>) -> Self {
         SpecError {
             field: field.into(),
@@ -59,7 +62,7 @@ impl From<FlattenError> for SpecError {
 }
 
 /// `Ok(x)` when `x` is finite, else an error naming `field`.
-pub fn finite(field: &str, x: f64) -> Result<f64, SpecError> {
+pub(crate) fn finite(field: &str, x: f64) -> Result<f64, SpecError> {
     if x.is_finite() {
         Ok(x)
     } else {
@@ -72,7 +75,7 @@ pub fn finite(field: &str, x: f64) -> Result<f64, SpecError> {
 
 /// A count argument given as a JS number: an integer in `[lo, hi]` (read by the binding).
 #[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
-pub fn count(field: &str, x: f64, lo: usize, hi: usize) -> Result<usize, SpecError> {
+pub(crate) fn count(field: &str, x: f64, lo: usize, hi: usize) -> Result<usize, SpecError> {
     if x.fract() != 0.0 || !(lo as f64..=hi as f64).contains(&x) {
         return Err(SpecError::new(
             field,

@@ -4,11 +4,11 @@
 //! path of a field of the wrong type; unknown fields are rejected. Building a
 //! [`crate::Curve`] from a spec checks the rest.
 
-pub(crate) mod animation;
-pub(crate) mod curve;
+pub mod animation;
+pub mod curve;
 pub(crate) mod data;
 pub(crate) mod ease;
-pub(crate) mod error;
+pub mod error;
 
 pub use animation::{AnimationSpec, Value};
 pub use curve::CurveSpec;

@@ -34,6 +34,8 @@ impl JsAnimation {
 
 #[wasm_bindgen(js_class = Animation)]
 impl JsAnimation {
+    /// The animation a spec describes; throws an Error naming the field and the rule it
+    /// breaks.
     #[wasm_bindgen(constructor)]
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "AnimationSpec")] spec: &JsValue,
@@ -44,6 +46,7 @@ impl JsAnimation {
         })
     }
 
+    /// One cycle, in seconds.
     #[wasm_bindgen(getter)]
     pub fn duration(&self) -> f64 {
         self.inner.duration()

@@ -29,6 +29,7 @@ const _: () = assert!(Continuity::None as usize == 0 && Continuity::C2 as usize 
 
 #[wasm_bindgen(js_class = Curve)]
 impl JsCurve {
+    /// The curve a spec describes; throws an Error naming the field and the rule it breaks.
     #[wasm_bindgen(constructor)]
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "CurveSpec")] spec: &JsValue,
@@ -39,21 +40,25 @@ impl JsCurve {
         })
     }
 
+    /// 2 or 3: the coordinates of each point.
     #[wasm_bindgen(getter)]
     pub fn dim(&self) -> usize {
         self.inner.dim()
     }
 
+    /// The number of segments.
     #[wasm_bindgen(getter, js_name = segmentCount)]
     pub fn segment_count(&self) -> usize {
         self.inner.segment_count()
     }
 
+    /// Whether the curve loops back to its first point.
     #[wasm_bindgen(getter)]
     pub fn closed(&self) -> bool {
         self.inner.is_closed()
     }
 
+    /// The kind, as in specs.
     #[wasm_bindgen(getter, unchecked_return_type = "Kind")]
     pub fn kind(&self) -> String {
         self.inner.kind().name().to_string()
