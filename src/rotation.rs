@@ -361,9 +361,34 @@ mod tests {
         let f = rotation_minimizing_frames(&pts, &tans, true);
         for (q, t) in f.iter().zip(&tans) {
             assert!((*q * DVec3::X - *t).length() < 1e-9);
-            // A planar curve's RMF keeps its normal in the plane's normal direction or in the plane.
         }
         assert!(f[0].dot(f[n - 1]).abs() > 1.0 - 1e-9, "the loop closes");
+        // The twist itself: from one frame to the next, the normal turns about the tangent
+        // by no more than the least rotation that carries the tangent along (an RMF has no
+        // angular velocity about its tangent); and a planar curve's RMF keeps its normal at
+        // one angle to the plane, all the way round.
+        let mut total = 0.0f64;
+        for i in 1..n {
+            let (t0, t1) = (f[i - 1] * DVec3::X, f[i] * DVec3::X);
+            let carried = DQuat::from_rotation_arc(t0, t1) * (f[i - 1] * DVec3::Y);
+            let r1 = f[i] * DVec3::Y;
+            let twist = t1.dot(carried.cross(r1)).atan2(carried.dot(r1));
+            assert!(
+                twist.abs() < 1e-9,
+                "twist {twist:e} rad between frames {} and {i}",
+                i - 1
+            );
+            total += twist;
+            let tilt = (f[i] * DVec3::Y).dot(DVec3::Z) - (f[0] * DVec3::Y).dot(DVec3::Z);
+            assert!(
+                tilt.abs() < 1e-9,
+                "the normal tilts by {tilt:e} at frame {i}"
+            );
+        }
+        assert!(
+            total.abs() < 1e-9,
+            "a total twist of {total:e} rad round the loop"
+        );
     }
 
     #[test]
