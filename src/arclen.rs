@@ -274,6 +274,12 @@ fn gauss5_length(seg: &Segment, a: f64, b: f64) -> f64 {
 
 /// The `t` at arc length `ds` past `t0` in `seg` (whose length is `seg_len`), or `None`
 /// where the fast step is not safe.
+///
+/// Not [`solve_increasing`]: this is a predictor and at most four unbracketed corrections,
+/// which gives up (`None`) rather than bisect, the caller then taking the bracketed solve of
+/// the table ([`ArcTable::locate`]); and it ends on the corrected step's end, where the
+/// solver ends on the point it evaluated. Made one, the even spacing would need more
+/// quadratures per point or be less accurate.
 fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
     let d0 = seg.deriv(t0);
     let v0 = d0.length();
