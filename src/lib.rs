@@ -84,18 +84,35 @@
 #![allow(clippy::manual_clamp)]
 #![warn(missing_docs)]
 
-pub mod animation;
-pub mod arclen;
-pub mod curve;
-pub mod ease;
+/// The layers' modules: public natively, for their documentation (the mathematics, with
+/// its sources, lives in their module docs) beside the flat re-exports below; private in
+/// the wasm32 build, which nothing outside uses, where public modules measured 0.4 KB more
+/// of the gzipped download.
+macro_rules! layers {
+    ($($m:ident),*) => {
+        $(
+            #[cfg(not(target_arch = "wasm32"))]
+            pub mod $m;
+            #[cfg(target_arch = "wasm32")]
+            mod $m;
+        )*
+    };
+}
+
+layers!(
+    animation,
+    arclen,
+    curve,
+    ease,
+    geom,
+    kinds,
+    rotation,
+    spec,
+    spring,
+    subdivision,
+    track
+);
 mod export;
-pub mod geom;
-pub mod kinds;
-pub mod rotation;
-pub mod spec;
-pub mod spring;
-pub mod subdivision;
-pub mod track;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;
@@ -117,7 +134,7 @@ pub use geom::nearest::NEAREST_ACCURACY;
 pub use geom::segment::Segment;
 pub use kinds::Kind;
 pub use rotation::UNIT_TOLERANCE;
-pub use rotation::{QuatMode, QuatSpline};
+pub use rotation::{wrap_angle, QuatMode, QuatSpline};
 pub use spec::data::Data;
 pub use spec::error::SpecError;
 pub use spec::{AnimationSpec, CurveSpec, Value, MAX_POINTS};

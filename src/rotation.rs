@@ -21,6 +21,7 @@ pub fn is_unit(q: DQuat) -> bool {
 }
 
 /// `a` wrapped into `(−π, π]`.
+#[inline]
 pub fn wrap_angle(a: f64) -> f64 {
     let r = a.rem_euclid(TAU);
     if r > PI {

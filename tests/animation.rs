@@ -400,7 +400,7 @@ fn angle_keys_take_the_shorter_arc_and_loop_with_their_winding() {
     assert!((angle(1.0) - 1.5).abs() < 1e-12);
     // 4.5 → 6.0 is +1.5; 6.0 back to 0 is +0.283 (mod 2π): the loop winds once.
     let h = 1e-6;
-    let jump = inbetween::rotation::wrap_angle(angle(5.0 + h) - angle(5.0 - h));
+    let jump = inbetween::wrap_angle(angle(5.0 + h) - angle(5.0 - h));
     assert!(jump.abs() < 1e-4, "no jump at the seam");
 }
 
