@@ -443,6 +443,21 @@ impl Ease {
         Some(Ease::Penner(family, mode))
     }
 
+    /// The ease's name, for the eases that have one ([`Ease::try_from_name`]'s inverse).
+    pub fn name(&self) -> Option<String> {
+        match *self {
+            Ease::Linear => Some("linear".into()),
+            Ease::Sine => Some("sine".into()),
+            Ease::Smoothstep => Some("smoothstep".into()),
+            Ease::Penner(family, mode) => {
+                let f = FAMILIES.iter().find(|(_, g)| *g == family)?.0;
+                let m = ["in", "out", "in-out"][mode as usize];
+                Some(format!("{f}-{m}"))
+            }
+            _ => None,
+        }
+    }
+
     /// Build and check the object forms.
     fn from_object(key: &str, values: &[f64]) -> Result<Ease, String> {
         let finite = values.iter().all(|v| v.is_finite());
@@ -746,8 +761,10 @@ mod tests {
     #[test]
     fn names_parse_and_unknown_names_do_not() {
         for n in Ease::names() {
-            assert!(Ease::try_from_name(&n).is_some(), "{n}");
+            let e = Ease::try_from_name(&n).unwrap();
+            assert_eq!(e.name().as_deref(), Some(n.as_str()));
         }
+        assert_eq!(Ease::Steps(3).name(), None);
         assert_eq!(Ease::names().len(), 33);
         assert!(Ease::try_from_name("cubic").is_none());
         assert!(Ease::try_from_name("cubic-sideways").is_none());

@@ -42,6 +42,7 @@ pub mod spec;
 pub mod spring;
 pub mod subdivision;
 pub mod track;
+pub mod track_spec;
 
 #[cfg(target_arch = "wasm32")]
 pub mod wasm;

@@ -20,11 +20,13 @@ mod args;
 mod curve;
 mod functions;
 mod tape;
+mod track;
 mod view;
 
 pub use animation::JsAnimation;
 pub use curve::JsCurve;
 pub use functions::*;
+pub use track::JsTrack;
 
 use crate::error::SpecError;
 use glam::DVec3;
@@ -88,6 +90,59 @@ export interface AnimationSpec {
   rotations?: (number | [number, number, number, number])[];
   /** Other keyed values, one per point: numbers or vectors of 1 to 3 numbers. */
   channels?: Record<string, (number | number[])[]>;
+}
+/** The stretch after a key: hold, linear, bezier, or an ease. */
+export type Interpolation = "hold" | "linear" | "bezier" | Ease;
+/** How a key's handles are found. */
+export type HandleMode = "free" | "aligned" | "vector" | "auto" | "auto-clamped" | "monotone" | "tcb";
+/** A key's value: a number, or an array of 1 to 4 numbers (one form for every key). */
+export type TrackValue = number | Numbers;
+/** A handle: its time offset from the key (≤ 0 in, ≥ 0 out) and its value offset. */
+export type TrackHandle = [number, TrackValue];
+/** One key of a track. */
+export interface TrackKey {
+  time: number;
+  value: TrackValue;
+  /** The stretch to the next key (default: the spec's, else "bezier"). */
+  interpolation?: Interpolation;
+  /** Default: the spec's, else "auto-clamped". */
+  handles?: HandleMode;
+  /** Free and aligned keys only, and required there. */
+  in?: TrackHandle;
+  out?: TrackHandle;
+  /** TCB keys only, each in [-1, 1] (default 0). */
+  tension?: number;
+  continuity?: number;
+  bias?: number;
+}
+type Extrapolation = "constant" | "linear" | "cycle" | "cycle-offset" | "mirror";
+/** One parameter over time. */
+export interface TrackSpec {
+  /** Times strictly increasing. */
+  keys: TrackKey[];
+  interpolation?: Interpolation;
+  handles?: HandleMode;
+  /** Before the first key and after the last (default "constant"). */
+  before?: Extrapolation;
+  after?: Extrapolation;
+}
+/** A key with its handles as found, as `resolvedKeys()` gives it. */
+export interface ResolvedKey {
+  time: number;
+  value: number | Float64Array;
+  interpolation: Interpolation;
+  handles: HandleMode;
+  in: [number, number | Float64Array];
+  out: [number, number | Float64Array];
+}
+/** A track's continuity at one key: the jumps of its value, slope and second derivative. */
+export interface TrackJoint {
+  key: number;
+  time: number;
+  value: number;
+  slope: number;
+  curvature: number;
+  class: "C2" | "C1" | "G1" | "C0" | "none";
 }
 "#;
 

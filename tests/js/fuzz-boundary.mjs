@@ -26,6 +26,7 @@ const NAMES = new Set([
   "duration", "keyTimes", "speed", "ease", "loop", "orient", "rotations", "channels",
   "u", "t", "s", "tau", "order", "count", "epsilon", "tolerance", "distances", "point",
   "times", "fps", "name", "keys", "mode", "q", "toSvgPath", "this",
+  "t0", "t1", "interpolation", "handles", "before", "after",
 ]);
 
 const KINDS = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
@@ -78,7 +79,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
   const pick = (list) => list[int(list.length)];
   const chance = (p) => random() < p;
 
-  const { Curve, Animation } = core;
+  const { Curve, Animation, Track } = core;
   const BIG = Array.from({ length: 1 << 14 }, (_, i) => [i, (i * 7) % 13]);
   const failures = [];
   const stats = { cases: 0, errors: 0, answers: 0, getters: 0, calls: {} };
@@ -110,7 +111,13 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     { path: { kind: "linear", points: [[0, 0, 0], [10, 0, 0], [10, 10, 5]] }, duration: 3, speed: "constant", rotations: [[0, 0, 0, 1], [0, 0, Math.SQRT1_2, Math.SQRT1_2], [0, 0, 1, 0]], ease: "sine" },
     { path: curveSpecs[2], duration: 1.5, loop: "pingpong", ease: { cubicBezier: [0.3, 0, 0.6, 1] } },
   ];
-  const make = (cls, i) => (cls === "Animation" ? new Animation(animationSpecs[i % animationSpecs.length]) : new Curve(curveSpecs[i % curveSpecs.length]));
+  const trackSpecs = [
+    { keys: [{ time: 0, value: 0 }, { time: 1, value: 10, handles: "monotone" }, { time: 3, value: 4, interpolation: "hold" }, { time: 4, value: 4 }], after: "cycle" },
+    { keys: [{ time: 0, value: [0, 1] }, { time: 2, value: [3, -1], interpolation: "back-out" }, { time: 2.5, value: [1, 1], handles: "tcb", tension: 0.5 }], before: "mirror", after: "linear" },
+    { keys: [{ time: -1, value: [1, 2, 3, 4], handles: "free", in: [-1, [0, 0, 0, 0]], out: [2, [5, 0, 0, 1]] }, { time: 1, value: [0, 0, 0, 0] }], after: "cycle-offset" },
+  ];
+  const specs = { Animation: animationSpecs, Curve: curveSpecs, Track: trackSpecs };
+  const make = (cls, i) => new core[cls](specs[cls][i % specs[cls].length]);
   const fixtures = {};
   const dead = {};
   for (const [cls] of classes) {
@@ -135,7 +142,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
         case 2: new Curve({ kind: "linear", points: BIG }).free(); return 1; // grows memory once
         case 3: ctx.receiver?.free(); return 0.5;
         case 4: return reads++ === 0 ? 1 : "1";
-        case 5: { const r = ctx.receiver; if (r instanceof Animation) r.statesView([0, 0.5]); else if (r) r.pointAt(0.5); return 0.25; }
+        case 5: { const r = ctx.receiver; if (r instanceof Animation) r.statesView([0, 0.5]); else if (r instanceof Curve) r.pointAt(0.5); else if (r) r.valueAt(0.5); return 0.25; }
         case 6: { const c = new Curve(curveSpecs[int(curveSpecs.length)]); c.free(); return 2; }
         default: if (Array.isArray(this)) this.length = pick([0, 1, 2 ** 27]); return 3;
       }
@@ -303,7 +310,44 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     return spec;
   }
 
+  const INTERPOLATIONS = ["hold", "linear", "bezier", ...EASES];
+  const HANDLES = ["free", "aligned", "vector", "auto", "auto-clamped", "monotone", "tcb"];
+  const EXTRAPOLATIONS = ["constant", "linear", "cycle", "cycle-offset", "mirror"];
+
+  function trackSpec() {
+    if (chance(0.08)) return value();
+    const n = pick([1, 2, 3, 4, 6, 0]);
+    const dim = pick([0, 1, 2, 4]); // 0: number values
+    const v = () => (dim === 0 ? Math.round(random() * 100) : numbersArray(dim));
+    let time = random() * 4 - 2;
+    const keys = Array.from({ length: n }, () => {
+      time += chance(0.95) ? 0.1 + random() * 2 : -1;
+      const key = { time: chance(0.95) ? time : value(), value: chance(0.95) ? v() : value() };
+      if (chance(0.4)) key.interpolation = chance(0.9) ? pick(INTERPOLATIONS) : ease();
+      if (chance(0.5)) key.handles = chance(0.9) ? pick(HANDLES) : value();
+      if (key.handles === "free" || key.handles === "aligned" || chance(0.05)) {
+        key.in = chance(0.9) ? [-random(), v()] : value();
+        key.out = chance(0.9) ? [random() * 3, v()] : value();
+      }
+      if (key.handles === "tcb" || chance(0.05)) for (const f of ["tension", "continuity", "bias"]) if (chance(0.5)) key[f] = chance(0.8) ? random() * 2 - 1 : value();
+      return chance(0.97) ? key : withGetter(key);
+    });
+    const spec = { keys: chance(0.9) ? keys : value() };
+    if (chance(0.2)) spec.interpolation = chance(0.9) ? pick(INTERPOLATIONS) : value();
+    if (chance(0.2)) spec.handles = chance(0.9) ? pick(HANDLES) : value();
+    if (chance(0.4)) spec.before = chance(0.9) ? pick(EXTRAPOLATIONS) : value();
+    if (chance(0.4)) spec.after = chance(0.9) ? pick(EXTRAPOLATIONS) : value();
+    if (chance(0.03)) spec[pick(["colour", "dim"])] = 1;
+    return spec;
+  }
+  const time = () => mostly(0.8, () => random() * 20 - 10);
+
   const ARGS = {
+    "new Track": () => [trackSpec()],
+    "Track.valueAt": () => [time()],
+    "Track.derivativeAt": () => [time()],
+    "Track.sample": () => [time(), time(), small()],
+    "Track.range": () => [time(), time()],
     "new Curve": () => [curveSpec()],
     "new Animation": () => [animationSpec()],
     sampleEase: () => [ease(), small()],
@@ -349,11 +393,14 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     const f64 = r instanceof Float64Array;
     const n = (k) => (f64 && r.length === k ? "" : `expected ${k} numbers, got ${f64 ? r.length : typeof r}`);
     const multiple = (k) => (f64 && r.length % k === 0 ? "" : `expected a multiple of ${k} numbers`);
-    if (!allFinite(r)) return "a number that is not finite";
-    const key = t.name.replace(/^(Curve|Animation)\./, "");
+    // A track's slope is infinite where a handle is vertical (no time offset).
+    const vertical = self instanceof Track && ["derivativeAt", "continuity"].includes(t.name.slice(6));
+    if (!vertical && !allFinite(r)) return "a number that is not finite";
+    const key = t.name.replace(/^(Curve|Animation|Track)\./, "");
     switch (t.name) {
       case "new Curve": return r instanceof Curve && (r.dim === 2 || r.dim === 3) ? "" : "not a Curve";
       case "new Animation": return r instanceof Animation ? "" : "not an Animation";
+      case "new Track": return r instanceof Track && r.dim >= 1 && r.dim <= 4 ? "" : "not a Track";
       case "sampleEase": return n(args[1]);
       case "basisMatrix": return Array.isArray(r) && r.length === 4 && r.every((row) => row.length === 4) ? "" : "not 4×4";
       case "blend": return n(4);
@@ -374,6 +421,19 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
         case "continuity": return Array.isArray(r) && r.every((j) => ["C2", "C1", "G1", "C0", "none"].includes(j.class)) ? "" : "not joints";
         case "toSvgPath": return typeof r === "string" ? "" : "not a string";
         case "length": case "distanceAt": case "uAtDistance": case "curvatureAt": case "dim": case "segmentCount": return finite(r) ? "" : "not a number";
+      }
+    }
+    if (self instanceof Track) {
+      const value = (v) => (typeof v === "number" || (v instanceof Float64Array && v.length === self.dim) ? "" : "not a value");
+      switch (key) {
+        case "valueAt": case "derivativeAt": return value(r);
+        case "sample": return n(args[2] * self.dim);
+        case "range": return value(r.min) || value(r.max) || (r.min <= r.max || r.min.every?.((x, j) => x <= r.max[j]) ? "" : "min above max");
+        case "overshoot": return Array.isArray(r) && r.every((o) => !value(o.above) && !value(o.below)) ? "" : "not overshoots";
+        case "resolvedKeys": return Array.isArray(r) && r.every((k) => !value(k.value) && HANDLES.includes(k.handles)) ? "" : "not keys";
+        case "toBezier": return r.points instanceof Float64Array && r.points.length === 4 * (1 + self.dim) * r.exact.length ? "" : "not stretches";
+        case "continuity": return Array.isArray(r) && r.every((j) => ["C2", "C1", "G1", "C0", "none"].includes(j.class)) ? "" : "not joints";
+        case "dim": case "start": case "end": return finite(r) ? "" : "not a number";
       }
     }
     if (self instanceof Animation) {
@@ -430,7 +490,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     const args = argsFor(t);
     const fresh = t.cls && !t.construct && (ctx.hostile || chance(0.05)) ? make(t.cls, int(4)) : null;
     let self = !t.cls || t.construct ? null : fresh ?? pick(fixtures[t.cls]);
-    const dim = self instanceof Curve ? self.dim : self instanceof Animation ? self.positionAt(0).length : 0;
+    const dim = self instanceof Curve || self instanceof Track ? self.dim : self instanceof Animation ? self.positionAt(0).length : 0;
     // Now and then a receiver that is not one: freed, of another class, or a plain object.
     const other = classes.map(([c]) => c).find((c) => c !== t.cls);
     const foreign = self && chance(0.03) ? pick([dead[t.cls], other ? pick(fixtures[other]) : {}, { __wbg_ptr: 8 }, {}]) : null;

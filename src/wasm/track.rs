@@ -1,0 +1,242 @@
+//! `Track` for JS: reads its spec ([`TrackSpec`]), delegates to [`crate::track`], answers
+//! in the form of the spec's values: a number for number values, a `Float64Array` for
+//! arrays.
+
+use super::{args, err, set, MAX_SAMPLES};
+use crate::ease::Ease;
+use crate::error::SpecError;
+use crate::number::Num;
+use crate::track::{Handle, Interpolation, Track};
+use crate::track_spec::{handle_name, TrackSpec};
+use js_sys::{Array, Float64Array, Object};
+use wasm_bindgen::prelude::*;
+
+/// One parameter over time: keys, the stretches between them, and what happens outside.
+/// `new Track({ keys: [{ time, value, interpolation?, handles?, in?, out?, tension?,
+/// continuity?, bias? }], interpolation?, handles?, before?, after? })`.
+#[wasm_bindgen(js_name = Track)]
+pub struct JsTrack {
+    inner: Track,
+    scalar: bool,
+}
+
+impl JsTrack {
+    /// A value (or slope, offset) in the form of the spec's values.
+    fn value(&self, v: [f64; 4]) -> JsValue {
+        if self.scalar {
+            JsValue::from_f64(v[0])
+        } else {
+            Float64Array::from(&v[..self.inner.dim()]).into()
+        }
+    }
+
+    /// [`JsTrack::value`] of a value at time `t` (argument `name`), or the error when it
+    /// overflows: far enough out, linear and cycle-offset extrapolation leave the numbers.
+    fn value_at_time(&self, v: [f64; 4], t: f64, name: &str) -> Result<JsValue, JsError> {
+        finite_at(&v[..self.inner.dim()], t, name)?;
+        Ok(self.value(v))
+    }
+
+    fn handle(&self, h: Handle) -> Array {
+        Array::of2(&JsValue::from_f64(h.dt), &self.value(h.dv))
+    }
+}
+
+/// `Ok` when every value is finite, else the error at argument `name` (time `t`).
+fn finite_at(values: &[f64], t: f64, name: &str) -> Result<(), JsError> {
+    if values.iter().all(|v| v.is_finite()) {
+        return Ok(());
+    }
+    let rule = format!(
+        "the track's value at {} is beyond the range of numbers (extrapolated too far)",
+        Num(t)
+    );
+    Err(err(SpecError::new(name, rule)))
+}
+
+/// An interpolation as a spec writes it: `"hold"`, `"linear"`, `"bezier"`, an ease's name
+/// or its object form.
+fn interpolation(i: Interpolation) -> JsValue {
+    let ease = match i {
+        Interpolation::Hold => return "hold".into(),
+        Interpolation::Linear => return "linear".into(),
+        Interpolation::Bezier => return "bezier".into(),
+        Interpolation::Ease(e) => e,
+    };
+    if let Some(name) = ease.name() {
+        return name.into();
+    }
+    let o = Object::new();
+    let list = |v: &[f64]| Array::from_iter(v.iter().map(|&x| JsValue::from_f64(x)));
+    match ease {
+        Ease::Accelerate { a, d } => {
+            set(&o, "accelerate", a);
+            set(&o, "decelerate", d);
+        }
+        Ease::SineCruise { k1, k2 } => set(&o, "sineCruise", list(&[k1, k2])),
+        Ease::CubicBezier { x1, y1, x2, y2 } => set(&o, "cubicBezier", list(&[x1, y1, x2, y2])),
+        Ease::Steps(n) => set(&o, "steps", n),
+        // Every other ease has a name.
+        _ => {}
+    }
+    o.into()
+}
+
+#[wasm_bindgen(js_class = Track)]
+impl JsTrack {
+    #[wasm_bindgen(constructor)]
+    pub fn new(
+        #[wasm_bindgen(unchecked_param_type = "TrackSpec")] spec: &JsValue,
+    ) -> Result<JsTrack, JsError> {
+        let TrackSpec { track, scalar } =
+            TrackSpec::from_data(args::data(spec, "spec")?).map_err(err)?;
+        Ok(JsTrack {
+            inner: track,
+            scalar,
+        })
+    }
+
+    /// Components per value: 1 to 4.
+    #[wasm_bindgen(getter)]
+    pub fn dim(&self) -> usize {
+        self.inner.dim()
+    }
+
+    /// The first key's time.
+    #[wasm_bindgen(getter)]
+    pub fn start(&self) -> f64 {
+        self.inner.start()
+    }
+
+    /// The last key's time.
+    #[wasm_bindgen(getter)]
+    pub fn end(&self) -> f64 {
+        self.inner.end()
+    }
+
+    /// The value at time `t`: a number, or a `Float64Array` of `dim` numbers.
+    #[wasm_bindgen(js_name = valueAt, unchecked_return_type = "number | Float64Array")]
+    pub fn value_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<JsValue, JsError> {
+        let t = args::number(t, "t")?;
+        self.value_at_time(self.inner.value_at(t), t, "t")
+    }
+
+    /// d value / d time at `t` (the right derivative at a key; the left one at the last).
+    #[wasm_bindgen(js_name = derivativeAt, unchecked_return_type = "number | Float64Array")]
+    pub fn derivative_at(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<JsValue, JsError> {
+        Ok(self.value(self.inner.deriv(args::number(t, "t")?)))
+    }
+
+    /// `count` values at even times from `t0` to `t1` (both included), `dim` numbers each.
+    pub fn sample(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t0: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] t1: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: &JsValue,
+    ) -> Result<Vec<f64>, JsError> {
+        let (t0, t1) = (args::number(t0, "t0")?, args::number(t1, "t1")?);
+        let n = args::count(count, "count", 1, MAX_SAMPLES)?;
+        let mut out = Vec::new();
+        self.inner.sample_into(t0, t1, n, &mut out);
+        let far = if t0.abs() > t1.abs() { ("t0", t0) } else { ("t1", t1) };
+        finite_at(&out, far.1, far.0)?;
+        Ok(out)
+    }
+
+    /// Every key with its handles as found and corrected: `[{ time, value, interpolation,
+    /// handles, in: [dt, dv], out: [dt, dv] }]`.
+    #[wasm_bindgen(js_name = resolvedKeys, unchecked_return_type = "ResolvedKey[]")]
+    pub fn resolved_keys(&self) -> Array {
+        let keys = self.inner.keys();
+        let out = Array::new();
+        for (k, r) in keys.iter().zip(self.inner.resolved_keys()) {
+            let o = Object::new();
+            set(&o, "time", r.time);
+            set(&o, "value", self.value(r.value));
+            set(&o, "interpolation", interpolation(r.interpolation));
+            set(&o, "handles", handle_name(&k.handles));
+            set(&o, "in", self.handle(r.in_handle));
+            set(&o, "out", self.handle(r.out_handle));
+            out.push(&o);
+        }
+        out
+    }
+
+    /// Each stretch as a cubic Bézier in (time, value): `{ points, exact }`, `points` the
+    /// four control points of every stretch, `(time, value…)` each (`4·(1 + dim)` numbers
+    /// a stretch), `exact[i]` whether stretch `i` is that cubic (else an ease that is not a
+    /// cubic, drawn as the Hermite of its end slopes).
+    #[wasm_bindgen(js_name = toBezier, unchecked_return_type = "{ points: Float64Array; exact: boolean[] }")]
+    pub fn to_bezier(&self) -> Object {
+        let stretches = self.inner.to_bezier();
+        let dim = self.inner.dim();
+        let mut points = Vec::with_capacity(stretches.len() * 4 * (1 + dim));
+        let exact = Array::new();
+        for s in &stretches {
+            for k in 0..4 {
+                points.push(s.times[k]);
+                points.extend_from_slice(&s.values[k][..dim]);
+            }
+            exact.push(&s.exact.into());
+        }
+        let o = Object::new();
+        set(&o, "points", Float64Array::from(&points[..]));
+        set(&o, "exact", exact);
+        o
+    }
+
+    /// The least and greatest value over `[t0, t1]`, per component, exact: `{ min, max }`.
+    #[wasm_bindgen(unchecked_return_type = "{ min: number | Float64Array; max: number | Float64Array }")]
+    pub fn range(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t0: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] t1: &JsValue,
+    ) -> Result<Object, JsError> {
+        let (t0, t1) = (args::number(t0, "t0")?, args::number(t1, "t1")?);
+        let r = self.inner.range(t0, t1);
+        let far = if t0.abs() > t1.abs() { ("t0", t0) } else { ("t1", t1) };
+        let o = Object::new();
+        set(&o, "min", self.value_at_time(r.min, far.1, far.0)?);
+        set(&o, "max", self.value_at_time(r.max, far.1, far.0)?);
+        Ok(o)
+    }
+
+    /// For each stretch, how far it leaves the interval of its two keys' values:
+    /// `[{ above, below }]`, each ≥ 0 per component.
+    #[wasm_bindgen(unchecked_return_type = "{ above: number | Float64Array; below: number | Float64Array }[]")]
+    pub fn overshoot(&self) -> Array {
+        let out = Array::new();
+        for s in self.inner.overshoot() {
+            let o = Object::new();
+            set(&o, "above", self.value(s.above));
+            set(&o, "below", self.value(s.below));
+            out.push(&o);
+        }
+        out
+    }
+
+    /// The track as a function of time at every key: `[{ key, time, value, slope,
+    /// curvature, class }]`, the jumps of the value and its first and second derivatives
+    /// there, and the strongest class that holds.
+    #[wasm_bindgen(unchecked_return_type = "TrackJoint[]")]
+    pub fn continuity(&self) -> Array {
+        let out = Array::new();
+        for j in self.inner.continuity() {
+            let o = Object::new();
+            set(&o, "key", j.key);
+            set(&o, "time", j.time);
+            set(&o, "value", j.value_jump);
+            set(&o, "slope", j.slope_jump);
+            set(&o, "curvature", j.curvature_jump);
+            set(&o, "class", j.class.name());
+            out.push(&o);
+        }
+        out
+    }
+}
