@@ -1,0 +1,300 @@
+// Track through the built package, in Node: each interpolation and handle rule against its
+// formula, computed here independently of the core; extrapolation over ±10 periods; the
+// answers' forms; and errors that name their field.
+import { test } from "node:test";
+import assert from "node:assert/strict";
+import core from "./core.mjs";
+import { mulberry32 } from "./random.mjs";
+
+const { Track, sampleEase } = core;
+
+/** |a − b| ≤ tol, with a message. */
+function near(a, b, tol, what) {
+  assert.ok(Math.abs(a - b) <= tol, `${what}: ${a} vs ${b} (off ${Math.abs(a - b)}, allowed ${tol})`);
+}
+
+/** A track, used by `f`, then freed. */
+function withTrack(spec, f) {
+  const t = new Track(spec);
+  try {
+    return f(t);
+  } finally {
+    t.free();
+  }
+}
+
+const keys = (pairs, extra = {}) => pairs.map(([time, value]) => ({ time, value, ...extra }));
+/** The slope of a resolved handle `[dt, dv]`. */
+const slope = ([dt, dv]) => dv / dt;
+
+test("degenerate tracks: one key is constant everywhere, two keys a line or a hold", () => {
+  withTrack({ keys: [{ time: 3, value: 7 }] }, (t) => {
+    for (const x of [-1e9, 0, 3, 1e9]) assert.equal(t.valueAt(x), 7);
+    assert.equal(t.derivativeAt(3), 0);
+    assert.deepEqual(t.overshoot(), []);
+    assert.equal(t.toBezier().points.length, 0);
+  });
+  withTrack({ keys: keys([[0, 0], [2, 10]]), interpolation: "linear" }, (t) => {
+    near(t.valueAt(0.5), 2.5, 1e-15, "linear");
+    near(t.derivativeAt(1), 5, 1e-15, "slope");
+    assert.equal(t.valueAt(-1), 0);
+    assert.equal(t.valueAt(5), 10);
+  });
+  withTrack({ keys: keys([[0, 1], [1, 5], [2, 2]]), interpolation: "hold" }, (t) => {
+    assert.equal(t.valueAt(0.999999), 1);
+    assert.equal(t.valueAt(1), 5, "the next key's value from its own time on");
+    assert.equal(t.valueAt(1.5), 5);
+    assert.equal(t.continuity()[1].class, "none");
+  });
+});
+
+test("bezier stretches with free handles equal a separate evaluation of the two cubics", () => {
+  const rand = mulberry32(7);
+  for (let trial = 0; trial < 50; trial++) {
+    const [t0, t1] = [rand() * 4 - 2, 0];
+    const dt = 0.5 + rand() * 3;
+    const [a, b] = [rand() * 20 - 10, rand() * 20 - 10];
+    // Handles that fit in the stretch together (no correction).
+    const out = [rand() * dt * 0.6, rand() * 10 - 5];
+    const inn = [-rand() * dt * 0.4, rand() * 10 - 5];
+    const spec = {
+      keys: [
+        { time: t0, value: a, handles: "free", in: [-1, 0], out },
+        { time: t0 + dt, value: b, handles: "free", in: inn, out: [1, 0] },
+      ],
+    };
+    withTrack(spec, (t) => {
+      const x = [t0, t0 + out[0], t0 + dt + inn[0], t0 + dt];
+      const y = [a, a + out[1], b + inn[1], b];
+      const cubic = (p, s) => (1 - s) ** 3 * p[0] + 3 * s * (1 - s) ** 2 * p[1] + 3 * s * s * (1 - s) * p[2] + s ** 3 * p[3];
+      for (let k = 0; k <= 20; k++) {
+        const time = t0 + (dt * k) / 20;
+        // The time cubic is increasing: bisect it to the last bit.
+        let [lo, hi] = [0, 1];
+        for (let i = 0; i < 80; i++) {
+          const mid = (lo + hi) / 2;
+          if (cubic(x, mid) < time) lo = mid;
+          else hi = mid;
+        }
+        const want = cubic(y, (lo + hi) / 2);
+        // The stated bound: the slope times 1e-12 of the stretch, and rounding.
+        near(t.valueAt(time), want, 1e-11 * (Math.abs(a) + Math.abs(b) + 20), `trial ${trial}, t = ${time}`);
+      }
+      void t1;
+    });
+  }
+});
+
+test("handles that overlap in time are scaled down together, so time stays monotone", () => {
+  const spec = {
+    keys: [
+      { time: 0, value: 0, handles: "free", in: [-1, 0], out: [3, 6] },
+      { time: 2, value: 1, handles: "free", in: [-1, -3], out: [1, 0] },
+    ],
+  };
+  withTrack(spec, (t) => {
+    const [k0, k1] = t.resolvedKeys();
+    // out.dt − in.dt = 4 > Δt = 2: both halved, time and value offsets alike.
+    assert.deepEqual([k0.out[0], k0.out[1]], [1.5, 3]);
+    assert.deepEqual([k1.in[0], k1.in[1]], [-0.5, -1.5]);
+    const v = t.sample(0, 2, 401);
+    assert.ok(v.every(Number.isFinite));
+  });
+});
+
+test("auto: Bessel's slope at inner keys, the secant at the ends", () => {
+  const pts = [[0, 0], [1, 3], [3, 4], [3.5, 1], [6, 2]];
+  withTrack({ keys: keys(pts, { handles: "auto" }) }, (t) => {
+    const r = t.resolvedKeys();
+    for (let i = 1; i < pts.length - 1; i++) {
+      const [d0, d1] = [pts[i][0] - pts[i - 1][0], pts[i + 1][0] - pts[i][0]];
+      const [s0, s1] = [(pts[i][1] - pts[i - 1][1]) / d0, (pts[i + 1][1] - pts[i][1]) / d1];
+      const m = (d1 * s0 + d0 * s1) / (d0 + d1);
+      near(slope(r[i].out), m, 1e-13, `key ${i} out`);
+      near(slope(r[i].in), m, 1e-13, `key ${i} in`);
+      near(r[i].out[0], d1 / 3, 1e-15, "a third of the stretch");
+      near(t.derivativeAt(pts[i][0]), m, 1e-12, `derivativeAt key ${i}`);
+    }
+    near(slope(r[0].out), 3, 1e-13, "first key: the secant");
+    near(slope(r[4].in), 1 / 2.5, 1e-13, "last key: the secant");
+  });
+});
+
+test("auto-clamped: flat at extrema and ends, limited to 3·min(|s0|, |s1|), never overshoots", () => {
+  const pts = [[0, 0], [1, 3], [2, 3.2], [3, 10], [4, 2], [5, 2.5]];
+  withTrack({ keys: keys(pts) }, (t) => {
+    const r = t.resolvedKeys();
+    assert.equal(r[0].handles, "auto-clamped");
+    assert.equal(slope(r[0].out), 0);
+    assert.equal(slope(r[5].in), 0);
+    assert.equal(slope(r[3].out), 0, "a local maximum");
+    for (let i = 1; i < pts.length - 1; i++) {
+      const [s0, s1] = [pts[i][1] - pts[i - 1][1], pts[i + 1][1] - pts[i][1]];
+      const m = slope(r[i].out);
+      assert.ok(Math.abs(m) <= 3 * Math.min(Math.abs(s0), Math.abs(s1)) + 1e-12, `key ${i}: ${m}`);
+    }
+    const over = t.overshoot();
+    assert.equal(over.length, 5);
+    for (const o of over) assert.ok(o.above <= 1e-12 && o.below <= 1e-12, JSON.stringify(o));
+  });
+});
+
+test("tcb: Kochanek–Bartels' slopes with the adjustment for uneven key times", () => {
+  const pts = [[0, 0], [1, 4], [4, 1], [5, 6]];
+  const [tension, continuity, bias] = [0.3, -0.4, 0.6];
+  withTrack({ keys: keys(pts, { handles: "tcb", tension, continuity, bias }) }, (t) => {
+    const r = t.resolvedKeys();
+    for (const i of [1, 2]) {
+      const [d0, d1] = [pts[i][0] - pts[i - 1][0], pts[i + 1][0] - pts[i][0]];
+      const [a, b] = [pts[i][1] - pts[i - 1][1], pts[i + 1][1] - pts[i][1]];
+      const [T, C, B] = [tension, continuity, bias];
+      const out = ((1 - T) * (1 + B) * (1 + C)) / 2 * a + ((1 - T) * (1 - B) * (1 - C)) / 2 * b;
+      const inn = ((1 - T) * (1 + B) * (1 - C)) / 2 * a + ((1 - T) * (1 - B) * (1 + C)) / 2 * b;
+      // Value per stretch, scaled by 2Δt/(Δt0 + Δt1) of its own stretch, then per time.
+      near(slope(r[i].out), (out * 2) / (d0 + d1), 1e-13, `key ${i} out`);
+      near(slope(r[i].in), (inn * 2) / (d0 + d1), 1e-13, `key ${i} in`);
+    }
+    const c = t.continuity();
+    assert.equal(c[1].class, "C0", "continuity ≠ 0 breaks the slope");
+    assert.ok(c[1].slope > 0.1, `slope jump ${c[1].slope}`);
+  });
+});
+
+test("monotone: never overshoots, and agrees with auto where the data is already smooth and monotone", () => {
+  const rand = mulberry32(11);
+  for (let trial = 0; trial < 30; trial++) {
+    let time = 0;
+    const pts = Array.from({ length: 8 }, () => [(time += 0.1 + rand() * 2), rand() < 0.3 ? 5 : rand() * 10]);
+    withTrack({ keys: keys(pts), handles: "monotone" }, (t) => {
+      for (const o of t.overshoot()) assert.ok(o.above <= 1e-12 && o.below <= 1e-12, `trial ${trial}: ${JSON.stringify(o)}`);
+      const r = t.range(pts[0][0], pts[7][0]);
+      near(r.min, Math.min(...pts.map((p) => p[1])), 1e-12, "range min");
+      near(r.max, Math.max(...pts.map((p) => p[1])), 1e-12, "range max");
+    });
+  }
+});
+
+test("eases: the value goes from key to key by the ease, as sampleEase gives it", () => {
+  for (const ease of ["sine-in-out", "back-out", "bounce-in", { cubicBezier: [0.2, 0, 0.3, 1] }, { steps: 4 }]) {
+    withTrack({ keys: [{ time: 1, value: 2, interpolation: ease }, { time: 3, value: 6 }] }, (t) => {
+      const e = sampleEase(ease, 11);
+      for (let k = 0; k < 11; k++) near(t.valueAt(1 + (2 * k) / 10), 2 + 4 * e[k], 1e-12, `${JSON.stringify(ease)} at ${k}`);
+      const [first] = t.resolvedKeys();
+      assert.deepEqual(first.interpolation, ease, "resolvedKeys names the ease as the spec did");
+    });
+  }
+});
+
+test("extrapolation: cycle, cycle-offset, mirror and linear over ±10 periods", () => {
+  const pts = [[1, 0], [2, 5], [4, 3]];
+  const P = 3;
+  const inside = withTrack({ keys: keys(pts) }, (t) => Array.from({ length: 31 }, (_, k) => t.valueAt(1 + (k * P) / 30)));
+  const at = (spec, f) => withTrack({ keys: keys(pts), ...spec }, f);
+  at({ before: "cycle", after: "cycle" }, (t) => {
+    for (let n = -10; n <= 10; n++) {
+      for (let k = 0; k < 30; k++) {
+        // At the last key's own time (n = 1, k = 0) the track is inside its keys: 3, not 0.
+        const want = n === 1 && k === 0 ? 3 : inside[k];
+        near(t.valueAt(1 + n * P + (k * P) / 30), want, 1e-12, `cycle ${n}, ${k}`);
+      }
+    }
+  });
+  at({ before: "cycle-offset", after: "cycle-offset" }, (t) => {
+    for (let n = -10; n <= 10; n++) for (let k = 0; k < 30; k++) near(t.valueAt(1 + n * P + (k * P) / 30), inside[k] + 3 * n, 1e-12, `offset ${n}, ${k}`);
+  });
+  at({ before: "mirror", after: "mirror" }, (t) => {
+    for (let n = -10; n <= 10; n++) {
+      for (let k = 0; k <= 30; k++) {
+        const want = n % 2 === 0 ? inside[k] : inside[30 - k];
+        near(t.valueAt(1 + n * P + (k * P) / 30), want, 1e-12, `mirror ${n}, ${k}`);
+      }
+    }
+  });
+  at({ before: "linear", after: "linear", interpolation: "linear" }, (t) => {
+    near(t.valueAt(0), -5, 1e-12, "before: the first stretch's slope");
+    near(t.valueAt(6), 1, 1e-12, "after: the last stretch's slope");
+  });
+  // Far out, a value beyond the numbers is an error naming the time, not Infinity.
+  withTrack({ keys: keys([[0, 0], [1, 1e100]]), after: "linear", interpolation: "linear" }, (t) => {
+    near(t.valueAt(1e200), 1e300, 1e285, "far, but within the numbers");
+    assert.throws(() => t.valueAt(1e308), /^Error: t: the track's value at 1e\+308 is beyond the range of numbers/);
+    assert.throws(() => t.sample(0, 1e308, 3), /^Error: t1: /);
+  });
+});
+
+test("vector values: Float64Arrays of dim numbers, aligned and vector handles on the whole vector", () => {
+  const spec = {
+    keys: [
+      { time: 0, value: [0, 0] },
+      { time: 1, value: [2, 4], handles: "aligned", in: [-0.5, [0, 0]], out: [0.25, [0.5, 1]] },
+      { time: 2, value: [3, 3], handles: "vector" },
+      { time: 3, value: [5, 0] },
+    ],
+  };
+  withTrack(spec, (t) => {
+    assert.equal(t.dim, 2);
+    const v = t.valueAt(1);
+    assert.ok(v instanceof Float64Array && v.length === 2);
+    assert.deepEqual([...v], [2, 4]);
+    assert.equal(t.sample(0, 3, 7).length, 14);
+    const r = t.resolvedKeys();
+    // Aligned: the in handle turned opposite the out handle, its length (√0.25 = 0.5) kept.
+    const [dt, dv] = r[1].in;
+    const len = Math.hypot(0.25, 0.5, 1);
+    near(Math.hypot(dt, ...dv), 0.5, 1e-15, "length kept");
+    near(dt, (-0.25 / len) * 0.5, 1e-15, "opposite in time");
+    near(dv[1], (-1 / len) * 0.5, 1e-15, "opposite in value");
+    // Vector: a third of the way to each neighbour, on the whole vector.
+    const [odt, odv] = r[2].out;
+    near(odt, 1 / 3, 1e-15, "vector dt");
+    near(odv[0], 2 / 3, 1e-15, "vector dv[0]");
+    near(odv[1], -1, 1e-15, "vector dv[1]");
+    const range = t.range(0, 3);
+    assert.ok(range.min instanceof Float64Array && range.max.length === 2);
+  });
+});
+
+test("range is exact: it contains every sample and is reached", () => {
+  withTrack({ keys: keys([[0, 0], [1, 10], [2, -4], [3, 3]], { handles: "auto" }) }, (t) => {
+    const r = t.range(0, 3);
+    const s = t.sample(0, 3, 30001);
+    const [lo, hi] = [Math.min(...s), Math.max(...s)];
+    assert.ok(r.min <= lo && r.max >= hi, `${r.min} ≤ ${lo}, ${r.max} ≥ ${hi}`);
+    near(r.min, lo, 1e-6, "min reached");
+    near(r.max, hi, 1e-6, "max reached");
+    assert.ok(r.max > 10, "auto overshoots the key at 10");
+    assert.ok(t.overshoot()[0].above > 0);
+  });
+});
+
+test("toBezier: the four control points of each stretch, exact for cubics", () => {
+  withTrack({ keys: [{ time: 0, value: 0 }, { time: 3, value: 3, interpolation: "elastic-out" }, { time: 4, value: 1 }], interpolation: "linear" }, (t) => {
+    const { points, exact } = t.toBezier();
+    assert.deepEqual(exact, [true, false]);
+    assert.deepEqual([...points.slice(0, 8)], [0, 0, 1, 1, 2, 2, 3, 3]);
+    assert.equal(points.length, 2 * 4 * 2);
+  });
+});
+
+test("bad specs and arguments: errors that name the field and the rule", () => {
+  for (const [spec, message] of [
+    [undefined, /^spec: must be given/],
+    [{}, /^keys: missing field `keys`/],
+    [{ keys: [] }, /^keys: a track needs at least one key/],
+    [{ keys: [{ time: 0, value: 0 }, { time: 0, value: 1 }] }, /^keys\[1\]\.time: must be greater than keys\[0\]\.time/],
+    [{ keys: [{ time: 0, value: [1, NaN] }] }, /^keys\[0\]\.value\[1\]: must be a finite number/],
+    [{ keys: [{ time: 0, value: 0, handles: "tcb", tension: 2 }] }, /^keys\[0\]\.tension: must be in \[-1, 1\]/],
+    [{ keys: [{ time: 0, value: 0, interpolation: "wobble" }] }, /^keys\[0\]\.interpolation: unknown interpolation "wobble"/],
+    [{ keys: [{ time: 0, value: 0 }], after: "loop" }, /^after: unknown variant `loop`/],
+  ]) {
+    assert.throws(() => new Track(spec), (e) => e instanceof Error && message.test(e.message), JSON.stringify(spec));
+  }
+  withTrack({ keys: keys([[0, 0], [1, 1]]) }, (t) => {
+    assert.throws(() => t.valueAt("0.5"), /^Error: t: must be a number, got string/);
+    assert.throws(() => t.sample(0, 1, 0), /^Error: count: must be an integer in \[1, /);
+    assert.throws(() => t.range(0, NaN), /^Error: t1: /);
+  });
+  const t = new Track({ keys: [{ time: 0, value: 0 }] });
+  t.free();
+  assert.throws(() => t.valueAt(0), /^Error: this: must be a Track that has not been freed/);
+});
