@@ -19,9 +19,9 @@
 //! [`Track::try_new`]'s; its errors are given the same field paths.
 
 use crate::curve::coordinate;
-use crate::data::{self, Data, Fields};
 #[cfg(doc)]
 use crate::curve::MAX_COORDINATE;
+use crate::data::{self, Data, Fields};
 use crate::ease::Ease;
 use crate::error::SpecError;
 use crate::spec::{at_most, MAX_POINTS};
@@ -71,7 +71,8 @@ pub fn handle_name(mode: &HandleMode) -> &'static str {
 }
 
 impl TrackSpec {
-    const FIELDS: &'static [&'static str] = &["keys", "interpolation", "handles", "before", "after"];
+    const FIELDS: &'static [&'static str] =
+        &["keys", "interpolation", "handles", "before", "after"];
     const KEY_FIELDS: &'static [&'static str] = &[
         "time",
         "value",
@@ -169,9 +170,9 @@ fn vector(field: &str, d: Data, form: &mut Option<Form>) -> Result<[f64; 4], Spe
         // An array with an item that is not a number: the error at that item.
         d @ (Data::Array(_) | Data::Rows { .. }) => {
             let what = "a number or an array of numbers";
-            return Err(data::numbers(field, d).err().unwrap_or_else(|| {
-                data::invalid(field, &Data::Array(Vec::new()), what)
-            }));
+            return Err(data::numbers(field, d)
+                .err()
+                .unwrap_or_else(|| data::invalid(field, &Data::Array(Vec::new()), what)));
         }
         d => return Err(data::invalid(field, &d, "a number or an array of numbers")),
     };
@@ -207,7 +208,10 @@ fn handle(field: &str, d: Data, form: &mut Option<Form>) -> Result<Handle, SpecE
             (items.pop().unwrap_or(Data::Null), dv)
         }
         Data::Null => {
-            return Err(SpecError::new(field, "missing: free and aligned keys give in and out"))
+            return Err(SpecError::new(
+                field,
+                "missing: free and aligned keys give in and out",
+            ))
         }
         d => return Err(data::invalid(field, &d, "[dt, dv]")),
     };
@@ -253,8 +257,8 @@ fn read_key(
         Data::Null => interpolation_default,
         d => interpolation("interpolation", d)?,
     };
-    let mode = data::choice("handles", f.take("handles"), &handle_choices())?
-        .unwrap_or(handles_default);
+    let mode =
+        data::choice("handles", f.take("handles"), &handle_choices())?.unwrap_or(handles_default);
     let given = matches!(mode, "free" | "aligned");
     let (inn, out) = (f.take("in"), f.take("out"));
     if !given {
@@ -326,9 +330,15 @@ mod tests {
 
     #[test]
     fn degenerate_inputs() {
-        assert_eq!(error("5"), "spec: invalid type: number 5, expected a track spec object { keys, … }");
+        assert_eq!(
+            error("5"),
+            "spec: invalid type: number 5, expected a track spec object { keys, … }"
+        );
         assert_eq!(error("{}"), "keys: missing field `keys`");
-        assert_eq!(error(r#"{"keys": []}"#), "keys: a track needs at least one key");
+        assert_eq!(
+            error(r#"{"keys": []}"#),
+            "keys: a track needs at least one key"
+        );
         let one = read(r#"{"keys": [{"time": 2, "value": 7}]}"#).unwrap();
         assert!(one.scalar);
         assert_eq!(one.track.value_at(-5.0)[0], 7.0);
@@ -348,7 +358,10 @@ mod tests {
         .unwrap();
         assert!(!s.scalar);
         let t = &s.track;
-        assert_eq!((t.dim(), t.before(), t.after()), (2, Extrapolation::Cycle, Extrapolation::Mirror));
+        assert_eq!(
+            (t.dim(), t.before(), t.after()),
+            (2, Extrapolation::Cycle, Extrapolation::Mirror)
+        );
         let k = t.keys();
         assert_eq!(
             k[0].handles,
@@ -358,10 +371,23 @@ mod tests {
             }
         );
         assert_eq!(k[0].interpolation, Interpolation::Linear);
-        assert_eq!(k[1].interpolation, Interpolation::Ease(Ease::try_from_name("sine-in-out").unwrap()));
+        assert_eq!(
+            k[1].interpolation,
+            Interpolation::Ease(Ease::try_from_name("sine-in-out").unwrap())
+        );
         assert_eq!(k[1].handles, HandleMode::Monotone);
-        assert_eq!(k[2].handles, HandleMode::Tcb { tension: 0.5, continuity: 0.0, bias: -1.0 });
-        assert!(matches!(k[3].interpolation, Interpolation::Ease(Ease::CubicBezier { .. })));
+        assert_eq!(
+            k[2].handles,
+            HandleMode::Tcb {
+                tension: 0.5,
+                continuity: 0.0,
+                bias: -1.0
+            }
+        );
+        assert!(matches!(
+            k[3].interpolation,
+            Interpolation::Ease(Ease::CubicBezier { .. })
+        ));
     }
 
     #[test]
@@ -417,13 +443,23 @@ mod tests {
     #[test]
     fn handle_names_round_trip() {
         let modes = [
-            HandleMode::Free { in_handle: Handle::ZERO, out_handle: Handle::ZERO },
-            HandleMode::Aligned { in_handle: Handle::ZERO, out_handle: Handle::ZERO },
+            HandleMode::Free {
+                in_handle: Handle::ZERO,
+                out_handle: Handle::ZERO,
+            },
+            HandleMode::Aligned {
+                in_handle: Handle::ZERO,
+                out_handle: Handle::ZERO,
+            },
             HandleMode::Vector,
             HandleMode::Auto,
             HandleMode::AutoClamped,
             HandleMode::Monotone,
-            HandleMode::Tcb { tension: 0.0, continuity: 0.0, bias: 0.0 },
+            HandleMode::Tcb {
+                tension: 0.0,
+                continuity: 0.0,
+                bias: 0.0,
+            },
         ];
         for (m, name) in modes.iter().zip(HANDLE_NAMES) {
             assert_eq!(handle_name(m), name);

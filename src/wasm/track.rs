@@ -144,7 +144,11 @@ impl JsTrack {
         let n = args::count(count, "count", 1, MAX_SAMPLES)?;
         let mut out = Vec::new();
         self.inner.sample_into(t0, t1, n, &mut out);
-        let far = if t0.abs() > t1.abs() { ("t0", t0) } else { ("t1", t1) };
+        let far = if t0.abs() > t1.abs() {
+            ("t0", t0)
+        } else {
+            ("t1", t1)
+        };
         finite_at(&out, far.1, far.0)?;
         Ok(out)
     }
@@ -192,7 +196,9 @@ impl JsTrack {
     }
 
     /// The least and greatest value over `[t0, t1]`, per component, exact: `{ min, max }`.
-    #[wasm_bindgen(unchecked_return_type = "{ min: number | Float64Array; max: number | Float64Array }")]
+    #[wasm_bindgen(
+        unchecked_return_type = "{ min: number | Float64Array; max: number | Float64Array }"
+    )]
     pub fn range(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] t0: &JsValue,
@@ -200,7 +206,11 @@ impl JsTrack {
     ) -> Result<Object, JsError> {
         let (t0, t1) = (args::number(t0, "t0")?, args::number(t1, "t1")?);
         let r = self.inner.range(t0, t1);
-        let far = if t0.abs() > t1.abs() { ("t0", t0) } else { ("t1", t1) };
+        let far = if t0.abs() > t1.abs() {
+            ("t0", t0)
+        } else {
+            ("t1", t1)
+        };
         let o = Object::new();
         set(&o, "min", self.value_at_time(r.min, far.1, far.0)?);
         set(&o, "max", self.value_at_time(r.max, far.1, far.0)?);
@@ -209,7 +219,9 @@ impl JsTrack {
 
     /// For each stretch, how far it leaves the interval of its two keys' values:
     /// `[{ above, below }]`, each ≥ 0 per component.
-    #[wasm_bindgen(unchecked_return_type = "{ above: number | Float64Array; below: number | Float64Array }[]")]
+    #[wasm_bindgen(
+        unchecked_return_type = "{ above: number | Float64Array; below: number | Float64Array }[]"
+    )]
     pub fn overshoot(&self) -> Array {
         let out = Array::new();
         for s in self.inner.overshoot() {

@@ -2,16 +2,18 @@
 // level 9 as a static server would send them. The README states the figure.
 //
 // GOAL is issue 9's target (GSAP with MotionPathPlugin and CustomEase weigh 41.8 KB
-// gzipped). It is not met yet; BUDGET is the size measured now (89.5 KB, after the checked
-// JS boundary and the exact nearest point) with a little room, so
-// that nothing grows the download unnoticed while the work towards GOAL goes on.
+// gzipped). It is not met yet; BUDGET is the size measured now with a little room, so that
+// nothing grows the download unnoticed while the work towards GOAL goes on (issue 18: a
+// player build and the exports loaded on demand). 89.5 KB after the checked JS boundary and
+// the exact nearest point; 118.8 KB with Track in the binding (its code is 40 KB of wasm
+// before gzip: the track 29, its spec reader 11).
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, readdirSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 
 const GOAL = 40 * 1024;
-const BUDGET = 90 * 1024;
+const BUDGET = 120 * 1024;
 
 const pkg = new URL("../../www/pkg/", import.meta.url);
 const files = readdirSync(pkg, { recursive: true })
