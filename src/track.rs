@@ -1011,24 +1011,86 @@ impl Track {
     /// so a sample costs no search.
     pub fn sample_into(&self, t0: f64, t1: f64, count: usize, out: &mut Vec<f64>) {
         let dim = self.dim;
-        out.reserve(count * dim);
         let step = if count > 1 {
             (t1 - t0) / (count - 1) as f64
         } else {
             0.0
         };
-        let mut cur = Self::new_cursor();
-        for k in 0..count {
-            let t = if k + 1 == count && count > 1 {
+        let time = |k: usize| {
+            if k + 1 == count && count > 1 {
                 t1
             } else {
                 t0 + step * k as f64
-            };
-            let v = self.value_cursor(t, &mut cur);
-            match dim {
-                1 => out.push(v.x),
-                _ => out.extend_from_slice(&v.to_array()[..dim]),
             }
+        };
+        // Written in place (no capacity check or copy call per value).
+        let base = out.len();
+        out.resize(base + count * dim, 0.0);
+        let buf = &mut out[base..];
+        let put = |buf: &mut [f64], k: usize, v: DVec4| {
+            let v = v.to_array();
+            for j in 0..dim {
+                buf[k * dim + j] = v[j];
+            }
+        };
+        let mut cur = Self::new_cursor();
+        let (first, last) = (self.start(), self.end());
+        let mut k = 0;
+        while k < count {
+            let t = time(k);
+            // Times increasing inside the keys: the run of them in one stretch, with no
+            // extrapolation test or search per value, and a polynomial's cubic inline.
+            if step > 0.0 && t >= first && t < last {
+                let i = self.locate_from(cur.stretch, t);
+                let st = &self.stretches[i];
+                let end = self.times[i + 1];
+                if let Shape::Poly = st.shape {
+                    // The run's last value: the first at or after `end`, or the end.
+                    let mut stop = k + 1;
+                    while stop < count && time(stop) < end {
+                        stop += 1;
+                    }
+                    // τ ∈ [0, 1): t ≥ tᵢ, and comparisons rather than a clamp call.
+                    let (t0, inv_dt) = (st.t0, st.inv_dt);
+                    let tau = |k: usize| {
+                        let tau = (time(k) - t0) * inv_dt;
+                        if tau < 1.0 {
+                            tau
+                        } else {
+                            1.0
+                        }
+                    };
+                    let [c0, c1, c2, c3] = st.c;
+                    if dim == 1 {
+                        let [c0, c1, c2, c3] = [c0.x, c1.x, c2.x, c3.x];
+                        for (k, slot) in (k..stop).zip(&mut buf[k..stop]) {
+                            let s = tau(k);
+                            *slot = c0 + ((c3 * s + c2) * s + c1) * s;
+                        }
+                    } else {
+                        for k in k..stop {
+                            let s = tau(k);
+                            put(buf, k, c0 + ((c3 * s + c2) * s + c1) * s);
+                        }
+                    }
+                    k = stop;
+                    cur.stretch = i;
+                    cur.tau = f64::NAN;
+                } else {
+                    let mut t = t;
+                    while t < end {
+                        put(buf, k, self.value_local(t, &mut cur));
+                        k += 1;
+                        if k == count {
+                            break;
+                        }
+                        t = time(k);
+                    }
+                }
+                continue;
+            }
+            put(buf, k, self.value_cursor(t, &mut cur));
+            k += 1;
         }
     }
 

@@ -109,8 +109,9 @@ const MAX_STRING = 1024;
 const MAX_DEPTH = 64;
 // Arrays and objects walked before the rest reads as too large: shared sub-arrays (or a
 // value that contains itself) could otherwise make the walk exponential. Arrays of points
-// count once; 100,000 points that are not all arrays of numbers take less than half of it.
-const BUDGET = 1 << 18;
+// count once; 100,000 points that are not all arrays of numbers take 100,001 of it, and a
+// track of 100,000 keys with free handles 300,001 (each key, its `in` and its `out`).
+const BUDGET = 1 << 20;
 
 const TOO_MANY = { message: `: too large to read: more than ${MAX_NUMBERS} numbers` };
 const TOO_LONG = { message: `: too large to read: more than ${MAX_TEXT} characters of names and keys` };
