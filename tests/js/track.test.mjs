@@ -298,3 +298,18 @@ test("bad specs and arguments: errors that name the field and the rule", () => {
   t.free();
   assert.throws(() => t.valueAt(0), /^Error: this: must be a Track that has not been freed/);
 });
+
+test("the README's example gives what its comments say", () => {
+  const opacity = new Track({ keys: [
+    { time: 0, value: 0 },
+    { time: 1, value: 1, interpolation: "hold" },
+    { time: 2, value: 0.5, interpolation: "sine-in-out" },
+    { time: 3, value: 1 },
+  ], after: "cycle" });
+  near(opacity.valueAt(2.5), 0.75, 1e-15, "valueAt(2.5)");
+  assert.equal(opacity.sample(0, 3, 31).length, 31);
+  opacity.free();
+  const v = new Track({ keys: [{ time: 0, value: [0, 0] }, { time: 1, value: [4, 2] }] });
+  assert.ok(v.valueAt(0.5) instanceof Float64Array && v.valueAt(0.5).length === 2);
+  v.free();
+});
