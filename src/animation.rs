@@ -362,7 +362,7 @@ impl Animation {
             duration,
             key_times,
             speed: spec.speed,
-            ease: spec.ease.unwrap_or(Ease::Linear),
+            ease: spec.ease.unwrap_or(Ease::Linear).with_duration(duration),
             looping: spec.looping,
             orient: spec.orient,
             rotations,

@@ -7,6 +7,7 @@
 use crate::data::{self, Data};
 use crate::error::SpecError;
 use crate::number::Num;
+use crate::spring::Spring;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// A value and its derivative with respect to `τ`: forward-mode differentiation.
@@ -127,6 +128,18 @@ pub enum Ease {
     Steps(u32),
     /// A Penner ease with his constants.
     Penner(Family, Mode),
+    /// A damped spring from 0 toward 1 ([`Spring`], solved exactly), at `τ · seconds` of
+    /// its own time: `Some(seconds)` for a spring whose constants are per second (an
+    /// animation or a track stretch sets `seconds` to its duration, see
+    /// [`Ease::with_duration`]; 1 until then), `None` for one whose time unit is the
+    /// duration itself (`{ bounce, settle }`). At `τ = 1` the ease is 1: a spring that has
+    /// not settled by then jumps the rest of the way.
+    Spring {
+        /// The oscillator.
+        spring: Spring,
+        /// Seconds per unit of `τ`, or `None`: `τ` itself.
+        seconds: Option<f64>,
+    },
 }
 
 const BACK_S: f64 = 1.701_58;
@@ -186,6 +199,8 @@ impl Ease {
             Ease::CubicBezier { y1, y2, .. } => {
                 (0.0..=1.0).contains(y1) && (0.0..=1.0).contains(y2)
             }
+            // At least critically damped, released toward the target: x′ ≥ 0 throughout.
+            Ease::Spring { spring, .. } => spring.damping_ratio() >= 1.0 && spring.velocity >= 0.0,
             _ => true,
         }
     }
@@ -200,6 +215,26 @@ impl Ease {
             Ease::CubicBezier { x1, y1, x2, y2 } => cubic_bezier(t, x1, y1, x2, y2),
             Ease::Steps(n) => Dual::constant((t.v * n as f64).floor() / n as f64),
             Ease::Penner(family, mode) => penner(family, mode, t),
+            Ease::Spring { spring, seconds } => {
+                let k = seconds.unwrap_or(1.0);
+                let (x, dx) = spring.eval(t.v * k);
+                Dual::new(x, dx * k * t.d)
+            }
+        }
+    }
+
+    /// The same ease for an animation or stretch of `duration` seconds: a spring whose
+    /// constants are per second runs for that long; every other ease is unit-free.
+    pub fn with_duration(self, duration: f64) -> Ease {
+        match self {
+            Ease::Spring {
+                spring,
+                seconds: Some(_),
+            } => Ease::Spring {
+                spring,
+                seconds: Some(duration),
+            },
+            e => e,
         }
     }
 }
@@ -540,16 +575,27 @@ impl Ease {
                 ));
             }
         };
-        const KEYS: [&str; 5] = [
+        if let [(k, _)] = fields.as_slice() {
+            if k == "spring" {
+                let d = fields
+                    .into_iter()
+                    .next()
+                    .map(|(_, d)| d)
+                    .unwrap_or(Data::Null);
+                return spring(d);
+            }
+        }
+        const KEYS: [&str; 6] = [
             "accelerate",
             "decelerate",
             "sineCruise",
             "cubicBezier",
             "steps",
+            "spring",
         ];
         if let Some((k, _)) = fields.iter().find(|(k, _)| !KEYS.contains(&k.as_str())) {
             return Err(format!(
-                "unknown ease object key `{k}`, expected accelerate/decelerate, sineCruise, cubicBezier or steps"
+                "unknown ease object key `{k}`, expected accelerate/decelerate, sineCruise, cubicBezier, steps or spring"
             ));
         }
         // accelerate and decelerate are one form.
@@ -574,6 +620,94 @@ impl Ease {
         }
         Ease::from_object(&key, &values)
     }
+}
+
+/// The largest spring constants accepted (stiffness, damping, mass and |velocity|): beyond
+/// them a spring's motion is over before a frame, or takes longer than anything plays.
+pub const MAX_SPRING: f64 = 1e9;
+
+/// `{ stiffness, damping, mass?, velocity? }` (per second) or `{ bounce, settle? }`
+/// (settle time in units of the duration, default 1; SwiftUI's mapping, see
+/// [`Spring::from_bounce`]).
+fn spring(d: Data) -> Result<Ease, String> {
+    let fields = match d {
+        Data::Object(f) => f,
+        d => return Err(format!(
+            "spring: invalid type: {}, expected {{ stiffness, damping }} or {{ bounce, settle }}",
+            d.describe()
+        )),
+    };
+    let physical = ["stiffness", "damping", "mass", "velocity"];
+    let visual = ["bounce", "settle"];
+    let names = if fields.iter().any(|(k, _)| visual.contains(&k.as_str())) {
+        &visual[..]
+    } else {
+        &physical[..]
+    };
+    let mut values = [f64::NAN, f64::NAN, 1.0, 0.0];
+    if names.len() == 2 {
+        values[1] = 1.0;
+    }
+    for (k, v) in fields {
+        let Some(i) = names.iter().position(|n| *n == k) else {
+            return Err(format!(
+                "spring: unknown field `{k}`, expected stiffness, damping, mass, velocity, or bounce and settle"
+            ));
+        };
+        let field = format!("spring.{k}");
+        match data::number(&field, v).map_err(|e| e.to_string())? {
+            Some(x) if x.is_finite() => values[i] = x,
+            Some(x) => return Err(format!("{field}: must be a finite number, got {}", Num(x))),
+            None => {}
+        }
+    }
+    let within = |name: &str, x: f64, lo: f64, open: bool| {
+        let ok = if open { x > lo } else { x >= lo };
+        if ok && x.abs() <= MAX_SPRING {
+            Ok(x)
+        } else if x.is_nan() {
+            Err(format!("spring.{name}: missing"))
+        } else {
+            let op = if open { ">" } else { "≥" };
+            Err(format!(
+                "spring.{name}: must be {op} {} and at most {}, got {}",
+                Num(lo),
+                Num(MAX_SPRING),
+                Num(x)
+            ))
+        }
+    };
+    if names.len() == 2 {
+        let bounce = values[0];
+        if bounce.is_nan() {
+            return Err("spring.bounce: missing".into());
+        }
+        if !(0.0..1.0).contains(&bounce) {
+            return Err(format!(
+                "spring.bounce: must be in [0, 1), got {}",
+                Num(bounce)
+            ));
+        }
+        let settle = within("settle", values[1], 0.0, true)?;
+        return Ok(Ease::Spring {
+            spring: Spring::from_bounce(bounce, settle),
+            seconds: None,
+        });
+    }
+    let stiffness = within("stiffness", values[0], 0.0, true)?;
+    let damping = within("damping", values[1], 0.0, false)?;
+    let mass = within("mass", values[2], 1.0 / MAX_SPRING, false)?;
+    let velocity = within("velocity", values[3], -MAX_SPRING, false)?;
+    let spring = Spring {
+        stiffness,
+        damping,
+        mass,
+        velocity,
+    };
+    Ok(Ease::Spring {
+        spring,
+        seconds: Some(1.0),
+    })
 }
 
 /// The largest gap, in the ease's own units, between an ease and its CSS `linear()` form.
@@ -768,5 +902,67 @@ mod tests {
         assert_eq!(Ease::names().len(), 33);
         assert!(Ease::try_from_name("cubic").is_none());
         assert!(Ease::try_from_name("cubic-sideways").is_none());
+    }
+
+    fn spring_of(json: &str) -> Result<Ease, SpecError> {
+        Ease::from_data(Data::from_json(json).unwrap())
+    }
+
+    #[test]
+    fn springs_read_both_forms_and_solve_the_oscillator() {
+        // Under-damped, per second, in an animation of 2 s: x(t) = 1 − e^{−γt}(cos ω_d t +
+        // γ/ω_d sin ω_d t) at t = 2τ, with γ = c/2m and ω_d = √(k/m − γ²).
+        let e = spring_of(r#"{"spring": {"stiffness": 100, "damping": 4}}"#)
+            .unwrap()
+            .with_duration(2.0);
+        let (g, wd) = (2.0f64, (100.0f64 - 4.0).sqrt());
+        for k in 0..=20 {
+            let tau = k as f64 / 20.0;
+            let t = 2.0 * tau;
+            let want = 1.0 - (-g * t).exp() * ((wd * t).cos() + g / wd * (wd * t).sin());
+            let want = if k == 20 { 1.0 } else { want };
+            assert!(
+                (e.eval(tau) - want).abs() < 1e-13,
+                "{tau}: {} vs {want}",
+                e.eval(tau)
+            );
+        }
+        assert!(!e.is_monotone());
+        // Critically damped with mass and velocity: x = 1 − e^{−ωt}(1 + (ω − v₀)t).
+        let e =
+            spring_of(r#"{"spring": {"stiffness": 400, "damping": 80, "mass": 4, "velocity": 3}}"#)
+                .unwrap();
+        let w = 10.0f64;
+        for tau in [0.1, 0.37, 0.8] {
+            let want = 1.0 - (-w * tau).exp() * (1.0 + (w - 3.0) * tau);
+            assert!((e.eval(tau) - want).abs() < 1e-14, "{tau}");
+        }
+        assert!(e.is_monotone());
+        // { bounce, settle }: in units of the duration, whatever the duration.
+        let e = spring_of(r#"{"spring": {"bounce": 0.3, "settle": 0.5}}"#).unwrap();
+        let s = Spring::from_bounce(0.3, 0.5);
+        assert_eq!(e.with_duration(7.0), e);
+        assert_eq!(e.eval(0.4), s.value(0.4));
+        assert_eq!(
+            spring_of(r#"{"spring": {"bounce": 0}}"#).unwrap().eval(0.5),
+            Spring::from_bounce(0.0, 1.0).value(0.5)
+        );
+    }
+
+    #[test]
+    fn bad_springs_name_the_field() {
+        for (json, message) in [
+            (r#"{"spring": 5}"#, "ease: spring: invalid type: number 5, expected { stiffness, damping } or { bounce, settle }"),
+            (r#"{"spring": {"stiffness": 100}}"#, "ease: spring.damping: missing"),
+            (r#"{"spring": {"stiffness": 0, "damping": 1}}"#, "ease: spring.stiffness: must be > 0 and at most 1000000000, got 0"),
+            (r#"{"spring": {"stiffness": 1, "damping": -1}}"#, "ease: spring.damping: must be ≥ 0 and at most 1000000000, got -1"),
+            (r#"{"spring": {"stiffness": 1, "damping": 1, "mass": 0}}"#, "ease: spring.mass: must be ≥ 1e-9 and at most 1000000000, got 0"),
+            (r#"{"spring": {"bounce": 1}}"#, "ease: spring.bounce: must be in [0, 1), got 1"),
+            (r#"{"spring": {"bounce": 0.2, "settle": 0}}"#, "ease: spring.settle: must be > 0 and at most 1000000000, got 0"),
+            (r#"{"spring": {"stiffness": 1, "damping": 1, "colour": 1}}"#, "ease: spring: unknown field `colour`, expected stiffness, damping, mass, velocity, or bounce and settle"),
+            (r#"{"spring": {"stiffness": "a", "damping": 1}}"#, "ease: spring.stiffness: invalid type: string \"a\", expected a number"),
+        ] {
+            assert_eq!(spring_of(json).unwrap_err().to_string(), message, "{json}");
+        }
     }
 }

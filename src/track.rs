@@ -97,6 +97,7 @@ pub use analysis::{Overshoot, TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE};
 pub use stretch::{EASE_EXTREMA_SAMPLES, TIME_ACCURACY};
 
 use crate::ease::{Ease, Family, Mode, MAX_STEPS};
+use crate::spring::Spring;
 use glam::DVec4;
 use handles::Found;
 use std::fmt;
@@ -378,7 +379,7 @@ pub enum TrackError {
     },
     /// An ease whose parameters break its rules: cubic-bezier `x1`, `x2` in `[0, 1]`,
     /// `steps` 1 to 2²⁰, accelerate/decelerate in `[0, 1]` with sum ≤ 1,
-    /// `0 ≤ k1 ≤ k2 ≤ 1`, all finite.
+    /// `0 ≤ k1 ≤ k2 ≤ 1`, a spring's stiffness > 0, damping ≥ 0, mass > 0, all finite.
     BadEase {
         /// Which key.
         key: usize,
@@ -442,7 +443,8 @@ impl fmt::Display for TrackError {
             TrackError::BadEase { key } => write!(
                 f,
                 "{}: parameters out of range (cubic-bezier x in [0, 1], steps 1 to 2^20, \
-                 accelerate + decelerate at most 1, 0 <= k1 <= k2 <= 1)",
+                 accelerate + decelerate at most 1, 0 <= k1 <= k2 <= 1, a spring's \
+                 stiffness > 0, damping >= 0, mass > 0, all finite)",
                 at(key, KeyField::Ease)
             ),
         }
@@ -461,6 +463,11 @@ fn ease_ok(e: &Ease) -> bool {
         Ease::Steps(n) => (1..=MAX_STEPS).contains(&n),
         Ease::Accelerate { a, d } => unit(a) && unit(d) && a + d <= 1.0,
         Ease::SineCruise { k1, k2 } => unit(k1) && unit(k2) && k1 <= k2,
+        Ease::Spring { spring, .. } => {
+            let s = spring;
+            Spring::try_new(s.stiffness, s.damping, s.mass, s.velocity).is_some()
+                && s.stiffness > 0.0
+        }
         _ => true,
     }
 }
@@ -1185,7 +1192,7 @@ fn build_stretch(k0: &Key, k1: &Key, out: &mut Found, inn: &mut Found) -> Stretc
             st.end_ds = b - a;
         }
         Interpolation::Ease(e) => {
-            st.shape = Shape::Ease(e);
+            st.shape = Shape::Ease(e.with_duration(dt));
             st.c[1] = b - a;
         }
         Interpolation::Bezier => {

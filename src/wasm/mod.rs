@@ -65,7 +65,10 @@ export type Ease =
   | { accelerate: number; decelerate?: number }
   | { sineCruise: [number, number] }
   | { cubicBezier: [number, number, number, number] }
-  | { steps: number };
+  | { steps: number }
+  /** A damped spring from 0 to 1: constants per second (evaluated at τ · duration), or
+   * SwiftUI's bounce in [0, 1) and settle time in units of the duration (default 1). */
+  | { spring: { stiffness: number; damping: number; mass?: number; velocity?: number } | { bounce: number; settle?: number } };
 /** One joint of a curve, as `continuity()` gives it: the jumps in Q, dQ/dt and d²Q/dt². */
 export interface Joint {
   /** Joint k lies between segments k − 1 and k; joint 0 is a closed curve's seam. */

@@ -76,6 +76,19 @@ fn interpolation(i: Interpolation) -> JsValue {
         Ease::SineCruise { k1, k2 } => set(&o, "sineCruise", list(&[k1, k2])),
         Ease::CubicBezier { x1, y1, x2, y2 } => set(&o, "cubicBezier", list(&[x1, y1, x2, y2])),
         Ease::Steps(n) => set(&o, "steps", n),
+        Ease::Spring { spring, seconds } => {
+            let form = Object::new();
+            if seconds.is_some() {
+                set(&form, "stiffness", spring.stiffness);
+                set(&form, "damping", spring.damping);
+                set(&form, "mass", spring.mass);
+                set(&form, "velocity", spring.velocity);
+            } else {
+                set(&form, "bounce", spring.bounce());
+                set(&form, "settle", spring.duration());
+            }
+            set(&o, "spring", form);
+        }
         // Every other ease has a name.
         _ => {}
     }

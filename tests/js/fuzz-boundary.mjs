@@ -255,7 +255,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     }
     return chance(0.5) ? Float64Array.from(k) : k;
   }));
-  const ease = () => mostly(0.6, () => pick([...EASES, { steps: 1 + int(5) }, { cubicBezier: [0.2, 0, 0.8, 1] }, { accelerate: 0.3, decelerate: 0.3 }, { sineCruise: [0.2, 0.8] }]));
+  const ease = () => mostly(0.6, () => pick([...EASES, { steps: 1 + int(5) }, { cubicBezier: [0.2, 0, 0.8, 1] }, { accelerate: 0.3, decelerate: 0.3 }, { sineCruise: [0.2, 0.8] }, { spring: { stiffness: 170, damping: 8 } }, { spring: { bounce: 0.4 } }]));
 
   function points(dim, n) {
     return Array.from({ length: n }, () => numbersArray(dim).map((x) => Math.round(x)));

@@ -313,3 +313,23 @@ test("the README's example gives what its comments say", () => {
   assert.ok(v.valueAt(0.5) instanceof Float64Array && v.valueAt(0.5).length === 2);
   v.free();
 });
+
+test("springs: the exact oscillator at τ · duration in an animation, τ · Δt in a track stretch", () => {
+  const { Animation } = core;
+  // Under-damped: x(t) = 1 − e^{−γt}(cos ω_d t + γ/ω_d sin ω_d t), γ = c/2m, ω_d = √(k/m − γ²).
+  const [k, c] = [100, 4];
+  const g = c / 2, wd = Math.sqrt(k - g * g);
+  const x = (t) => 1 - Math.exp(-g * t) * (Math.cos(wd * t) + (g / wd) * Math.sin(wd * t));
+  const a = new Animation({ path: { kind: "linear", points: [[0, 0], [100, 0]] }, duration: 2, speed: "constant", ease: { spring: { stiffness: k, damping: c } } });
+  for (const t of [0.1, 0.5, 1.3, 1.9]) {
+    // An open path holds the object at its ends when the spring overshoots.
+    near(a.positionAt(t)[0], 100 * Math.min(1, Math.max(0, x(t))), 1e-9, `animation at ${t}`);
+  }
+  a.free();
+  withTrack({ keys: [{ time: 1, value: 10, interpolation: { spring: { stiffness: k, damping: c } } }, { time: 4, value: 20 }] }, (t) => {
+    for (const s of [0.2, 1, 2.5]) near(t.valueAt(1 + s), 10 + 10 * x(s), 1e-11, `track at ${s}`);
+    assert.deepEqual(t.resolvedKeys()[0].interpolation, { spring: { stiffness: k, damping: c, mass: 1, velocity: 0 } });
+    assert.ok(t.overshoot()[0].above > 0, "an under-damped spring overshoots");
+  });
+  assert.throws(() => new Track({ keys: [{ time: 0, value: 0, interpolation: { spring: { bounce: 2 } } }] }), /^Error: keys\[0\]\.interpolation: spring\.bounce: must be in \[0, 1\), got 2/);
+});
