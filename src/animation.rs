@@ -19,6 +19,8 @@ use crate::error::{finite, SpecError};
 use crate::number::Num;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
 use crate::spec::{at_most, CurveSpec, Kind, MAX_POINTS};
+use crate::track::{Extrapolation, Interpolation, Key, Track};
+use crate::track_spec::TrackSpec;
 use glam::{DQuat, DVec3};
 
 /// How the object's progress maps onto the path.
@@ -101,7 +103,31 @@ impl Value {
     }
 }
 
-/// An animation: `{ path, duration, keyTimes?, speed?, ease?, loop?, orient?, rotations?, channels? }`.
+/// A keyed parameter of an animation: one value per point of the path (interpolated with the
+/// path's kind at the same segment and local `t` as the position), or a track with keys and
+/// times of its own (evaluated at the time within the cycle).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ChannelSpec {
+    /// One value per point.
+    PerPoint(Vec<Value>),
+    /// A track.
+    Track(TrackSpec),
+}
+
+impl ChannelSpec {
+    /// A track spec (an object) or per-point values (an array); `None` for null.
+    fn read(field: &str, d: Data) -> Result<Option<ChannelSpec>, SpecError> {
+        match d {
+            Data::Object(_) => Ok(Some(ChannelSpec::Track(
+                TrackSpec::read(d).map_err(|e| e.within(field))?,
+            ))),
+            d => Ok(Value::read_all(field, d)?.map(ChannelSpec::PerPoint)),
+        }
+    }
+}
+
+/// An animation: `{ path, duration, keyTimes?, speed?, ease?, timing?, loop?, orient?,
+/// rotations?, channels? }`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AnimationSpec {
     pub path: CurveSpec,
@@ -112,9 +138,12 @@ pub struct AnimationSpec {
     /// `loop` in specs.
     pub looping: LoopMode,
     pub orient: Orient,
-    pub rotations: Option<Vec<Value>>,
+    pub rotations: Option<ChannelSpec>,
     /// Named channels, in the order given.
-    pub channels: Option<Vec<(String, Vec<Value>)>>,
+    pub channels: Option<Vec<(String, ChannelSpec)>>,
+    /// The distance travelled as a fraction of the path's length against the time within
+    /// the cycle (instead of `speed` and `ease`).
+    pub timing: Option<TrackSpec>,
 }
 
 impl AnimationSpec {
@@ -129,6 +158,7 @@ impl AnimationSpec {
         "orient",
         "rotations",
         "channels",
+        "timing",
     ];
 
     /// Read a spec, naming the bad field (`path.points[1]`, `keyTimes`), or `spec` for the
@@ -166,14 +196,23 @@ impl AnimationSpec {
             Data::Null => None,
             d => Some(Ease::from_data(d)?),
         };
+        let speed = f.take("speed");
+        let timing = match f.take("timing") {
+            Data::Null => None,
+            _ if ease.is_some() || speed != Data::Null => {
+                let rule = "replaces speed and ease: give timing, or speed and ease";
+                return Err(SpecError::new("timing", rule));
+            }
+            d => Some(TrackSpec::read(d).map_err(|e| e.within("timing"))?),
+        };
         let channels = match channels {
             Data::Null => None,
             Data::Object(fields) => {
                 let mut out = Vec::with_capacity(fields.len());
                 for (name, values) in fields {
                     let field = format!("channels.{name}");
-                    let values = Value::read_all(&field, values)?;
-                    out.push((name, values.unwrap_or_default()));
+                    let values = ChannelSpec::read(&field, values)?;
+                    out.push((name, values.unwrap_or(ChannelSpec::PerPoint(Vec::new()))));
                 }
                 Some(out)
             }
@@ -183,12 +222,13 @@ impl AnimationSpec {
             path,
             duration,
             key_times: data::numbers("keyTimes", key_times)?,
-            speed: data::choice("speed", f.take("speed"), &speeds)?.unwrap_or_default(),
+            speed: data::choice("speed", speed, &speeds)?.unwrap_or_default(),
             ease,
             looping: data::choice("loop", f.take("loop"), &loops)?.unwrap_or_default(),
             orient: data::choice("orient", f.take("orient"), &orients)?.unwrap_or_default(),
-            rotations: Value::read_all("rotations", rotations)?,
+            rotations: ChannelSpec::read("rotations", rotations)?,
             channels,
+            timing,
         })
     }
 }
@@ -236,14 +276,56 @@ enum Rotations {
         winding: f64,
     },
     Quats(QuatSpline),
+    /// 2D: a track of angles, as given (no shorter-arc unwrapping).
+    AngleTrack(Track),
+    /// 3D: keyed quaternions at times of their own.
+    QuatTrack(QuatTrack),
 }
 
-/// One keyed channel: a curve of the path's kind through its values.
+/// Quaternion keys at times of their own: `index` is a track through `(tᵢ, i)` with the
+/// keys' interpolations (a Bézier key's stretch linear in it), so its value `i + f` names the
+/// stretch and how far into it; the stretch is then slerp (linear keys) or squad (Bézier
+/// keys, and eases) at `f`, held for hold keys.
+#[derive(Clone, Debug)]
+struct QuatTrack {
+    index: Track,
+    slerp: QuatSpline,
+    squad: QuatSpline,
+    smooth: Vec<bool>,
+}
+
+impl QuatTrack {
+    fn eval(&self, t: f64) -> DQuat {
+        let n = self.smooth.len() + 1;
+        let v = self.index.value_at(t)[0];
+        if n == 1 || v <= 0.0 {
+            return self.slerp.eval(0, 0.0);
+        }
+        let i = (v.floor() as usize).min(n - 2);
+        let f = (v - i as f64).max(0.0).min(1.0);
+        if self.smooth[i] {
+            self.squad.eval(i, f)
+        } else {
+            self.slerp.eval(i, f)
+        }
+    }
+}
+
+/// What a channel's values are interpolated by.
+#[derive(Clone, Debug)]
+enum ChannelValues {
+    /// A curve of the path's kind through one value per point.
+    Path(Curve),
+    /// A track of its own.
+    Track(Track),
+}
+
+/// One keyed channel.
 #[derive(Clone, Debug)]
 struct Channel {
     name: String,
     scalar: bool,
-    curve: Curve,
+    values: ChannelValues,
 }
 
 /// Where the object is at a moment: the segment, its local `t`, and how fast `t` runs.
@@ -257,8 +339,11 @@ pub struct Place {
     pub speed: f64,
     /// Arc length travelled in this cycle.
     pub travelled: f64,
-    /// +1 forwards, −1 backwards (the second half of pingpong).
+    /// +1 forwards, −1 backwards (the second half of pingpong, or a timing track that
+    /// goes back).
     pub direction: f64,
+    /// The time within the cycle, `τ · duration`: where tracks are evaluated.
+    pub time: f64,
 }
 
 /// A validated, ready-to-query animation.
@@ -274,6 +359,7 @@ pub struct Animation {
     rotations: Rotations,
     channels: Vec<Channel>,
     frames: Vec<DQuat>,
+    timing: Option<Track>,
 }
 
 fn increasing(field: &str, v: &[f64], first: f64, last: f64) -> Result<(), SpecError> {
@@ -352,11 +438,26 @@ impl Animation {
                 kt.clone()
             }
         };
-        let rotations = Self::rotations(spec, &path)?;
+        let rotations = match &spec.rotations {
+            Some(ChannelSpec::Track(t)) => Self::rotation_track(t, path.dim())?,
+            Some(ChannelSpec::PerPoint(keys)) => Self::rotations(spec, keys, &path)?,
+            None => Rotations::None,
+        };
         let mut channels = Vec::new();
         for (name, values) in spec.channels.iter().flatten() {
-            channels.push(Self::channel(spec, name, values)?);
+            channels.push(match values {
+                ChannelSpec::PerPoint(v) => Self::channel(spec, name, v)?,
+                ChannelSpec::Track(t) => Channel {
+                    name: name.clone(),
+                    scalar: t.scalar,
+                    values: ChannelValues::Track(t.track.clone()),
+                },
+            });
         }
+        let timing = match &spec.timing {
+            Some(t) => Some(Self::timing_track(t)?),
+            None => None,
+        };
         let mut anim = Animation {
             path,
             duration,
@@ -368,6 +469,7 @@ impl Animation {
             rotations,
             channels,
             frames: Vec::new(),
+            timing,
         };
         if anim.orient == Orient::Path && anim.path.dim() == 3 {
             anim.frames = anim.frame_table();
@@ -390,10 +492,92 @@ impl Animation {
         Curve::from_vectors(&s, values, None, dim).map_err(|e| e.within(field))
     }
 
-    fn rotations(spec: &AnimationSpec, path: &Curve) -> Result<Rotations, SpecError> {
-        let Some(keys) = &spec.rotations else {
-            return Ok(Rotations::None);
-        };
+    /// A timing track: numbers, and no handle of zero length in time with a value offset
+    /// (a vertical tangent: infinite speed).
+    fn timing_track(t: &TrackSpec) -> Result<Track, SpecError> {
+        if !t.scalar {
+            let rule = "must be numbers: fractions of the path's length";
+            return Err(SpecError::new("timing.keys[0].value", rule));
+        }
+        for (i, k) in t.track.resolved_keys().iter().enumerate() {
+            for (name, h) in [("in", k.in_handle), ("out", k.out_handle)] {
+                if h.dt == 0.0 && h.dv[0] != 0.0 {
+                    let rule = "a handle of no length in time would make the speed infinite";
+                    return Err(SpecError::new(format!("timing.keys[{i}].{name}"), rule));
+                }
+            }
+        }
+        Ok(t.track.clone())
+    }
+
+    /// A rotation track: angles (2D) or unit quaternions `[x, y, z, w]` (3D).
+    fn rotation_track(t: &TrackSpec, dim: usize) -> Result<Rotations, SpecError> {
+        let track = &t.track;
+        if dim == 2 {
+            if !t.scalar {
+                let rule = "a 2D rotation is an angle in radians";
+                return Err(SpecError::new("rotations.keys[0].value", rule));
+            }
+            return Ok(Rotations::AngleTrack(track.clone()));
+        }
+        if t.scalar || track.dim() != 4 {
+            let rule = "a 3D rotation is a unit quaternion [x, y, z, w]";
+            return Err(SpecError::new("rotations.keys[0].value", rule));
+        }
+        for (name, e) in [("before", track.before()), ("after", track.after())] {
+            if matches!(e, Extrapolation::Linear | Extrapolation::CycleOffset) {
+                let rule = "a rotation track extrapolates by constant, cycle or mirror";
+                return Err(SpecError::new(format!("rotations.{name}"), rule));
+            }
+        }
+        let keys = track.keys();
+        let mut quats = Vec::with_capacity(keys.len());
+        for (i, k) in keys.iter().enumerate() {
+            let q = DQuat::from_array(k.value);
+            if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
+                let rule = format!(
+                    "must be a unit quaternion (|q| = 1 ± {}), got |q| = {}",
+                    Num(UNIT_TOLERANCE),
+                    Num(q.length())
+                );
+                return Err(SpecError::new(format!("rotations.keys[{i}].value"), rule));
+            }
+            quats.push(q.normalize());
+        }
+        let index_keys = keys
+            .iter()
+            .enumerate()
+            .map(|(i, k)| {
+                let interpolation = match k.interpolation {
+                    Interpolation::Bezier => Interpolation::Linear,
+                    other => other,
+                };
+                Key::scalar(k.time, i as f64).with_interpolation(interpolation)
+            })
+            .collect();
+        let index = Track::new(1, index_keys, track.before(), track.after());
+        let smooth = keys[..keys.len() - 1]
+            .iter()
+            .map(|k| {
+                matches!(
+                    k.interpolation,
+                    Interpolation::Bezier | Interpolation::Ease(_)
+                )
+            })
+            .collect();
+        Ok(Rotations::QuatTrack(QuatTrack {
+            index,
+            slerp: QuatSpline::new(&quats, false, false),
+            squad: QuatSpline::new(&quats, false, true),
+            smooth,
+        }))
+    }
+
+    fn rotations(
+        spec: &AnimationSpec,
+        keys: &[Value],
+        path: &Curve,
+    ) -> Result<Rotations, SpecError> {
         let n = spec.path.point_count();
         if keys.len() != n {
             let rule = format!("must have one rotation per point ({n}), got {}", keys.len());
@@ -511,7 +695,7 @@ impl Animation {
         Ok(Channel {
             name: name.to_string(),
             scalar,
-            curve,
+            values: ChannelValues::Path(curve),
         })
     }
 
@@ -561,6 +745,11 @@ impl Animation {
         self.ease
     }
 
+    /// The timing track, if the spec gave one (in place of speed and ease).
+    pub fn timing(&self) -> Option<&Track> {
+        self.timing.as_ref()
+    }
+
     /// The times within one cycle, `0 ≤ t ≤ duration`, at which the object first reaches
     /// each joint `j = 0 … m` of the path (`u = j/m`), after the speed mode and the ease.
     ///
@@ -583,8 +772,8 @@ impl Animation {
         let m = self.path.segment_count();
         let len = self.path.length();
         let progress = |j: usize| match self.speed {
-            Speed::Keyed => self.key_times[j] / self.duration,
-            Speed::Constant if len > 0.0 => {
+            Speed::Keyed if self.timing.is_none() => self.key_times[j] / self.duration,
+            _ if len > 0.0 => {
                 let table = self.path.arc_table();
                 let s = if j == m {
                     len
@@ -593,13 +782,13 @@ impl Animation {
                 };
                 s / len
             }
-            Speed::Constant => 0.0,
+            _ => 0.0,
         };
         // The ease on the grid, with its running maximum and minimum: the first step at which
         // the ease reaches a level is a binary search in them.
         let n = JOINT_GRID;
         let grid: Vec<f64> = (0..=n)
-            .map(|k| self.ease.eval(k as f64 / n as f64))
+            .map(|k| self.progress_at(k as f64 / n as f64))
             .collect();
         let mut high = grid.clone();
         let mut low = grid.clone();
@@ -634,7 +823,7 @@ impl Animation {
             let (mut lo, mut hi) = ((k - 1) as f64 / n as f64, k as f64 / n as f64);
             while hi - lo > JOINT_TIME_ACCURACY {
                 let mid = 0.5 * (lo + hi);
-                if reached(self.ease.eval(mid)) {
+                if reached(self.progress_at(mid)) {
                     hi = mid;
                 } else {
                     lo = mid;
@@ -645,9 +834,18 @@ impl Animation {
         out
     }
 
+    /// The progress at normalized time `τ` in the cycle: the ease's value, or the timing
+    /// track's at `τ · duration`.
+    fn progress_at(&self, tau: f64) -> f64 {
+        match &self.timing {
+            Some(t) => t.value_at(tau * self.duration)[0],
+            None => self.ease.eval(tau),
+        }
+    }
+
     /// Whether segment `i` is traversed by its own `t` over `[keyTimes[i], keyTimes[i+1]]`.
     pub fn is_keyed(&self) -> bool {
-        self.speed == Speed::Keyed
+        self.speed == Speed::Keyed && self.timing.is_none()
     }
 
     /// The normalized time within the cycle, the direction, and whether the object moves
@@ -679,13 +877,24 @@ impl Animation {
     /// Where the object is at time `t`.
     pub fn place(&self, t: f64) -> Place {
         let (tau, direction, moving) = self.cycle(t);
-        let e = self.ease.eval_dual(tau);
-        // d e / d time: dτ/dt = ±1/duration.
-        let e_rate = if moving {
-            e.d * direction / self.duration
-        } else {
-            0.0
+        let time = tau * self.duration;
+        // A timing track that goes back turns the object around.
+        let mut reverse = false;
+        // The progress e (a fraction of the path: keyed, or of its length) and its rate.
+        let (e, rate) = match &self.timing {
+            Some(tr) => {
+                let rate = tr.deriv(time)[0];
+                reverse = rate < 0.0;
+                (tr.value_at(time)[0], rate.abs())
+            }
+            None => {
+                // d e / d time: dτ/dt = ±1/duration.
+                let e = self.ease.eval_dual(tau);
+                (e.v, e.d * direction / self.duration)
+            }
         };
+        let e = crate::ease::Dual::new(e, rate);
+        let e_rate = if moving { e.d } else { 0.0 };
         let closed = self.path.is_closed();
         let m = self.path.segment_count();
         let len = self.path.length();
@@ -698,7 +907,7 @@ impl Animation {
         let held = !closed && (e.v < 0.0 || e.v > 1.0);
         let e_rate = if held { 0.0 } else { e_rate.abs() };
         let (segment, lt, speed) = match self.speed {
-            Speed::Keyed => {
+            Speed::Keyed if self.timing.is_none() => {
                 // Segment i runs by its own t over [kt[i], kt[i+1]]: dt/dtime = ė·D/span.
                 let x = frac * self.duration;
                 let kt = &self.key_times;
@@ -708,7 +917,7 @@ impl Animation {
                 let v = self.path.segments()[i].deriv(lt).length();
                 (i, lt, v * (e_rate * (self.duration / span)))
             }
-            Speed::Constant => {
+            _ => {
                 let (i, lt) = self
                     .path
                     .arc_table()
@@ -717,7 +926,7 @@ impl Animation {
             }
         };
         let u = self.path.u_of(segment, lt);
-        let along = if self.speed == Speed::Constant {
+        let along = if !self.is_keyed() {
             frac * len
         } else {
             self.path
@@ -736,7 +945,8 @@ impl Animation {
             u,
             speed,
             travelled,
-            direction,
+            direction: if reverse { -direction } else { direction },
+            time,
         }
     }
 
@@ -766,8 +976,12 @@ impl Animation {
                 let d = self.tangent(p.u) * p.direction;
                 angle = d.y.atan2(d.x);
             }
-            if let Rotations::Angles { curve, winding } = &self.rotations {
-                angle += curve.segments()[p.segment].eval(p.t).x + winding * p.u;
+            match &self.rotations {
+                Rotations::Angles { curve, winding } => {
+                    angle += curve.segments()[p.segment].eval(p.t).x + winding * p.u;
+                }
+                Rotations::AngleTrack(track) => angle += track.value_at(p.time)[0],
+                _ => {}
             }
             out.extend_from_slice(&[pos.x, pos.y, angle]);
         } else {
@@ -778,8 +992,10 @@ impl Animation {
                     q *= DQuat::from_rotation_z(std::f64::consts::PI);
                 }
             }
-            if let Rotations::Quats(s) = &self.rotations {
-                q *= s.eval(p.segment, p.t);
+            match &self.rotations {
+                Rotations::Quats(s) => q *= s.eval(p.segment, p.t),
+                Rotations::QuatTrack(s) => q *= s.eval(p.time),
+                _ => {}
             }
             let q = q.normalize();
             out.extend_from_slice(&[pos.x, pos.y, pos.z, q.x, q.y, q.z, q.w]);
@@ -915,12 +1131,14 @@ impl Animation {
         self.channels
             .iter()
             .map(|c| {
-                let v = c.curve.segments()[p.segment].eval(p.t);
-                (
-                    c.name.as_str(),
-                    c.scalar,
-                    v.to_array()[..c.curve.dim()].to_vec(),
-                )
+                let v = match &c.values {
+                    ChannelValues::Path(curve) => {
+                        let v = curve.segments()[p.segment].eval(p.t);
+                        v.to_array()[..curve.dim()].to_vec()
+                    }
+                    ChannelValues::Track(track) => track.value_at(p.time)[..track.dim()].to_vec(),
+                };
+                (c.name.as_str(), c.scalar, v)
             })
             .collect()
     }

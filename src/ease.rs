@@ -632,10 +632,12 @@ pub const MAX_SPRING: f64 = 1e9;
 fn spring(d: Data) -> Result<Ease, String> {
     let fields = match d {
         Data::Object(f) => f,
-        d => return Err(format!(
+        d => {
+            return Err(format!(
             "spring: invalid type: {}, expected {{ stiffness, damping }} or {{ bounce, settle }}",
             d.describe()
-        )),
+        ))
+        }
     };
     let physical = ["stiffness", "damping", "mass", "velocity"];
     let visual = ["bounce", "settle"];

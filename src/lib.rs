@@ -33,6 +33,7 @@ pub mod ease;
 pub mod error;
 pub mod gltf;
 pub mod kinds;
+pub mod motion;
 pub mod nearest;
 pub mod number;
 pub mod rotation;

@@ -94,6 +94,7 @@ mod handles;
 mod stretch;
 
 pub use analysis::{Overshoot, TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE};
+pub(crate) use stretch::ease_second;
 pub use stretch::{EASE_EXTREMA_SAMPLES, TIME_ACCURACY};
 
 use crate::ease::{Ease, Family, Mode, MAX_STEPS};

@@ -8,7 +8,7 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec3;
-use inbetween::animation::{Animation, AnimationSpec, LoopMode, Orient, Speed, Value};
+use inbetween::animation::{Animation, AnimationSpec, ChannelSpec, LoopMode, Orient, Speed, Value};
 use inbetween::data::Data;
 use inbetween::ease::Ease;
 use inbetween::{Curve, CurveSpec, Kind, SpecError};
@@ -294,11 +294,12 @@ proptest! {
                 let x = rot[i % rot.len()];
                 if quat { Value::Vector(vec![0.0, 0.0, x.sin(), x.cos()]) } else { Value::Scalar(x) }
             }).collect()
-        });
-        let scale = (0..n).map(|i| Value::Scalar(rot.get(i).copied().unwrap_or(1.0))).collect();
+        }).map(ChannelSpec::PerPoint);
+        let scale = ChannelSpec::PerPoint((0..n).map(|i| Value::Scalar(rot.get(i).copied().unwrap_or(1.0))).collect());
         let channels = vec![("scale".to_string(), scale)];
         let spec = AnimationSpec {
             path, duration, key_times, speed, ease, looping, orient, rotations, channels: Some(channels),
+            timing: None,
         };
         match Animation::new(&spec) {
             Err(e) => prop_assert!(!e.field.is_empty() && !e.rule.is_empty()),

@@ -225,6 +225,13 @@ impl Track {
             .collect()
     }
 
+    /// The first and second derivatives at key `i` from the left and from the right:
+    /// `[d⁻, d2⁻, d⁺, d2⁺]`.
+    pub(crate) fn key_sides(&self, i: usize) -> [[f64; 4]; 4] {
+        let (l, r) = self.sides(i);
+        [l.d, l.d2, r.d, r.d2].map(|v| v.to_array())
+    }
+
     /// Left and right limits of value and derivatives at key `i`.
     fn sides(&self, i: usize) -> (Jet, Jet) {
         let n = self.keys.len();

@@ -3,7 +3,9 @@
 
 use super::{args, coords, err, set, view, MAX_TIMES, MAX_VIEW_TIMES};
 use crate::animation::{Animation, AnimationSpec};
-use js_sys::{Float64Array, Object};
+use crate::error::SpecError;
+use crate::track::Handle;
+use js_sys::{Array, Float64Array, Object};
 use wasm_bindgen::prelude::*;
 
 /// A keyframed animation. `new Animation({ path, duration, keyTimes?, speed?, ease?, loop?,
@@ -221,5 +223,73 @@ impl JsAnimation {
         #[wasm_bindgen(unchecked_param_type = "number")] tau: &JsValue,
     ) -> Result<f64, JsError> {
         Ok(self.inner.ease().eval(args::number(tau, "tau")?))
+    }
+
+    /// The motion's continuity in time at every joint it passes (and every key of its
+    /// timing track): `[{ time, joint, key, position, velocity, acceleration, class }]`,
+    /// the jumps of position, velocity and acceleration there; `joint`, `key` −1 where
+    /// none.
+    #[wasm_bindgen(js_name = motionContinuity, unchecked_return_type = "MotionJoint[]")]
+    pub fn motion_continuity(&self) -> Array {
+        let out = Array::new();
+        let index = |i: Option<usize>| i.map_or(-1.0, |i| i as f64);
+        for j in self.inner.motion_continuity() {
+            let o = Object::new();
+            set(&o, "time", j.time);
+            set(&o, "joint", index(j.joint));
+            set(&o, "key", index(j.key));
+            set(&o, "position", j.position);
+            set(&o, "velocity", j.velocity);
+            set(&o, "acceleration", j.acceleration);
+            set(&o, "class", j.class.name());
+            out.push(&o);
+        }
+        out
+    }
+
+    /// `{ timing, speed: undefined, ease: undefined }`: a timing track that makes the speed
+    /// continuous at joint `joint`, keeping every joint's time and place; spread it over the
+    /// spec (`new Animation({ ...spec, ...a.matchVelocity(2) })`).
+    #[wasm_bindgen(js_name = matchVelocity, unchecked_return_type = "{ timing: TrackSpec; speed: undefined; ease: undefined }")]
+    pub fn match_velocity(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] joint: &JsValue,
+    ) -> Result<Object, JsError> {
+        let m = self.inner.path().segment_count();
+        let joint = args::count(joint, "joint", 0, m)?;
+        let track = match self.inner.match_velocity(joint) {
+            Some(Ok(track)) => track,
+            Some(Err(e)) => {
+                let rule = format!("no timing can key this motion: {e}");
+                return Err(err(SpecError::new("joint", rule)));
+            }
+            None => {
+                let which = if self.inner.path().is_closed() {
+                    format!("in [0, {}]", m - 1)
+                } else {
+                    format!("in [1, {}]", m.saturating_sub(1))
+                };
+                let rule = format!("must be an inner joint ({which}) of a path with a length");
+                return Err(err(SpecError::new("joint", rule)));
+            }
+        };
+        let keys = Array::new();
+        for k in track.resolved_keys() {
+            let o = Object::new();
+            set(&o, "time", k.time);
+            set(&o, "value", k.value[0]);
+            set(&o, "handles", "free");
+            let pair = |h: Handle| Array::of2(&h.dt.into(), &h.dv[0].into());
+            set(&o, "in", pair(k.in_handle));
+            set(&o, "out", pair(k.out_handle));
+            keys.push(&o);
+        }
+        let timing = Object::new();
+        set(&timing, "keys", keys);
+        let o = Object::new();
+        set(&o, "timing", timing);
+        set(&o, "speed", JsValue::UNDEFINED);
+        set(&o, "ease", JsValue::UNDEFINED);
+        Ok(o)
     }
 }

@@ -89,10 +89,28 @@ export interface AnimationSpec {
   ease?: Ease;
   loop?: "once" | "repeat" | "pingpong";
   orient?: "fixed" | "path";
-  /** One per point: angles in radians (2D) or unit quaternions [x, y, z, w] (3D). */
-  rotations?: (number | [number, number, number, number])[];
-  /** Other keyed values, one per point: numbers or vectors of 1 to 3 numbers. */
-  channels?: Record<string, (number | number[])[]>;
+  /** One per point: angles in radians (2D) or unit quaternions [x, y, z, w] (3D); or a
+   * track of its own (angles, or quaternions: slerp after linear keys, squad after Bézier
+   * and eased ones). */
+  rotations?: (number | [number, number, number, number])[] | TrackSpec;
+  /** Other keyed values: one per point (numbers or vectors of 1 to 3 numbers), or a track
+   * of its own, evaluated at the time within the cycle. */
+  channels?: Record<string, (number | number[])[] | TrackSpec>;
+  /** The distance travelled, as a fraction of the path's length, against the time within
+   * the cycle: instead of speed and ease. */
+  timing?: TrackSpec;
+}
+/** The motion's continuity in time at one moment, as `motionContinuity()` gives it. */
+export interface MotionJoint {
+  time: number;
+  /** The path's joint passed then, or −1. */
+  joint: number;
+  /** The timing track's key then, or −1. */
+  key: number;
+  position: number;
+  velocity: number;
+  acceleration: number;
+  class: "C2" | "C1" | "G1" | "C0" | "none";
 }
 /** The stretch after a key: hold, linear, bezier, or an ease. */
 export type Interpolation = "hold" | "linear" | "bezier" | Ease;

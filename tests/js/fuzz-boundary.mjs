@@ -26,7 +26,7 @@ const NAMES = new Set([
   "duration", "keyTimes", "speed", "ease", "loop", "orient", "rotations", "channels",
   "u", "t", "s", "tau", "order", "count", "epsilon", "tolerance", "distances", "point",
   "times", "fps", "name", "keys", "mode", "q", "toSvgPath", "this",
-  "t0", "t1", "interpolation", "handles", "before", "after",
+  "t0", "t1", "interpolation", "handles", "before", "after", "joint", "timing",
 ]);
 
 const KINDS = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
@@ -110,6 +110,8 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     { path: curveSpecs[0], duration: 2, loop: "repeat", orient: "path", channels: { scale: [1, 2, 1, 3] } },
     { path: { kind: "linear", points: [[0, 0, 0], [10, 0, 0], [10, 10, 5]] }, duration: 3, speed: "constant", rotations: [[0, 0, 0, 1], [0, 0, Math.SQRT1_2, Math.SQRT1_2], [0, 0, 1, 0]], ease: "sine" },
     { path: curveSpecs[2], duration: 1.5, loop: "pingpong", ease: { cubicBezier: [0.3, 0, 0.6, 1] } },
+    { path: curveSpecs[0], duration: 2, loop: "repeat", orient: "path", timing: { keys: [{ time: 0, value: 0 }, { time: 1.2, value: 0.9, handles: "monotone" }, { time: 2, value: 1 }] },
+      rotations: { keys: [{ time: 0, value: 0 }, { time: 2, value: 3 }] }, channels: { opacity: { keys: [{ time: 0.5, value: [0, 1] }, { time: 1, value: [1, 0], interpolation: "hold" }], after: "mirror" } } },
   ];
   const trackSpecs = [
     { keys: [{ time: 0, value: 0 }, { time: 1, value: 10, handles: "monotone" }, { time: 3, value: 4, interpolation: "hold" }, { time: 4, value: 4 }], after: "cycle" },
@@ -306,7 +308,13 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     if (chance(0.3)) spec.loop = chance(0.9) ? pick(["once", "repeat", "pingpong"]) : value();
     if (chance(0.3)) spec.orient = chance(0.9) ? pick(["fixed", "path"]) : value();
     if (chance(0.2)) spec.rotations = chance(0.6) ? Array.from({ length: n }, () => (dim === 3 ? [0, 0, 0, 1] : random())) : value();
-    if (chance(0.2)) spec.channels = chance(0.6) ? { scale: Array.from({ length: n }, () => random()) } : { [pick(["a", "é😀", "x".repeat(1100)])]: value() };
+    if (chance(0.2)) spec.channels = chance(0.6) ? { scale: Array.from({ length: n }, () => random()) } : chance(0.5) ? { opacity: trackSpec() } : { [pick(["a", "é😀", "x".repeat(1100)])]: value() };
+    if (chance(0.1)) spec.rotations = trackSpec();
+    if (chance(0.15)) {
+      delete spec.speed;
+      delete spec.ease;
+      spec.timing = chance(0.7) ? { keys: [{ time: 0, value: 0 }, { time: duration * random(), value: random() * 1.4 - 0.2 }, { time: duration, value: 1 }], interpolation: pick(INTERPOLATIONS) } : trackSpec();
+    }
     return spec;
   }
 
@@ -368,6 +376,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     "Animation.statesView": () => [numbers()],
     "Animation.inbetweens": () => [mostly(0.6, () => pick([1, 12, 24, 60]))],
     "Animation.toCssKeyframes": () => [mostly(0.6, () => pick(["glide", "a", "_x1"]))],
+    "Animation.matchVelocity": () => [mostly(0.7, () => int(5))],
   };
   const argsFor = (t) => {
     const shaped = ARGS[t.name];
@@ -394,7 +403,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     const n = (k) => (f64 && r.length === k ? "" : `expected ${k} numbers, got ${f64 ? r.length : typeof r}`);
     const multiple = (k) => (f64 && r.length % k === 0 ? "" : `expected a multiple of ${k} numbers`);
     // A track's slope is infinite where a handle is vertical (no time offset).
-    const vertical = self instanceof Track && ["derivativeAt", "continuity"].includes(t.name.slice(6));
+    const vertical = (self instanceof Track && ["derivativeAt", "continuity"].includes(t.name.slice(6))) || t.name === "Animation.motionContinuity";
     if (!vertical && !allFinite(r)) return "a number that is not finite";
     const key = t.name.replace(/^(Curve|Animation|Track)\./, "");
     switch (t.name) {
@@ -443,6 +452,8 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
         case "stateView": return n(state) || (r.buffer === wasmMemory.buffer ? "" : "not a view of wasm memory");
         case "sampleStates": case "statesView": case "inbetweens": return multiple(state);
         case "toCssKeyframes": case "toGltf": case "easeCss": return typeof r === "string" ? "" : "not a string";
+        case "motionContinuity": return Array.isArray(r) && r.every((j) => ["C2", "C1", "G1", "C0", "none"].includes(j.class)) ? "" : "not joints";
+        case "matchVelocity": return r && Array.isArray(r.timing?.keys) && r.timing.keys.every((k) => finite(k.time) && finite(k.value)) ? "" : "not a timing";
         case "distanceAt": case "speedAt": case "uAt": case "easeAt": case "duration": case "pathLength": return finite(r) ? "" : "not a number";
       }
     }

@@ -333,3 +333,107 @@ test("springs: the exact oscillator at τ · duration in an animation, τ · Δt
   });
   assert.throws(() => new Track({ keys: [{ time: 0, value: 0, interpolation: { spring: { bounce: 2 } } }] }), /^Error: keys\[0\]\.interpolation: spring\.bounce: must be in \[0, 1\), got 2/);
 });
+
+// --- Tracks in an Animation ---
+
+const LINE = { kind: "linear", points: [[0, 0], [100, 0]] };
+
+test("channels as tracks: evaluated at the time within the cycle, beside per-point channels", () => {
+  const { Animation } = core;
+  const opacity = { keys: [{ time: 0, value: 0 }, { time: 1, value: 1, interpolation: "linear" }, { time: 2, value: 0.5 }] };
+  const a = new Animation({ path: PATH3, duration: 2, loop: "repeat", channels: { opacity, scale: [1, 2, 3] } });
+  withTrack(opacity, (t) => {
+    for (const x of [0, 0.3, 1, 1.7]) {
+      const c = a.channelsAt(x);
+      near(c.opacity, t.valueAt(x), 1e-15, `opacity at ${x}`);
+      near(a.channelsAt(x + 6).opacity, c.opacity, 1e-12, "repeats with the cycle");
+      assert.equal(typeof c.scale, "number");
+    }
+  });
+  near(a.channelsAt(1).scale, 2, 1e-12, "the per-point channel at the middle key");
+  a.free();
+  assert.throws(() => new Animation({ path: PATH3, duration: 2, channels: { opacity: { keys: [{ time: 0, value: "x" }] } } }),
+    /^Error: channels\.opacity\.keys\[0\]\.value: invalid type: string "x"/);
+});
+
+const PATH3 = { kind: "natural", points: [[0, 0], [100, 80], [200, 0]] };
+
+test("timing: where the object is, as a fraction of the length against time", () => {
+  const { Animation } = core;
+  const timing = { keys: [{ time: 0, value: 0 }, { time: 1, value: 0.5 }, { time: 2, value: 1 }], interpolation: "linear" };
+  const a = new Animation({ path: LINE, duration: 2, timing });
+  near(a.positionAt(0.5)[0], 25, 1e-9, "a quarter of the way at 0.5 s");
+  near(a.speedAt(0.5), 50, 1e-9, "speed: the slope times the length");
+  assert.deepEqual([...a.jointTimes()], [0, 2]);
+  a.free();
+  // Going back: the object reverses and faces the other way.
+  const back = new Animation({ path: LINE, duration: 2, orient: "path", timing: { keys: [{ time: 0, value: 0 }, { time: 1, value: 0.8 }, { time: 2, value: 0.2 }], interpolation: "linear" } });
+  near(back.positionAt(1.5)[0], 50, 1e-9, "on its way back");
+  near(Math.abs(back.stateAt(1.5)[2]), Math.PI, 1e-9, "facing back");
+  near(back.stateAt(0.5)[2], 0, 1e-9, "facing forward");
+  back.free();
+  for (const [spec, message] of [
+    [{ path: LINE, duration: 2, timing, ease: "sine" }, /^Error: timing: replaces speed and ease/],
+    [{ path: LINE, duration: 2, timing, speed: "constant" }, /^Error: timing: replaces speed and ease/],
+    [{ path: LINE, duration: 2, timing: { keys: [{ time: 0, value: [0] }] } }, /^Error: timing\.keys\[0\]\.value: must be numbers/],
+    [{ path: LINE, duration: 2, timing: { keys: [{ time: 0, value: 0, handles: "free", in: [0, 0], out: [0, 1] }, { time: 1, value: 1 }] } }, /^Error: timing\.keys\[0\]\.out: a handle of no length in time/],
+    [{ path: LINE, duration: 2, timing: { keys: [] } }, /^Error: timing\.keys: a track needs at least one key/],
+  ]) {
+    assert.throws(() => new Animation(spec), message, JSON.stringify(spec));
+  }
+});
+
+test("rotations as a track: angles in 2D, slerp and squad of quaternions in 3D", () => {
+  const { Animation } = core;
+  const turn = { keys: [{ time: 0, value: 0 }, { time: 2, value: 4 * Math.PI }], interpolation: "linear" };
+  const a = new Animation({ path: LINE, duration: 2, rotations: turn });
+  near(a.stateAt(1)[2], 2 * Math.PI, 1e-12, "a track of angles turns through every value (no shorter arc)");
+  a.free();
+  const s = Math.SQRT1_2;
+  const path = { kind: "linear", points: [[0, 0, 0], [10, 0, 0]] };
+  const quats = { keys: [{ time: 0, value: [0, 0, 0, 1] }, { time: 1, value: [0, 0, s, s] }], interpolation: "linear" };
+  const b = new Animation({ path, duration: 1, rotations: quats });
+  const q = b.stateAt(0.5).slice(3);
+  const half = Math.sin(Math.PI / 8), whole = Math.cos(Math.PI / 8);
+  near(q[2], half, 1e-12, "slerp half way: 45° about z");
+  near(q[3], whole, 1e-12, "slerp w");
+  b.free();
+  assert.throws(() => new Animation({ path, duration: 1, rotations: { keys: [{ time: 0, value: [0, 0, 0, 2] }] } }), /^Error: rotations\.keys\[0\]\.value: must be a unit quaternion/);
+  assert.throws(() => new Animation({ path, duration: 1, rotations: { keys: [{ time: 0, value: 1 }] } }), /^Error: rotations\.keys\[0\]\.value: a 3D rotation is a unit quaternion/);
+});
+
+test("motionContinuity: the motion in time at every joint, and matchVelocity evens the speed at one", () => {
+  const { Animation } = core;
+  // A polyline: the velocity turns at the corner.
+  const corner = new Animation({ path: { kind: "linear", points: [[0, 0], [100, 0], [100, 100]] }, duration: 2 });
+  const [c] = corner.motionContinuity();
+  assert.equal(c.class, "C0");
+  near(c.velocity, Math.hypot(100, 100), 1e-9, "from (100, 0) to (0, 100) per second");
+  corner.free();
+  // A natural spline at even key times and linear timing: C2 in time.
+  const even = new Animation({ path: PATH3, duration: 2 });
+  assert.equal(even.motionContinuity()[0].class, "C2");
+  even.free();
+  // Uneven key times: the speed jumps at the joint (same direction: G1).
+  const spec = { path: PATH3, duration: 2, keyTimes: [0, 0.5, 2] };
+  const uneven = new Animation(spec);
+  const [u] = uneven.motionContinuity();
+  assert.equal(u.class, "G1");
+  assert.ok(u.velocity > 10, `speed jump ${u.velocity}`);
+  const times = uneven.jointTimes();
+  const match = uneven.matchVelocity(1);
+  assert.ok("speed" in match && match.speed === undefined);
+  const fixed = new Animation({ ...spec, ...match });
+  const [f] = fixed.motionContinuity();
+  assert.ok(f.class === "C1" || f.class === "C2", `after matchVelocity: ${f.class}`);
+  near(f.velocity, 0, 1e-9 * 200, "no speed jump");
+  // Same joints at the same times.
+  for (let j = 0; j < times.length; j++) {
+    const p = uneven.positionAt(times[j]), q = fixed.positionAt(times[j]);
+    near(Math.hypot(p[0] - q[0], p[1] - q[1]), 0, 1e-9, `joint ${j}`);
+  }
+  assert.throws(() => uneven.matchVelocity(0), /^Error: joint: must be an inner joint \(in \[1, 1\]\)/);
+  assert.throws(() => uneven.matchVelocity(1.5), /^Error: joint: must be an integer/);
+  fixed.free();
+  uneven.free();
+});

@@ -1,0 +1,338 @@
+//! The motion as a viewer sees it: the object's position as a function of *time*, after the
+//! speed mode, the ease or the timing track; its continuity at every key, and a timing
+//! that makes the speed continuous at a chosen one.
+//!
+//! At a moment `t*` where the object passes a joint of the path (or a key of the timing
+//! track), the position, velocity and acceleration from the left and from the right are
+//! found in closed form. With `Q` the segment on that side at its end (`lt = 1` on the
+//! left, `0` on the right) and `Q′`, `Q″` its derivatives in its own `lt`:
+//!
+//! * keyed speed: `lt` runs over the segment's key times, `x = e(τ)·D`,
+//!   `lt = (x − kᵢ)/spanᵢ`, so `l̇t = e′(τ)/spanᵢ` and `l̈t = e″(τ)/(D·spanᵢ)`; then
+//!   `v = Q′ l̇t`, `a = Q″ l̇t² + Q′ l̈t`;
+//! * constant speed and timing tracks: the arc length `s` runs by `ṡ`, `s̈`
+//!   (`e′L/D`, `e″L/D²` for the ease; `f′L`, `f″L` from the timing track, one-sided at its
+//!   keys); with the unit tangent `T = Q′/|Q′|` and the curvature vector
+//!   `κN = (Q″ − (Q″·T)T)/|Q′|²`, `v = T ṡ`, `a = κN ṡ² + T s̈`.
+//!
+//! `e″` is a finite difference of the ease's exact derivative (about 1e-9 relative; see
+//! [`crate::track::EASE_CURVATURE_TOLERANCE`], which the acceleration's test allows).
+
+use crate::animation::Animation;
+use crate::curve::{Continuity, CONTINUITY_TOLERANCE};
+use crate::track::{
+    ease_second, Extrapolation, Handle, HandleMode, Key, Track, TrackError,
+    EASE_CURVATURE_TOLERANCE,
+};
+use glam::DVec3;
+
+/// The continuity of the motion at one moment.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct MotionJoint {
+    /// The time within the cycle, in seconds.
+    pub time: f64,
+    /// The path's joint passed then (joint `j` between segments `j − 1` and `j`), if one.
+    pub joint: Option<usize>,
+    /// The timing track's key then, if one.
+    pub key: Option<usize>,
+    /// `|p(t⁺) − p(t⁻)|`.
+    pub position: f64,
+    /// `|v(t⁺) − v(t⁻)|`.
+    pub velocity: f64,
+    /// `|a(t⁺) − a(t⁻)|`.
+    pub acceleration: f64,
+    /// C2: velocity and acceleration continuous; C1: velocity; G1: its direction only;
+    /// C0: position only; none: the object jumps.
+    pub class: Continuity,
+}
+
+/// Position, velocity and acceleration on one side of a moment.
+#[derive(Clone, Copy, Debug)]
+struct Side {
+    p: DVec3,
+    v: DVec3,
+    a: DVec3,
+}
+
+impl Animation {
+    /// The motion's continuity at every moment the object passes an inner joint of the path
+    /// (each joint's first arrival in a cycle, as [`Animation::joint_times`]; a closed
+    /// path's seam too) and at every inner key of the timing track, in order of time.
+    pub fn motion_continuity(&self) -> Vec<MotionJoint> {
+        let path = self.path();
+        let m = path.segment_count();
+        let times = self.joint_times();
+        let last = if path.is_closed() { m } else { m - 1 };
+        let mut moments: Vec<MotionJoint> = (1..=last)
+            .map(|j| self.moment(times[j], Some(j % m)))
+            .collect();
+        if let Some(track) = self.timing() {
+            let d = self.duration();
+            for (k, key) in track.keys().iter().enumerate() {
+                let t = key.time;
+                if t > 0.0 && t < d && !moments.iter().any(|x| x.key == Some(k)) {
+                    moments.push(self.moment(t, None));
+                }
+            }
+        }
+        moments.sort_by(|a, b| a.time.total_cmp(&b.time));
+        for x in &mut moments {
+            let (l, r, _) = self.sides(x);
+            let (dp, dv, da) = (l.p.distance(r.p), l.v.distance(r.v), l.a.distance(r.a));
+            let size = path.size();
+            let tol = CONTINUITY_TOLERANCE;
+            let big = |a: DVec3, b: DVec3| a.length().max(b.length());
+            x.position = dp;
+            x.velocity = dv;
+            x.acceleration = da;
+            x.class = if dp > tol * size || dp.is_nan() {
+                Continuity::None
+            } else if dv <= tol * big(l.v, r.v) {
+                if da <= EASE_CURVATURE_TOLERANCE * big(l.a, r.a) || da == 0.0 {
+                    Continuity::C2
+                } else {
+                    Continuity::C1
+                }
+            } else {
+                let (a, b) = (l.v.normalize_or_zero(), r.v.normalize_or_zero());
+                if a.dot(b) > 0.0 && a.cross(b).length() <= tol {
+                    Continuity::G1
+                } else {
+                    Continuity::C0
+                }
+            };
+        }
+        moments
+    }
+
+    /// A timing track that makes the speed continuous at joint `joint` (an inner joint,
+    /// or 0 for a closed path's seam), keeping every joint's time and place: keys at the
+    /// times the object passes the joints ([`Animation::joint_times`]), at the fraction of
+    /// the path's length there, with free handles a third of each stretch long whose
+    /// slopes are the speeds the motion has on each side of each joint, except at `joint`,
+    /// where both sides get the mean of its two. Between joints the timing is the cubic
+    /// Hermite of those speeds (the motion's own timing there need not be a cubic). Used in
+    /// place of `speed` and `ease`, it gives the same joints at the same times, the same
+    /// speeds at every other joint, and one speed at `joint`; where the path itself is G1
+    /// there, the velocity is then continuous.
+    ///
+    /// `None` when `joint` is not an inner joint (or the seam of a closed path) or the path
+    /// has no length; an error when two joints are passed at the same moment (a `steps`
+    /// ease), which no timing track can key.
+    pub fn match_velocity(&self, joint: usize) -> Option<Result<Track, TrackError>> {
+        let path = self.path();
+        let m = path.segment_count();
+        let len = path.length();
+        let inner = joint > 0 && joint < m;
+        if !(inner || path.is_closed() && joint == 0) || len == 0.0 {
+            return None;
+        }
+        let times = self.joint_times();
+        let arc = path.arc_table();
+        // The signed speed, as a fraction of the length per second, on each side of each
+        // joint (the ends: the cycle's start and end).
+        let mut slopes: Vec<[f64; 2]> = (0..=m)
+            .map(|j| {
+                let at_joint = (j > 0 && j < m).then_some(j);
+                let (_, _, speeds) = self.sides(&self.moment(times[j], at_joint));
+                speeds.map(|v| v / len)
+            })
+            .collect();
+        if joint == 0 {
+            let mean = 0.5 * (slopes[m][0] + slopes[0][1]);
+            slopes[0] = [mean; 2];
+            slopes[m] = [mean; 2];
+        } else {
+            slopes[joint] = [0.5 * (slopes[joint][0] + slopes[joint][1]); 2];
+        }
+        let keys: Vec<Key> = (0..=m)
+            .map(|j| {
+                let dt_in = if j > 0 { times[j] - times[j - 1] } else { 0.0 };
+                let dt_out = if j < m { times[j + 1] - times[j] } else { 0.0 };
+                let [a, b] = slopes[j];
+                let fraction = if j == m {
+                    1.0
+                } else {
+                    arc.distance_at(path.segments(), j, 0.0) / len
+                };
+                Key::scalar(times[j], fraction).with_handles(HandleMode::Free {
+                    in_handle: Handle::scalar(-dt_in / 3.0, -a * dt_in / 3.0),
+                    out_handle: Handle::scalar(dt_out / 3.0, b * dt_out / 3.0),
+                })
+            })
+            .collect();
+        Some(Track::try_new(
+            1,
+            keys,
+            Extrapolation::Constant,
+            Extrapolation::Constant,
+        ))
+    }
+
+    /// The moment `time`, at joint `joint` if one, at the timing track's key there if one.
+    fn moment(&self, time: f64, joint: Option<usize>) -> MotionJoint {
+        let d = self.duration();
+        let key = self.timing().and_then(|track| {
+            track
+                .keys()
+                .iter()
+                .position(|k| (k.time - time).abs() <= 1e-12 * d)
+        });
+        MotionJoint {
+            time,
+            joint,
+            key,
+            position: 0.0,
+            velocity: 0.0,
+            acceleration: 0.0,
+            class: Continuity::C2,
+        }
+    }
+
+    /// The two sides of a moment: the segments on either side of its joint (or the one
+    /// holding it), and the progress's one-sided rates.
+    fn sides(&self, x: &MotionJoint) -> (Side, Side, [f64; 2]) {
+        let path = self.path();
+        let segs = path.segments();
+        let m = segs.len();
+        let d = self.duration();
+        let tau = x.time / d;
+        // Segment and local t on each side.
+        let (left, right) = match x.joint {
+            Some(j) => (((j + m - 1) % m, 1.0), (j, 0.0)),
+            None => {
+                let p = self.place(x.time);
+                ((p.segment, p.t), (p.segment, p.t))
+            }
+        };
+        // The progress's rate and its rate, per side: d e/dt, d²e/dt² (e a fraction of the
+        // path's length, or of its time for keyed speed).
+        let (rates, keyed) = match self.timing() {
+            Some(track) => (timing_rates(track, x), false),
+            None => {
+                let e = self.ease();
+                let e1 = e.eval_dual(tau).d / d;
+                let e2 = ease_second(&e, tau) / (d * d);
+                ([[e1, e2]; 2], self.is_keyed())
+            }
+        };
+        let len = path.length();
+        let side = |(i, lt): (usize, f64), [r1, r2]: [f64; 2]| {
+            let s = &segs[i];
+            let (p, q1, q2) = (s.eval(lt), s.deriv(lt), s.deriv2(lt));
+            if keyed {
+                // x = e·D; lt = (x − kᵢ)/spanᵢ.
+                let kt = self.key_times();
+                let span = kt[i + 1] - kt[i];
+                let (l1, l2) = (r1 * d / span, r2 * d / span);
+                let side = Side {
+                    p,
+                    v: q1 * l1,
+                    a: q2 * l1 * l1 + q1 * l2,
+                };
+                return (side, q1.length() * l1);
+            }
+            let (s1, s2) = (r1 * len, r2 * len);
+            let speed = q1.length();
+            let t = if speed > 0.0 {
+                q1 / speed
+            } else {
+                q2.normalize_or_zero()
+            };
+            let kappa_n = if speed > 0.0 {
+                (q2 - t * q2.dot(t)) / (speed * speed)
+            } else {
+                DVec3::splat(f64::INFINITY)
+            };
+            let a = if s1 == 0.0 {
+                t * s2
+            } else {
+                kappa_n * s1 * s1 + t * s2
+            };
+            (Side { p, v: t * s1, a }, s1)
+        };
+        let ((l, sl), (r, sr)) = (side(left, rates[0]), side(right, rates[1]));
+        (l, r, [sl, sr])
+    }
+}
+
+/// `[d f/dt, d²f/dt²]` of the timing track from the left and from the right at a moment:
+/// one-sided at one of its keys, else its derivatives there.
+fn timing_rates(track: &Track, x: &MotionJoint) -> [[f64; 2]; 2] {
+    match x.key {
+        Some(k) => {
+            let [d_l, d2_l, d_r, d2_r] = track.key_sides(k);
+            [[d_l[0], d2_l[0]], [d_r[0], d2_r[0]]]
+        }
+        None => {
+            let (d1, d2) = (track.deriv(x.time)[0], track.deriv2(x.time)[0]);
+            [[d1, d2]; 2]
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::animation::AnimationSpec;
+    use crate::data::Data;
+
+    fn anim(json: &str) -> Animation {
+        Animation::new(&AnimationSpec::from_data(Data::from_json(json).unwrap()).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn a_corner_of_a_polyline_turns_the_velocity() {
+        // Keyed speed, 1 s a segment: v = (100, 0) before, (0, 100) after.
+        let a = anim(
+            r#"{"path": {"kind": "linear", "points": [[0, 0], [100, 0], [100, 100]]}, "duration": 2}"#,
+        );
+        let [j] = a.motion_continuity()[..] else {
+            panic!()
+        };
+        assert_eq!((j.joint, j.key, j.class), (Some(1), None, Continuity::C0));
+        assert!((j.time - 1.0).abs() < 1e-12);
+        assert!(
+            (j.velocity - 100.0 * 2f64.sqrt()).abs() < 1e-9,
+            "{}",
+            j.velocity
+        );
+        assert!(j.position < 1e-12);
+    }
+
+    #[test]
+    fn constant_speed_on_a_polyline_keeps_the_speed_but_not_the_direction() {
+        let a = anim(
+            r#"{"path": {"kind": "linear", "points": [[0, 0], [100, 0], [100, 300]]}, "duration": 4, "speed": "constant"}"#,
+        );
+        let [j] = a.motion_continuity()[..] else {
+            panic!()
+        };
+        // Speed L/D = 100 both sides, turned by 90°.
+        assert!(
+            (j.velocity - 100.0 * 2f64.sqrt()).abs() < 1e-9,
+            "{}",
+            j.velocity
+        );
+        assert_eq!(j.class, Continuity::C0);
+    }
+
+    #[test]
+    fn matching_velocity_gives_one_speed_at_the_joint() {
+        let a = anim(
+            r#"{"path": {"kind": "natural", "points": [[0, 0], [100, 80], [200, 0]]}, "duration": 2, "keyTimes": [0, 0.5, 2]}"#,
+        );
+        let [before] = a.motion_continuity()[..] else {
+            panic!()
+        };
+        assert_eq!(before.class, Continuity::G1);
+        let timing = a.match_velocity(1).unwrap().unwrap();
+        assert!(a.match_velocity(0).is_none() && a.match_velocity(2).is_none());
+        let (_, _, [l, r]) = a.sides(&a.moment(before.time, Some(1)));
+        // The new timing's slope at the joint: the mean of the two speeds, per length.
+        let len = a.path().length();
+        let [d_l, _, d_r, _] = timing.key_sides(1);
+        assert!((d_l[0] - 0.5 * (l + r) / len).abs() < 1e-12);
+        assert!((d_r[0] - d_l[0]).abs() < 1e-12);
+    }
+}
