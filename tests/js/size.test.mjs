@@ -6,14 +6,15 @@
 // nothing grows the download unnoticed while the work towards GOAL goes on (issue 18: a
 // player build and the exports loaded on demand). 89.5 KB after the checked JS boundary and
 // the exact nearest point; 118.8 KB with Track in the binding (its code is 40 KB of wasm
-// before gzip: the track 29, its spec reader 11).
+// before gzip: the track 29, its spec reader 11); 130.3 KB with springs, tracks in an
+// Animation, motionContinuity and matchVelocity (the spec readers' messages are much of it).
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, readdirSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 
 const GOAL = 40 * 1024;
-const BUDGET = 120 * 1024;
+const BUDGET = 131 * 1024;
 
 const pkg = new URL("../../www/pkg/", import.meta.url);
 const files = readdirSync(pkg, { recursive: true })
