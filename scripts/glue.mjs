@@ -22,7 +22,7 @@ const GUARD = `
 /** The pointer of \`self\`, a live \`C\`, or an Error naming \`this\`. */
 function __wbgLive(self, C, name) {
     const ptr = self instanceof C ? self.__wbg_ptr : 0;
-    if (!ptr) throw new Error(\`this: must be a \${name} that has not been freed\`);
+    if (!ptr) throw new Error(\`this: must be \${/^[AEIOU]/.test(name) ? "an" : "a"} \${name} that has not been freed\`);
     return ptr;
 }
 `;
@@ -42,7 +42,7 @@ for (let i = 0; i < classes.length; i++) {
   body = body.replace(
     free,
     (m, indent) =>
-      `${indent}free() {\n${indent}    if (!(this instanceof ${name})) throw new Error("this: must be a ${name}");\n` +
+      `${indent}free() {\n${indent}    if (!(this instanceof ${name})) throw new Error("this: must be ${/^[AEIOU]/.test(name) ? "an" : "a"} ${name}");\n` +
       `${indent}    if (!this.__wbg_ptr) return;\n${indent}    const ptr = this.__destroy_into_raw();`,
   );
   out += js.slice(last, at) + body;

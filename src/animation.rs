@@ -199,8 +199,8 @@ impl AnimationSpec {
         let speed = f.take("speed");
         let timing = match f.take("timing") {
             Data::Null => None,
-            _ if ease.is_some() || speed != Data::Null => {
-                let rule = "replaces speed and ease: give timing, or speed and ease";
+            _ if ease.is_some() || speed != Data::Null || key_times != Data::Null => {
+                let rule = "replaces speed, ease and keyTimes: give timing, or those";
                 return Err(SpecError::new("timing", rule));
             }
             d => Some(TrackSpec::read(d).map_err(|e| e.within("timing"))?),
@@ -743,6 +743,11 @@ impl Animation {
 
     pub fn ease(&self) -> Ease {
         self.ease
+    }
+
+    /// What happens after a cycle.
+    pub fn looping(&self) -> LoopMode {
+        self.looping
     }
 
     /// The timing track, if the spec gave one (in place of speed and ease).

@@ -625,6 +625,9 @@ impl Ease {
 /// The largest spring constants accepted (stiffness, damping, mass and |velocity|): beyond
 /// them a spring's motion is over before a frame, or takes longer than anything plays.
 pub const MAX_SPRING: f64 = 1e9;
+/// The shortest settle time of a `{ bounce, settle }` spring, in units of the duration (and
+/// its inverse the longest): 1e-3.
+pub const MIN_SETTLE: f64 = 1e-3;
 
 /// `{ stiffness, damping, mass?, velocity? }` (per second) or `{ bounce, settle? }`
 /// (settle time in units of the duration, default 1; SwiftUI's mapping, see
@@ -652,9 +655,11 @@ fn spring(d: Data) -> Result<Ease, String> {
     }
     for (k, v) in fields {
         let Some(i) = names.iter().position(|n| *n == k) else {
-            return Err(format!(
-                "spring: unknown field `{k}`, expected stiffness, damping, mass, velocity, or bounce and settle"
-            ));
+            return Err(if physical.contains(&k.as_str()) {
+                format!("spring: `{k}` with bounce and settle: give stiffness, damping, mass and velocity, or bounce and settle")
+            } else {
+                format!("spring: unknown field `{k}`, expected stiffness, damping, mass, velocity, or bounce and settle")
+            });
         };
         let field = format!("spring.{k}");
         match data::number(&field, v).map_err(|e| e.to_string())? {
@@ -690,7 +695,14 @@ fn spring(d: Data) -> Result<Ease, String> {
                 Num(bounce)
             ));
         }
-        let settle = within("settle", values[1], 0.0, true)?;
+        let settle = values[1];
+        if !(MIN_SETTLE..=1.0 / MIN_SETTLE).contains(&settle) {
+            let (lo, hi) = (Num(MIN_SETTLE), Num(1.0 / MIN_SETTLE));
+            return Err(format!(
+                "spring.settle: must be in [{lo}, {hi}] (of the duration), got {}",
+                Num(settle)
+            ));
+        }
         return Ok(Ease::Spring {
             spring: Spring::from_bounce(bounce, settle),
             seconds: None,
@@ -960,7 +972,9 @@ mod tests {
             (r#"{"spring": {"stiffness": 1, "damping": -1}}"#, "ease: spring.damping: must be ≥ 0 and at most 1000000000, got -1"),
             (r#"{"spring": {"stiffness": 1, "damping": 1, "mass": 0}}"#, "ease: spring.mass: must be ≥ 1e-9 and at most 1000000000, got 0"),
             (r#"{"spring": {"bounce": 1}}"#, "ease: spring.bounce: must be in [0, 1), got 1"),
-            (r#"{"spring": {"bounce": 0.2, "settle": 0}}"#, "ease: spring.settle: must be > 0 and at most 1000000000, got 0"),
+            (r#"{"spring": {"bounce": 0.2, "settle": 0}}"#, "ease: spring.settle: must be in [0.001, 1000] (of the duration), got 0"),
+            (r#"{"spring": {"bounce": 0.2, "settle": 1e-300}}"#, "ease: spring.settle: must be in [0.001, 1000] (of the duration), got 1e-300"),
+            (r#"{"spring": {"bounce": 0.2, "stiffness": 3}}"#, "ease: spring: `stiffness` with bounce and settle: give stiffness, damping, mass and velocity, or bounce and settle"),
             (r#"{"spring": {"stiffness": 1, "damping": 1, "colour": 1}}"#, "ease: spring: unknown field `colour`, expected stiffness, damping, mass, velocity, or bounce and settle"),
             (r#"{"spring": {"stiffness": "a", "damping": 1}}"#, "ease: spring.stiffness: invalid type: string \"a\", expected a number"),
         ] {

@@ -18,11 +18,10 @@
 //! `e″` is a finite difference of the ease's exact derivative (about 1e-9 relative; see
 //! [`crate::track::EASE_CURVATURE_TOLERANCE`], which the acceleration's test allows).
 
-use crate::animation::Animation;
+use crate::animation::{Animation, LoopMode};
 use crate::curve::{Continuity, CONTINUITY_TOLERANCE};
 use crate::track::{
-    ease_second, Extrapolation, Handle, HandleMode, Key, Track, TrackError,
-    EASE_CURVATURE_TOLERANCE,
+    ease_second, Extrapolation, Handle, HandleMode, Key, Track, EASE_CURVATURE_TOLERANCE,
 };
 use glam::DVec3;
 
@@ -46,10 +45,9 @@ pub struct MotionJoint {
     pub class: Continuity,
 }
 
-/// Position, velocity and acceleration on one side of a moment.
+/// Velocity and acceleration on one side of a moment.
 #[derive(Clone, Copy, Debug)]
 struct Side {
-    p: DVec3,
     v: DVec3,
     a: DVec3,
 }
@@ -61,13 +59,18 @@ impl Animation {
     pub fn motion_continuity(&self) -> Vec<MotionJoint> {
         let path = self.path();
         let m = path.segment_count();
+        let d = self.duration();
         let times = self.joint_times();
-        let last = if path.is_closed() { m } else { m - 1 };
-        let mut moments: Vec<MotionJoint> = (1..=last)
-            .map(|j| self.moment(times[j], Some(j % m)))
+        // Inner joints the object reaches before the end of the cycle (an unreached one
+        // has the duration for its time); the seam where a closed path repeats.
+        let mut moments: Vec<MotionJoint> = (1..m)
+            .filter(|&j| times[j] < d)
+            .map(|j| self.moment(times[j], Some(j)))
             .collect();
+        if path.is_closed() && self.looping() == LoopMode::Repeat {
+            moments.push(self.moment(d, Some(0)));
+        }
         if let Some(track) = self.timing() {
-            let d = self.duration();
             for (k, key) in track.keys().iter().enumerate() {
                 let t = key.time;
                 if t > 0.0 && t < d && !moments.iter().any(|x| x.key == Some(k)) {
@@ -78,7 +81,12 @@ impl Animation {
         moments.sort_by(|a, b| a.time.total_cmp(&b.time));
         for x in &mut moments {
             let (l, r, _) = self.sides(x);
-            let (dp, dv, da) = (l.p.distance(r.p), l.v.distance(r.v), l.a.distance(r.a));
+            // Where the object is just before and at the moment: the progress itself may
+            // jump (a hold, steps, a cycle of the timing track).
+            let (before, after) = self.side_times(x);
+            let below = f64::from_bits(before.to_bits() - 1).max(0.0);
+            let dp = self.position_at(below).distance(self.position_at(after));
+            let (dv, da) = (l.v.distance(r.v), l.a.distance(r.a));
             let size = path.size();
             let tol = CONTINUITY_TOLERANCE;
             let big = |a: DVec3, b: DVec3| a.length().max(b.length());
@@ -105,6 +113,16 @@ impl Animation {
         moments
     }
 
+    /// The times of a moment's two sides: the same, but at a closed path's seam, where the
+    /// cycle's end meets the next one's start.
+    fn side_times(&self, x: &MotionJoint) -> (f64, f64) {
+        if x.joint == Some(0) {
+            (self.duration(), 0.0)
+        } else {
+            (x.time, x.time)
+        }
+    }
+
     /// A timing track that makes the speed continuous at joint `joint` (an inner joint,
     /// or 0 for a closed path's seam), keeping every joint's time and place: keys at the
     /// times the object passes the joints ([`Animation::joint_times`]), at the fraction of
@@ -116,30 +134,42 @@ impl Animation {
     /// speeds at every other joint, and one speed at `joint`; where the path itself is G1
     /// there, the velocity is then continuous.
     ///
-    /// `None` when `joint` is not an inner joint (or the seam of a closed path) or the path
-    /// has no length; an error when two joints are passed at the same moment (a `steps`
-    /// ease), which no timing track can key.
-    pub fn match_velocity(&self, joint: usize) -> Option<Result<Track, TrackError>> {
+    /// An error when `joint` is not an inner joint (or the seam of a closed path), when the
+    /// path has no length, or when two joints are passed at the same moment (a `steps`
+    /// ease, a joint never reached), which no timing track can key.
+    pub fn match_velocity(&self, joint: usize) -> Result<Track, MatchVelocityError> {
         let path = self.path();
         let m = path.segment_count();
         let len = path.length();
         let inner = joint > 0 && joint < m;
-        if !(inner || path.is_closed() && joint == 0) || len == 0.0 {
-            return None;
+        if !(inner || path.is_closed() && joint == 0) {
+            return Err(MatchVelocityError::NotAJoint);
         }
-        let times = self.joint_times();
+        if len == 0.0 {
+            return Err(MatchVelocityError::NoLength);
+        }
+        let d = self.duration();
+        let mut times = self.joint_times();
+        // The cycle's ends, exactly (the search for an arrival stops a rounding short).
+        times[m] = d;
+        if let Some(j) = (1..=m).find(|&j| times[j] <= times[j - 1]) {
+            return Err(MatchVelocityError::SameMoment { joint: j });
+        }
         let arc = path.arc_table();
         // The signed speed, as a fraction of the length per second, on each side of each
-        // joint (the ends: the cycle's start and end).
+        // joint: from the motion itself (at the ends: the cycle's start and end).
         let mut slopes: Vec<[f64; 2]> = (0..=m)
             .map(|j| {
-                let at_joint = (j > 0 && j < m).then_some(j);
-                let (_, _, speeds) = self.sides(&self.moment(times[j], at_joint));
+                let (_, _, speeds) = self.sides(&self.moment(times[j], Some(j % m)));
                 speeds.map(|v| v / len)
             })
             .collect();
+        // The seam's two sides are the end's left and the start's right.
+        let (arrive, leave) = (slopes[m][0], slopes[0][1]);
+        slopes[0] = [leave; 2];
+        slopes[m] = [arrive; 2];
         if joint == 0 {
-            let mean = 0.5 * (slopes[m][0] + slopes[0][1]);
+            let mean = 0.5 * (arrive + leave);
             slopes[0] = [mean; 2];
             slopes[m] = [mean; 2];
         } else {
@@ -161,7 +191,7 @@ impl Animation {
                 })
             })
             .collect();
-        Some(Track::try_new(
+        Ok(Track::new(
             1,
             keys,
             Extrapolation::Constant,
@@ -196,7 +226,7 @@ impl Animation {
         let segs = path.segments();
         let m = segs.len();
         let d = self.duration();
-        let tau = x.time / d;
+        let (before, after) = self.side_times(x);
         // Segment and local t on each side.
         let (left, right) = match x.joint {
             Some(j) => (((j + m - 1) % m, 1.0), (j, 0.0)),
@@ -207,26 +237,24 @@ impl Animation {
         };
         // The progress's rate and its rate, per side: d e/dt, d²e/dt² (e a fraction of the
         // path's length, or of its time for keyed speed).
-        let (rates, keyed) = match self.timing() {
-            Some(track) => (timing_rates(track, x), false),
+        let keyed = self.timing().is_none() && self.is_keyed();
+        let rates = [(before, 0), (after, 1)].map(|(t, side)| match self.timing() {
+            Some(track) => timing_rates(track, t, side),
             None => {
-                let e = self.ease();
-                let e1 = e.eval_dual(tau).d / d;
-                let e2 = ease_second(&e, tau) / (d * d);
-                ([[e1, e2]; 2], self.is_keyed())
+                let (e, tau) = (self.ease(), t / d);
+                [e.eval_dual(tau).d / d, ease_second(&e, tau) / (d * d)]
             }
-        };
+        });
         let len = path.length();
         let side = |(i, lt): (usize, f64), [r1, r2]: [f64; 2]| {
             let s = &segs[i];
-            let (p, q1, q2) = (s.eval(lt), s.deriv(lt), s.deriv2(lt));
+            let (q1, q2) = (s.deriv(lt), s.deriv2(lt));
             if keyed {
                 // x = e·D; lt = (x − kᵢ)/spanᵢ.
                 let kt = self.key_times();
                 let span = kt[i + 1] - kt[i];
                 let (l1, l2) = (r1 * d / span, r2 * d / span);
                 let side = Side {
-                    p,
                     v: q1 * l1,
                     a: q2 * l1 * l1 + q1 * l2,
                 };
@@ -249,26 +277,43 @@ impl Animation {
             } else {
                 kappa_n * s1 * s1 + t * s2
             };
-            (Side { p, v: t * s1, a }, s1)
+            (Side { v: t * s1, a }, s1)
         };
         let ((l, sl), (r, sr)) = (side(left, rates[0]), side(right, rates[1]));
         (l, r, [sl, sr])
     }
 }
 
-/// `[d f/dt, d²f/dt²]` of the timing track from the left and from the right at a moment:
-/// one-sided at one of its keys, else its derivatives there.
-fn timing_rates(track: &Track, x: &MotionJoint) -> [[f64; 2]; 2] {
-    match x.key {
+/// `[d f/dt, d²f/dt²]` of the timing track at time `t`, from the left (`side` 0) or the
+/// right (1): one-sided at one of its keys.
+fn timing_rates(track: &Track, t: f64, side: usize) -> [f64; 2] {
+    let d = track.end() - track.start();
+    match track
+        .keys()
+        .iter()
+        .position(|k| (k.time - t).abs() <= 1e-12 * d.max(f64::MIN_POSITIVE))
+    {
         Some(k) => {
-            let [d_l, d2_l, d_r, d2_r] = track.key_sides(k);
-            [[d_l[0], d2_l[0]], [d_r[0], d2_r[0]]]
+            let sides = track.key_sides(k);
+            [sides[2 * side][0], sides[2 * side + 1][0]]
         }
-        None => {
-            let (d1, d2) = (track.deriv(x.time)[0], track.deriv2(x.time)[0]);
-            [[d1, d2]; 2]
-        }
+        None => [track.deriv(t)[0], track.deriv2(t)[0]],
     }
+}
+
+/// Why [`Animation::match_velocity`] cannot give a timing.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum MatchVelocityError {
+    /// The joint is not an inner joint, nor a closed path's seam.
+    NotAJoint,
+    /// The path has no length: there is no speed to match.
+    NoLength,
+    /// The motion passes this joint no later than the one before (a `steps` ease, a timing
+    /// that stops, a joint never reached): no timing track can key it.
+    SameMoment {
+        /// The later joint.
+        joint: usize,
+    },
 }
 
 #[cfg(test)]
@@ -326,13 +371,86 @@ mod tests {
             panic!()
         };
         assert_eq!(before.class, Continuity::G1);
-        let timing = a.match_velocity(1).unwrap().unwrap();
-        assert!(a.match_velocity(0).is_none() && a.match_velocity(2).is_none());
+        let timing = a.match_velocity(1).unwrap();
+        assert_eq!(a.match_velocity(0), Err(MatchVelocityError::NotAJoint));
+        assert_eq!(a.match_velocity(2), Err(MatchVelocityError::NotAJoint));
         let (_, _, [l, r]) = a.sides(&a.moment(before.time, Some(1)));
         // The new timing's slope at the joint: the mean of the two speeds, per length.
         let len = a.path().length();
         let [d_l, _, d_r, _] = timing.key_sides(1);
         assert!((d_l[0] - 0.5 * (l + r) / len).abs() < 1e-12);
         assert!((d_r[0] - d_l[0]).abs() < 1e-12);
+    }
+}
+
+#[cfg(test)]
+mod review {
+    use super::*;
+    use crate::animation::AnimationSpec;
+    use crate::data::Data;
+
+    fn anim(json: &str) -> Animation {
+        Animation::new(&AnimationSpec::from_data(Data::from_json(json).unwrap()).unwrap()).unwrap()
+    }
+
+    const PATH: &str = r#"{"kind": "natural", "points": [[0, 0], [100, 80], [200, 0]]}"#;
+
+    #[test]
+    fn jumps_of_the_progress_are_jumps_of_the_position() {
+        // A hold timing: the object jumps to the joint at t = 1.
+        let a = anim(&format!(
+            r#"{{"path": {PATH}, "duration": 2, "timing": {{"keys": [{{"time": 0, "value": 0}},
+            {{"time": 1, "value": 0.5}}, {{"time": 2, "value": 1}}], "interpolation": "hold"}}}}"#
+        ));
+        let c = a.motion_continuity();
+        assert!(
+            c.iter()
+                .any(|x| x.class == Continuity::None && x.position > 50.0),
+            "{c:?}"
+        );
+        // A steps ease jumps at the joints it reaches.
+        let a = anim(&format!(
+            r#"{{"path": {PATH}, "duration": 2, "ease": {{"steps": 4}}}}"#
+        ));
+        assert!(a
+            .motion_continuity()
+            .iter()
+            .all(|x| x.class == Continuity::None));
+    }
+
+    #[test]
+    fn the_seam_of_a_closed_path_joins_the_end_of_a_cycle_to_the_next_start() {
+        let spec = r#"{"path": {"kind": "catmull-rom", "closed": true, "points": [[0, 0], [100, 0], [100, 100], [0, 100]]},
+            "duration": 4, "keyTimes": [0, 0.5, 2, 3, 4], "loop": "repeat"}"#;
+        let a = anim(spec);
+        let seam = *a.motion_continuity().last().unwrap();
+        assert_eq!((seam.joint, seam.time), (Some(0), 4.0));
+        assert_eq!(seam.class, Continuity::G1, "{seam:?}");
+        let timing = a.match_velocity(0).unwrap();
+        let (_, _, [arrive, _]) = a.sides(&a.moment(4.0, Some(0)));
+        let (_, _, [_, leave]) = a.sides(&a.moment(0.0, Some(0)));
+        let mean = 0.5 * (arrive + leave) / a.path().length();
+        let n = timing.keys().len();
+        assert!((timing.key_sides(0)[2][0] - mean).abs() < 1e-12);
+        assert!((timing.key_sides(n - 1)[0][0] - mean).abs() < 1e-12);
+        // Matching another joint keeps the seam's two speeds.
+        let other = a.match_velocity(1).unwrap();
+        let len = a.path().length();
+        assert!((other.key_sides(0)[2][0] - leave / len).abs() < 1e-12);
+        assert!((other.key_sides(n - 1)[0][0] - arrive / len).abs() < 1e-12);
+        assert_eq!(other.keys()[n - 1].time, 4.0);
+    }
+
+    #[test]
+    fn unreached_joints_are_not_moments() {
+        let a = anim(&format!(
+            r#"{{"path": {PATH}, "duration": 2, "timing": {{"keys": [{{"time": 0, "value": 0}},
+            {{"time": 2, "value": 0.3}}], "interpolation": "linear"}}}}"#
+        ));
+        assert!(a.motion_continuity().iter().all(|x| x.joint.is_none()));
+        assert_eq!(
+            a.match_velocity(1),
+            Err(MatchVelocityError::SameMoment { joint: 2 })
+        );
     }
 }

@@ -531,14 +531,33 @@ enum Place {
 }
 
 /// `t − origin` as the exact pair `hi + lo` (Knuth's two-sum), and from it the cycle
-/// index `k = ⌊(t − origin) / P⌋` and the phase `r = t − origin − kP ∈ [0, P]`, the phase
-/// by a fused multiply-add so that `kP` is never rounded.
-pub(crate) fn reduce(t: f64, origin: f64, period: f64) -> (f64, f64) {
+/// index `k = ⌊(t − origin) / P⌋`, the phase `r = t − origin − kP ∈ [0, P]` and whether `k`
+/// is odd. While `|k| < 2⁵²` the phase comes from a fused multiply-add, so that `kP` is never
+/// rounded. Beyond, `k` itself is no longer exact in f64, and the phase and the parity come
+/// from the remainders of `hi` and `lo` by `2P`, which are exact (IEEE 754 `fmod`); `k` is
+/// then the nearest double, for the offset of cycles with offset.
+pub(crate) fn reduce(t: f64, origin: f64, period: f64) -> (f64, f64, bool) {
     let b = -origin;
     let hi = t + b;
     let bb = hi - t;
     let lo = (t - (hi - bb)) + (b - bb);
     let mut k = (hi / period).floor();
+    if k.abs() >= (1u64 << 52) as f64 {
+        let two = 2.0 * period;
+        let mut r = hi % two + lo % two;
+        // Within (−4P, 4P): a few steps into [0, 2P).
+        while r < 0.0 {
+            r += two;
+        }
+        while r >= two {
+            r -= two;
+        }
+        let odd = r >= period;
+        if odd {
+            r -= period;
+        }
+        return (((hi - r) / period).round(), r.max(0.0).min(period), odd);
+    }
     let mut r = (-k).mul_add(period, hi) + lo;
     if r < 0.0 {
         k -= 1.0;
@@ -547,7 +566,7 @@ pub(crate) fn reduce(t: f64, origin: f64, period: f64) -> (f64, f64) {
         k += 1.0;
         r -= period;
     }
-    (k, r.max(0.0).min(period))
+    (k, r.max(0.0).min(period), k.rem_euclid(2.0) == 1.0)
 }
 
 /// Where sampling left off: the stretch, and its last `τ` and `s` (a warm start for the
@@ -807,8 +826,8 @@ impl Track {
                 }
             };
         }
-        let (k, r) = reduce(t, first, period);
-        let flip = mode == Extrapolation::Mirror && k.rem_euclid(2.0) == 1.0;
+        let (k, r, odd) = reduce(t, first, period);
+        let flip = mode == Extrapolation::Mirror && odd;
         Place::Inside {
             t: if flip { last - r } else { first + r },
             cycles: if mode == Extrapolation::CycleOffset {
@@ -1019,16 +1038,21 @@ impl Track {
     /// so a sample costs no search.
     pub fn sample_into(&self, t0: f64, t1: f64, count: usize, out: &mut Vec<f64>) {
         let dim = self.dim;
+        let span = t1 - t0;
         let step = if count > 1 {
-            (t1 - t0) / (count - 1) as f64
+            span / (count - 1) as f64
         } else {
             0.0
         };
         let time = |k: usize| {
             if k + 1 == count && count > 1 {
                 t1
-            } else {
+            } else if span.is_finite() {
                 t0 + step * k as f64
+            } else {
+                // t1 − t0 beyond the doubles: the same times as a blend of the ends.
+                let s = k as f64 / (count - 1) as f64;
+                t0 * (1.0 - s) + t1 * s
             }
         };
         // Written in place (no capacity check or copy call per value).
@@ -2005,6 +2029,10 @@ mod tests {
         let mut out = vec![1.0];
         constant(keyed(HandleMode::Auto)).sample_into(0.0, 1.0, 0, &mut out);
         assert_eq!(out, vec![1.0]);
+        // An interval longer than the doubles reach.
+        let t = constant(keyed(HandleMode::Auto));
+        let out = t.sample(-f64::MAX, f64::MAX, 3);
+        assert_eq!(out, vec![v(&t, -f64::MAX), v(&t, 0.0), v(&t, f64::MAX)]);
     }
 
     #[test]
@@ -2249,5 +2277,33 @@ mod tests {
             Key::scalar(1.0, 2.0),
         ]);
         assert_eq!(t.to_bezier()[0].values, [[1.0, 0.0, 0.0, 0.0]; 4]);
+    }
+
+    #[test]
+    fn cycles_stay_exact_beyond_2_to_the_52_periods() {
+        // Period 3: the phase of 2⁶⁰ is 2⁶⁰ mod 3 = 1 (2² ≡ 1), of 2⁶¹ it is 2; mirror
+        // flips on odd cycles: ⌊2⁶⁰/3⌋ = (2⁶⁰ − 1)/3 is odd.
+        let keys = vec![
+            Key::scalar(0.0, 0.0).with_interpolation(Interpolation::Linear),
+            Key::scalar(3.0, 3.0),
+        ];
+        let cycle = Track::new(1, keys.clone(), Extrapolation::Cycle, Extrapolation::Cycle);
+        let mirror = Track::new(1, keys, Extrapolation::Mirror, Extrapolation::Mirror);
+        let (p60, p61) = (2f64.powi(60), 2f64.powi(61));
+        assert_eq!(cycle.value_at(p60)[0], 1.0);
+        assert_eq!(cycle.value_at(p61)[0], 2.0);
+        assert_eq!(cycle.value_at(-p60)[0], 2.0, "−2⁶⁰ mod 3 = 2");
+        assert_eq!(
+            mirror.value_at(p60)[0],
+            2.0,
+            "an odd cycle, reversed: 3 − 1"
+        );
+        // Neighbouring doubles are 256 apart there (more than a period): a range spans
+        // whole cycles.
+        let r = cycle.range(p60, p60 + 512.0);
+        assert_eq!((r.min[0], r.max[0]), (0.0, 3.0));
+        // Far beyond: still a phase in the cycle, never stuck at an end.
+        let v = cycle.value_at(1e300)[0];
+        assert!((0.0..3.0).contains(&v));
     }
 }

@@ -24,8 +24,18 @@ use crate::curve::MAX_COORDINATE;
 use crate::data::{self, Data, Fields};
 use crate::ease::Ease;
 use crate::error::SpecError;
-use crate::spec::{at_most, MAX_POINTS};
+use crate::spec::at_most;
 use crate::track::{Extrapolation, Handle, HandleMode, Interpolation, Key, Track};
+
+/// The most keys a track spec may have: 2¹⁷ (the spec crosses from JS as one text of its
+/// names, at most 2²³ characters, and a key with given handles writes about 40).
+pub const MAX_KEYS: usize = 1 << 17;
+
+/// The least gap between two keys' times, relative to their size: so that `1/Δt` and the
+/// slopes stay finite and each stretch has room for its time solve.
+pub const MIN_GAP: f64 = 1e-12;
+/// The least gap between two keys' times near 0.
+pub const MIN_GAP_FLOOR: f64 = 1e-200;
 
 /// A track read from data, and whether its values were numbers (rather than arrays), so
 /// that a binding can answer in the same form.
@@ -107,7 +117,7 @@ impl TrackSpec {
         };
         let (before, after) = (side(&mut f, "before")?, side(&mut f, "after")?);
         let keys = f.require("keys").map_err(|e| e.or_whole("keys"))?;
-        at_most("keys", &keys, MAX_POINTS, "keys")?;
+        at_most("keys", &keys, MAX_KEYS, "keys")?;
         let items = match keys {
             Data::Array(items) => items,
             // Items that are not objects, to be named one by one.
@@ -127,6 +137,16 @@ impl TrackSpec {
                 SpecError::new(format!("{at}{}", dotted(&e.field)), e.rule)
             })?;
             keys.push(key);
+        }
+        for i in 1..keys.len() {
+            let (a, b) = (keys[i - 1].time, keys[i].time);
+            if b > a && b - a < MIN_GAP * a.abs().max(b.abs()).max(MIN_GAP_FLOOR / MIN_GAP) {
+                let rule = format!(
+                    "must be later than keys[{}].time by at least 1e-12 of its size (and 1e-200)",
+                    i - 1
+                );
+                return Err(SpecError::new(format!("keys[{i}].time"), rule));
+            }
         }
         let (dim, scalar) = form.map_or((1, true), |f: Form| (f.dim, f.scalar));
         let track = Track::try_new(dim, keys, before, after).map_err(|e| {
@@ -433,6 +453,10 @@ mod tests {
              "keys[0].value[1]: must be within ±1e+100, got -2e+100"),
             (r#"{"keys": [{"time": 0, "value": 0, "handles": "free", "in": [-1e200, 0], "out": [0, 0]}]}"#,
              "keys[0].in[0]: must be within ±1e+100, got -1e+200"),
+            (r#"{"keys": [{"time": 0, "value": 0}, {"time": 5e-324, "value": 1}]}"#,
+             "keys[1].time: must be later than keys[0].time by at least 1e-12 of its size (and 1e-200)"),
+            (r#"{"keys": [{"time": 1e6, "value": 0}, {"time": 1000000.0000001, "value": 1}]}"#,
+             "keys[1].time: must be later than keys[0].time by at least 1e-12 of its size (and 1e-200)"),
             (r#"{"keys": 5}"#, "keys: invalid type: number 5, expected an array of key objects"),
             (r#"{"keys": [5]}"#, "keys[0]: invalid type: number 5, expected a key object { time, value, … }"),
         ] {

@@ -161,10 +161,10 @@ impl Track {
                 acc.add(va.min(vb), va.max(vb));
             }
             Extrapolation::Cycle | Extrapolation::CycleOffset | Extrapolation::Mirror => {
-                let (ka, ra) = super::reduce(a, first, period);
+                let (ka, ra, odd_a) = super::reduce(a, first, period);
                 // The open end at the first key is the limit of cycle −1 at its end.
-                let (kb, rb) = if before && b >= first {
-                    (-1.0, period)
+                let (kb, rb, odd_b) = if before && b >= first {
+                    (-1.0, period, true)
                 } else {
                     super::reduce(b, first, period)
                 };
@@ -175,8 +175,8 @@ impl Track {
                         DVec4::ZERO
                     }
                 };
-                let piece = |k: f64, r0: f64, r1: f64, acc: &mut Acc| {
-                    let flip = mode == Extrapolation::Mirror && k.rem_euclid(2.0) == 1.0;
+                let piece = |k: f64, odd: bool, r0: f64, r1: f64, acc: &mut Acc| {
+                    let flip = mode == Extrapolation::Mirror && odd;
                     let (l0, l1) = if flip {
                         (last - r1, last - r0)
                     } else {
@@ -184,12 +184,13 @@ impl Track {
                     };
                     self.range_inside(l0.max(first), l1.min(last), offset(k), acc);
                 };
-                if ka == kb {
-                    piece(ka, ra, rb, acc);
+                if ka == kb && odd_a == odd_b && ra <= rb {
+                    piece(ka, odd_a, ra, rb, acc);
                 } else {
-                    piece(ka, ra, period, acc);
-                    piece(kb, 0.0, rb, acc);
-                    if kb - ka >= 2.0 {
+                    piece(ka, odd_a, ra, period, acc);
+                    piece(kb, odd_b, 0.0, rb, acc);
+                    // Whole cycles between (mirror: both directions cover the same values).
+                    if kb - ka >= 2.0 || odd_a == odd_b {
                         let mut whole = Acc {
                             lo: DVec4::INFINITY,
                             hi: DVec4::NEG_INFINITY,

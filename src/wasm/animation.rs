@@ -4,6 +4,8 @@
 use super::{args, coords, err, set, view, MAX_TIMES, MAX_VIEW_TIMES};
 use crate::animation::{Animation, AnimationSpec};
 use crate::error::SpecError;
+use crate::motion::MatchVelocityError;
+use crate::number::Num;
 use crate::track::Handle;
 use js_sys::{Array, Float64Array, Object};
 use wasm_bindgen::prelude::*;
@@ -172,15 +174,17 @@ impl JsAnimation {
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
     ) -> Result<Object, JsError> {
-        let o = Object::new();
+        // As own data properties, whatever the names (`__proto__` too): Object.fromEntries.
+        let entries = Array::new();
         for (name, scalar, v) in self.inner.channels_at(args::number(t, "t")?) {
-            if scalar {
-                set(&o, name, v[0]);
+            let value: JsValue = if scalar {
+                v[0].into()
             } else {
-                set(&o, name, Float64Array::from(&v[..]));
-            }
+                Float64Array::from(&v[..]).into()
+            };
+            entries.push(&Array::of2(&name.into(), &value));
         }
-        Ok(o)
+        Object::from_entries(&entries).map_err(|_| JsError::new("channels: could not be listed"))
     }
 
     /// The path's `u` where the object is at time `t`.
@@ -247,30 +251,45 @@ impl JsAnimation {
         out
     }
 
-    /// `{ timing, speed: undefined, ease: undefined }`: a timing track that makes the speed
+    /// `{ timing, speed: undefined, ease: undefined, keyTimes: undefined }`: a timing track that makes the speed
     /// continuous at joint `joint`, keeping every joint's time and place; spread it over the
     /// spec (`new Animation({ ...spec, ...a.matchVelocity(2) })`).
-    #[wasm_bindgen(js_name = matchVelocity, unchecked_return_type = "{ timing: TrackSpec; speed: undefined; ease: undefined }")]
+    #[wasm_bindgen(js_name = matchVelocity, unchecked_return_type = "{ timing: TrackSpec; speed: undefined; ease: undefined; keyTimes: undefined }")]
     pub fn match_velocity(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] joint: &JsValue,
     ) -> Result<Object, JsError> {
-        let m = self.inner.path().segment_count();
-        let joint = args::count(joint, "joint", 0, m)?;
-        let track = match self.inner.match_velocity(joint) {
-            Some(Ok(track)) => track,
-            Some(Err(e)) => {
-                let rule = format!("no timing can key this motion: {e}");
-                return Err(err(SpecError::new("joint", rule)));
+        let path = self.inner.path();
+        let m = path.segment_count();
+        let closed = path.is_closed();
+        let inner = if closed {
+            format!("an integer in [0, {}] (0: the seam)", m - 1)
+        } else {
+            format!("an integer in [1, {}]", m.saturating_sub(1))
+        };
+        let refuse = |rule: String| Err(err(SpecError::new("joint", rule)));
+        let joint = match args::count(joint, "joint", 0, m) {
+            Ok(j) => j,
+            Err(_) => {
+                let got = args::any_number(joint, "joint")?;
+                return refuse(format!("must be {inner}, got {}", Num(got)));
             }
-            None => {
-                let which = if self.inner.path().is_closed() {
-                    format!("in [0, {}]", m - 1)
-                } else {
-                    format!("in [1, {}]", m.saturating_sub(1))
-                };
-                let rule = format!("must be an inner joint ({which}) of a path with a length");
-                return Err(err(SpecError::new("joint", rule)));
+        };
+        let track = match self.inner.match_velocity(joint) {
+            Ok(track) => track,
+            Err(MatchVelocityError::NotAJoint) => {
+                return refuse(format!("must be {inner} (an inner joint), got {joint}"));
+            }
+            Err(MatchVelocityError::NoLength) => {
+                return refuse("the path has no length: there is no speed to match".into());
+            }
+            Err(MatchVelocityError::SameMoment { joint: j }) => {
+                let rule = format!(
+                    "the motion passes joint {j} no later than joint {} (a steps ease, a stop, \
+                     or a joint never reached): no timing can key it",
+                    j - 1
+                );
+                return refuse(rule);
             }
         };
         let keys = Array::new();
@@ -290,6 +309,7 @@ impl JsAnimation {
         set(&o, "timing", timing);
         set(&o, "speed", JsValue::UNDEFINED);
         set(&o, "ease", JsValue::UNDEFINED);
+        set(&o, "keyTimes", JsValue::UNDEFINED);
         Ok(o)
     }
 }

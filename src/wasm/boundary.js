@@ -103,7 +103,7 @@ export function readNumbers(v, max) {
 /** The most numbers on the tape: 2^24, 128 MiB (as a curve's points, 5.6 million in 3D). */
 const MAX_NUMBERS = 1 << 24;
 /** The most UTF-16 units of all strings together, and of any one string. */
-const MAX_TEXT = 1 << 22;
+const MAX_TEXT = 1 << 23;
 const MAX_STRING = 1024;
 /** The deepest nesting read. */
 const MAX_DEPTH = 64;

@@ -281,7 +281,7 @@ test("a freed or foreign receiver is a named Error, checked in JS: calls on it c
     dead.free(); // freeing twice does nothing
   }
   assert.match(thrown(() => Curve.prototype.pointAt.call(a, 0.5)), /^this: must be a Curve that has not been freed$/);
-  assert.match(thrown(() => Animation.prototype.stateAt.call({ __wbg_ptr: 8 }, 0.5)), /^this: must be a Animation/);
+  assert.match(thrown(() => Animation.prototype.stateAt.call({ __wbg_ptr: 8 }, 0.5)), /^this: must be an Animation/);
   assert.match(thrown(() => Curve.prototype.free.call(a)), /^this: must be a Curve$/);
   assert.deepEqual([...a.stateAt(0)], [...a.stateAt(0)], "the animation was not freed as a curve");
   a.free();

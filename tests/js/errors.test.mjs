@@ -26,7 +26,7 @@ const CASES = [
   ["unknown field, lone surrogate", () => new Curve({ ...PATH, "a\ud800b": 1 }), /^spec: unknown field `a\ufffdb`, expected/],
   ["unknown kind, astral", () => new Curve({ kind: "😀", points: KEYS }), /^kind: unknown variant `😀`/],
   ["points that contain themselves", () => { const p = [[0, 0]]; p.push(p, p); return new Curve({ kind: "linear", points: p }); }, /^points\[1\]/],
-  ["a spec that contains itself", () => { const s = { kind: "linear" }; s.points = [s, s]; return new Curve(s); }, /^spec: too large to read: more than 4194304 characters of names and keys$/],
+  ["a spec that contains itself", () => { const s = { kind: "linear" }; s.points = [s, s]; return new Curve(s); }, /^spec: too large to read: more than 8388608 characters of names and keys$/],
   ["shared arrays nested 40 deep", () => { let a = [1]; for (let i = 0; i < 40; i++) a = [a, a]; return new Curve({ kind: "linear", points: a }); }, /^points\[0\]/],
   ["points not an array", () => new Curve({ kind: "linear", points: "abc" }), /^points: invalid type/],
   ["a point not an array", () => new Curve({ kind: "linear", points: [5, 6] }), /^points\[0\]: invalid type/],

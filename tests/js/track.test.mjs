@@ -373,8 +373,9 @@ test("timing: where the object is, as a fraction of the length against time", ()
   near(back.stateAt(0.5)[2], 0, 1e-9, "facing forward");
   back.free();
   for (const [spec, message] of [
-    [{ path: LINE, duration: 2, timing, ease: "sine" }, /^Error: timing: replaces speed and ease/],
-    [{ path: LINE, duration: 2, timing, speed: "constant" }, /^Error: timing: replaces speed and ease/],
+    [{ path: LINE, duration: 2, timing, ease: "sine" }, /^Error: timing: replaces speed, ease and keyTimes/],
+    [{ path: LINE, duration: 2, timing, speed: "constant" }, /^Error: timing: replaces speed, ease and keyTimes/],
+    [{ path: LINE, duration: 2, timing, keyTimes: [0, 2] }, /^Error: timing: replaces speed, ease and keyTimes/],
     [{ path: LINE, duration: 2, timing: { keys: [{ time: 0, value: [0] }] } }, /^Error: timing\.keys\[0\]\.value: must be numbers/],
     [{ path: LINE, duration: 2, timing: { keys: [{ time: 0, value: 0, handles: "free", in: [0, 0], out: [0, 1] }, { time: 1, value: 1 }] } }, /^Error: timing\.keys\[0\]\.out: a handle of no length in time/],
     [{ path: LINE, duration: 2, timing: { keys: [] } }, /^Error: timing\.keys: a track needs at least one key/],
@@ -432,8 +433,35 @@ test("motionContinuity: the motion in time at every joint, and matchVelocity eve
     const p = uneven.positionAt(times[j]), q = fixed.positionAt(times[j]);
     near(Math.hypot(p[0] - q[0], p[1] - q[1]), 0, 1e-9, `joint ${j}`);
   }
-  assert.throws(() => uneven.matchVelocity(0), /^Error: joint: must be an inner joint \(in \[1, 1\]\)/);
+  assert.throws(() => uneven.matchVelocity(0), /^Error: joint: must be an integer in \[1, 1\] \(an inner joint\), got 0/);
   assert.throws(() => uneven.matchVelocity(1.5), /^Error: joint: must be an integer/);
   fixed.free();
   uneven.free();
+});
+
+test("review: the defects a fresh user found stay fixed", () => {
+  const { Animation } = core;
+  const K = (time, value, x = {}) => ({ time, value, ...x });
+  // Cycles far out: 2^60 mod 3 = 1, not stuck at an end.
+  withTrack({ keys: [K(0, 0), K(3, 3)], interpolation: "linear", after: "cycle" }, (t) => {
+    assert.equal(t.valueAt(2 ** 60), 1);
+    const v = t.valueAt(1e300);
+    assert.ok(v >= 0 && v < 3, `${v}`);
+  });
+  // An interval longer than the doubles reach.
+  withTrack({ keys: [K(0, 0), K(1, 1)] }, (t) => assert.deepEqual([...t.sample(-1e308, 1e308, 3)], [0, 0, 1]));
+  // Keys too close together for their slopes.
+  assert.throws(() => new Track({ keys: [K(0, 0), K(5e-324, 1), K(1, 0)] }), /^Error: keys\[1\]\.time: must be later than keys\[0\]\.time by at least 1e-12/);
+  // A spring that would settle within no time.
+  assert.throws(() => sampleEase({ spring: { bounce: 0.5, settle: 1e-154 } }, 4), /^Error: ease: spring\.settle: must be in \[0\.001, 1000\]/);
+  // A channel named __proto__ is an own property like any other.
+  const a = new Animation({ path: LINE, duration: 1, channels: JSON.parse('{"__proto__": [1, 2]}') });
+  const c = a.channelsAt(0.5);
+  assert.ok(Object.hasOwn(c, "__proto__"));
+  near(c["__proto__"], 1.5, 1e-12, "__proto__ channel");
+  a.free();
+  // The motion jumps where the timing holds.
+  const hold = new Animation({ path: PATH3, duration: 2, timing: { keys: [K(0, 0), K(1, 0.5), K(2, 1)], interpolation: "hold" } });
+  assert.ok(hold.motionContinuity().some((x) => x.class === "none" && x.position > 50));
+  hold.free();
 });
