@@ -19,7 +19,7 @@ export const LAYERS = [
   ["geom"],
   ["kinds"],
   ["curve", "arclen", "subdivision"],
-  ["ease", "rotation", "track", "spring", "animation"],
+  ["ease", "rotation", "track", "spring", "animation", "motion"],
   ["spec"],
   ["export"],
   ["wasm"],

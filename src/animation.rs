@@ -17,6 +17,7 @@ use crate::ease::Ease;
 use crate::geom::numeric::halve_until;
 use crate::kinds::Kind;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
+use crate::track::{Interpolation, Key, Track};
 use glam::{DQuat, DVec3};
 
 /// How the object's progress maps onto the path.
@@ -90,14 +91,56 @@ enum Rotations {
         winding: f64,
     },
     Quats(QuatSpline),
+    /// 2D: a track of angles, as given (no shorter-arc unwrapping).
+    AngleTrack(Track),
+    /// 3D: keyed quaternions at times of their own.
+    QuatTrack(QuatTrack),
 }
 
-/// One keyed channel: a curve of the path's kind through its values.
+/// Quaternion keys at times of their own: `index` is a track through `(tᵢ, i)` with the
+/// keys' interpolations (a Bézier key's stretch linear in it), so its value `i + f` names the
+/// stretch and how far into it; the stretch is then slerp (linear keys) or squad (Bézier
+/// keys, and eases) at `f`, held for hold keys.
+#[derive(Clone, Debug)]
+struct QuatTrack {
+    index: Track,
+    slerp: QuatSpline,
+    squad: QuatSpline,
+    smooth: Vec<bool>,
+}
+
+impl QuatTrack {
+    fn eval(&self, t: f64) -> DQuat {
+        let n = self.smooth.len() + 1;
+        let v = self.index.value_at(t)[0];
+        if n == 1 || v <= 0.0 {
+            return self.slerp.eval(0, 0.0);
+        }
+        let i = (v.floor() as usize).min(n - 2);
+        let f = (v - i as f64).max(0.0).min(1.0);
+        if self.smooth[i] {
+            self.squad.eval(i, f)
+        } else {
+            self.slerp.eval(i, f)
+        }
+    }
+}
+
+/// What a channel's values are interpolated by.
+#[derive(Clone, Debug)]
+enum ChannelValues {
+    /// A curve of the path's kind through one value per point.
+    Path(Curve),
+    /// A track of its own.
+    Track(Track),
+}
+
+/// One keyed channel.
 #[derive(Clone, Debug)]
 struct Channel {
     name: String,
     scalar: bool,
-    curve: Curve,
+    values: ChannelValues,
 }
 
 /// Where the object is at a moment: the segment, its local `t`, and how fast `t` runs.
@@ -113,8 +156,11 @@ pub struct Place {
     pub speed: f64,
     /// Arc length travelled in this cycle.
     pub travelled: f64,
-    /// +1 forwards, −1 backwards (the second half of pingpong).
+    /// +1 forwards, −1 backwards (the second half of pingpong, or a timing track that
+    /// goes back).
     pub direction: f64,
+    /// The time within the cycle, `τ · duration`: where tracks are evaluated.
+    pub time: f64,
 }
 
 /// A ready-to-query animation: built by [`Animation::from_path`] and the `with_` methods,
@@ -131,6 +177,7 @@ pub struct Animation {
     rotations: Rotations,
     channels: Vec<Channel>,
     frames: Vec<DQuat>,
+    timing: Option<Track>,
 }
 
 /// The timing of an animation: how long a cycle lasts, when the keys are passed, how the
@@ -185,13 +232,26 @@ impl Animation {
             duration,
             key_times,
             speed,
-            ease,
+            // A spring's constants are per second: it runs for the cycle's duration.
+            ease: ease.with_duration(duration),
             looping,
             orient: Orient::Fixed,
             rotations: Rotations::None,
             channels: Vec::new(),
             frames: Vec::new(),
+            timing: None,
         }
+    }
+
+    /// The distance travelled, as a fraction of the path's length, against the time within
+    /// the cycle: `timing`'s value at `τ · duration`, in place of the speed mode and the
+    /// ease. Preconditions: a one-component track with no handle of zero length in time
+    /// and a value offset (a vertical tangent: an infinite speed). Beyond [0, 1] the object
+    /// holds at the ends of an open path and wraps around a closed one; where the track
+    /// goes down, the object goes back (and turns round with `orient: "path"`).
+    pub fn with_timing(mut self, timing: Track) -> Animation {
+        self.timing = Some(timing);
+        self
     }
 
     /// The object turned as `orient` says: along the path's tangent (in 3D by
@@ -250,7 +310,60 @@ impl Animation {
         self.channels.push(Channel {
             name: name.to_string(),
             scalar,
-            curve,
+            values: ChannelValues::Path(curve),
+        });
+        self
+    }
+
+    /// A channel `name` with keys and times of its own, evaluated at the time within the
+    /// cycle; `scalar` says whether it reads as a number or a vector.
+    pub fn with_track_channel(mut self, name: &str, track: Track, scalar: bool) -> Animation {
+        self.channels.push(Channel {
+            name: name.to_string(),
+            scalar,
+            values: ChannelValues::Track(track),
+        });
+        self
+    }
+
+    /// 2D rotations from a track of angles in radians at the time within the cycle, as
+    /// given (a track from 0 to 4π turns twice). Precondition: one component.
+    pub fn with_angle_track(mut self, angles: Track) -> Animation {
+        self.rotations = Rotations::AngleTrack(angles);
+        self
+    }
+
+    /// 3D rotations from a track of unit quaternions `[x, y, z, w]` at the time within the
+    /// cycle: slerp after linear keys, squad after Bézier and eased keys (at the eased
+    /// fraction), held after hold keys. Preconditions: four components, unit quaternions,
+    /// constant, cycle or mirror extrapolation.
+    pub fn with_quaternion_track(mut self, track: &Track) -> Animation {
+        let keys = track.keys();
+        let quats: Vec<DQuat> = keys
+            .iter()
+            .map(|k| DQuat::from_array(k.value).normalize())
+            .collect();
+        let index_keys = keys
+            .iter()
+            .enumerate()
+            .map(|(i, k)| {
+                let interpolation = match k.interpolation {
+                    Interpolation::Bezier => Interpolation::Linear,
+                    other => other,
+                };
+                Key::scalar(k.time, i as f64).with_interpolation(interpolation)
+            })
+            .collect();
+        let index = Track::new(1, index_keys, track.before(), track.after());
+        let smooth = keys[..keys.len() - 1]
+            .iter()
+            .map(|k| matches!(k.interpolation, Interpolation::Bezier | Interpolation::Ease(_)))
+            .collect();
+        self.rotations = Rotations::QuatTrack(QuatTrack {
+            index,
+            slerp: QuatSpline::new(&quats, false, false),
+            squad: QuatSpline::new(&quats, false, true),
+            smooth,
         });
         self
     }
@@ -310,6 +423,20 @@ impl Animation {
         self.looping
     }
 
+    /// The timing track, if one was given (in place of speed and ease).
+    pub fn timing(&self) -> Option<&Track> {
+        self.timing.as_ref()
+    }
+
+    /// The progress at normalized time `τ` in the cycle: the ease's value, or the timing
+    /// track's at `τ · duration`.
+    fn progress_at(&self, tau: f64) -> f64 {
+        match &self.timing {
+            Some(t) => t.value_at(tau * self.duration)[0],
+            None => self.ease.eval(tau),
+        }
+    }
+
     /// The times within one cycle, `0 ≤ t ≤ duration`, at which the object first reaches
     /// each joint `j = 0 … m` of the path (`u = j/m`), after the speed mode and the ease.
     ///
@@ -332,8 +459,8 @@ impl Animation {
         let m = self.path.segment_count();
         let len = self.path.length();
         let progress = |j: usize| match self.speed {
-            Speed::Keyed => self.key_times[j] / self.duration,
-            Speed::Constant if len > 0.0 => {
+            Speed::Keyed if self.timing.is_none() => self.key_times[j] / self.duration,
+            _ if len > 0.0 => {
                 let table = self.path.arc_table();
                 let s = if j == m {
                     len
@@ -342,13 +469,13 @@ impl Animation {
                 };
                 s / len
             }
-            Speed::Constant => 0.0,
+            _ => 0.0,
         };
         // The ease on the grid, with its running maximum and minimum: the first step at which
         // the ease reaches a level is a binary search in them.
         let n = JOINT_GRID;
         let grid: Vec<f64> = (0..=n)
-            .map(|k| self.ease.eval(k as f64 / n as f64))
+            .map(|k| self.progress_at(k as f64 / n as f64))
             .collect();
         let mut high = grid.clone();
         let mut low = grid.clone();
@@ -383,7 +510,7 @@ impl Animation {
             let (mut lo, mut hi) = ((k - 1) as f64 / n as f64, k as f64 / n as f64);
             while hi - lo > JOINT_TIME_ACCURACY {
                 let mid = 0.5 * (lo + hi);
-                if reached(self.ease.eval(mid)) {
+                if reached(self.progress_at(mid)) {
                     hi = mid;
                 } else {
                     lo = mid;
@@ -396,7 +523,7 @@ impl Animation {
 
     /// Whether segment `i` is traversed by its own `t` over `[keyTimes[i], keyTimes[i+1]]`.
     pub fn is_keyed(&self) -> bool {
-        self.speed == Speed::Keyed
+        self.speed == Speed::Keyed && self.timing.is_none()
     }
 
     /// The normalized time within the cycle, the direction, and whether the object moves
@@ -428,13 +555,24 @@ impl Animation {
     /// Where the object is at time `t`.
     pub fn place(&self, t: f64) -> Place {
         let (tau, direction, moving) = self.cycle(t);
-        let e = self.ease.eval_dual(tau);
-        // d e / d time: dτ/dt = ±1/duration.
-        let e_rate = if moving {
-            e.d * direction / self.duration
-        } else {
-            0.0
+        let time = tau * self.duration;
+        // A timing track that goes back turns the object around.
+        let mut reverse = false;
+        // The progress e (a fraction of the path: keyed, or of its length) and its rate.
+        let (e, rate) = match &self.timing {
+            Some(tr) => {
+                let rate = tr.deriv(time)[0];
+                reverse = rate < 0.0;
+                (tr.value_at(time)[0], rate.abs())
+            }
+            None => {
+                // d e / d time: dτ/dt = ±1/duration.
+                let e = self.ease.eval_dual(tau);
+                (e.v, e.d * direction / self.duration)
+            }
         };
+        let e = crate::ease::Dual::new(e, rate);
+        let e_rate = if moving { e.d } else { 0.0 };
         let closed = self.path.is_closed();
         let m = self.path.segment_count();
         let len = self.path.length();
@@ -447,7 +585,7 @@ impl Animation {
         let held = !closed && (e.v < 0.0 || e.v > 1.0);
         let e_rate = if held { 0.0 } else { e_rate.abs() };
         let (segment, lt, speed) = match self.speed {
-            Speed::Keyed => {
+            Speed::Keyed if self.timing.is_none() => {
                 // Segment i runs by its own t over [kt[i], kt[i+1]]: dt/dtime = ė·D/span.
                 let x = frac * self.duration;
                 let kt = &self.key_times;
@@ -457,7 +595,7 @@ impl Animation {
                 let v = self.path.segments()[i].deriv(lt).length();
                 (i, lt, v * (e_rate * (self.duration / span)))
             }
-            Speed::Constant => {
+            _ => {
                 let (i, lt) = self
                     .path
                     .arc_table()
@@ -466,7 +604,7 @@ impl Animation {
             }
         };
         let u = self.path.u_of(segment, lt);
-        let along = if self.speed == Speed::Constant {
+        let along = if !self.is_keyed() {
             frac * len
         } else {
             self.path
@@ -485,7 +623,8 @@ impl Animation {
             u,
             speed,
             travelled,
-            direction,
+            direction: if reverse { -direction } else { direction },
+            time,
         }
     }
 
@@ -516,8 +655,12 @@ impl Animation {
                 let d = self.tangent(p.u) * p.direction;
                 angle = d.y.atan2(d.x);
             }
-            if let Rotations::Angles { curve, winding } = &self.rotations {
-                angle += curve.segments()[p.segment].eval(p.t).x + winding * p.u;
+            match &self.rotations {
+                Rotations::Angles { curve, winding } => {
+                    angle += curve.segments()[p.segment].eval(p.t).x + winding * p.u;
+                }
+                Rotations::AngleTrack(track) => angle += track.value_at(p.time)[0],
+                _ => {}
             }
             out.extend_from_slice(&[pos.x, pos.y, angle]);
         } else {
@@ -528,8 +671,10 @@ impl Animation {
                     q *= DQuat::from_rotation_z(std::f64::consts::PI);
                 }
             }
-            if let Rotations::Quats(s) = &self.rotations {
-                q *= s.eval(p.segment, p.t);
+            match &self.rotations {
+                Rotations::Quats(s) => q *= s.eval(p.segment, p.t),
+                Rotations::QuatTrack(s) => q *= s.eval(p.time),
+                _ => {}
             }
             let q = q.normalize();
             out.extend_from_slice(&[pos.x, pos.y, pos.z, q.x, q.y, q.z, q.w]);
@@ -587,12 +732,16 @@ impl Animation {
         self.channels
             .iter()
             .map(|c| {
-                let v = c.curve.segments()[p.segment].eval(p.t);
-                (
-                    c.name.as_str(),
-                    c.scalar,
-                    v.to_array()[..c.curve.dim()].to_vec(),
-                )
+                let v = match &c.values {
+                    ChannelValues::Path(curve) => {
+                        let v = curve.segments()[p.segment].eval(p.t);
+                        v.to_array()[..curve.dim()].to_vec()
+                    }
+                    ChannelValues::Track(track) => {
+                        track.value_at(p.time)[..track.dim()].to_vec()
+                    }
+                };
+                (c.name.as_str(), c.scalar, v)
             })
             .collect()
     }

@@ -5,6 +5,7 @@
 //! profile) comes with its value and cannot disagree with it.
 
 use crate::geom::numeric::{solve_increasing, Tolerance};
+use crate::spring::Spring;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// A value and its derivative with respect to `τ`: forward-mode differentiation.
@@ -161,6 +162,18 @@ pub enum Ease {
     Steps(u32),
     /// A Penner ease with his constants.
     Penner(Family, Mode),
+    /// A damped spring from 0 toward 1 ([`Spring`], solved exactly), at `τ · seconds` of
+    /// its own time: `Some(seconds)` for a spring whose constants are per second (an
+    /// animation or a track stretch sets `seconds` to its duration, see
+    /// [`Ease::with_duration`]; 1 until then), `None` for one whose time unit is the
+    /// duration itself (`{ bounce, settle }`). At `τ = 1` the ease is 1: a spring that has
+    /// not settled by then jumps the rest of the way.
+    Spring {
+        /// The oscillator.
+        spring: Spring,
+        /// Seconds per unit of `τ`, or `None`: `τ` itself.
+        seconds: Option<f64>,
+    },
 }
 
 const BACK_S: f64 = 1.701_58;
@@ -220,6 +233,10 @@ impl Ease {
             Ease::CubicBezier { y1, y2, .. } => {
                 (0.0..=1.0).contains(y1) && (0.0..=1.0).contains(y2)
             }
+            // At least critically damped, released toward the target: x′ ≥ 0 throughout.
+            Ease::Spring { spring, .. } => {
+                spring.damping_ratio() >= 1.0 && spring.velocity >= 0.0
+            }
             _ => true,
         }
     }
@@ -234,8 +251,29 @@ impl Ease {
             Ease::CubicBezier { x1, y1, x2, y2 } => cubic_bezier(t, x1, y1, x2, y2),
             Ease::Steps(n) => Dual::constant((t.v * n as f64).floor() / n as f64),
             Ease::Penner(family, mode) => penner(family, mode, t),
+            Ease::Spring { spring, seconds } => {
+                let k = seconds.unwrap_or(1.0);
+                let (x, dx) = spring.eval(t.v * k);
+                Dual::new(x, dx * k * t.d)
+            }
         }
     }
+
+    /// The same ease for an animation or stretch of `duration` seconds: a spring whose
+    /// constants are per second runs for that long; every other ease is unit-free.
+    pub fn with_duration(self, duration: f64) -> Ease {
+        match self {
+            Ease::Spring {
+                spring,
+                seconds: Some(_),
+            } => Ease::Spring {
+                spring,
+                seconds: Some(duration),
+            },
+            e => e,
+        }
+    }
+
 }
 
 fn accelerate(t: Dual, a: f64, d: f64) -> Dual {
@@ -467,6 +505,22 @@ impl Ease {
         };
         Some(Ease::Penner(family, mode))
     }
+
+    /// The ease's name, for the eases that have one ([`Ease::try_from_name`]'s inverse).
+    pub fn name(&self) -> Option<String> {
+        match *self {
+            Ease::Linear => Some("linear".into()),
+            Ease::Sine => Some("sine".into()),
+            Ease::Smoothstep => Some("smoothstep".into()),
+            Ease::Penner(family, mode) => {
+                let f = FAMILIES.iter().find(|(_, g)| *g == family)?.0;
+                let m = ["in", "out", "in-out"][mode as usize];
+                Some(format!("{f}-{m}"))
+            }
+            _ => None,
+        }
+    }
+
 }
 
 #[cfg(test)]

@@ -106,6 +106,7 @@ layers!(
     ease,
     geom,
     kinds,
+    motion,
     rotation,
     spec,
     spring,
@@ -133,11 +134,13 @@ pub use geom::cubic::CubicBez;
 pub use geom::nearest::NEAREST_ACCURACY;
 pub use geom::segment::Segment;
 pub use kinds::Kind;
+pub use motion::{MatchVelocityError, MotionJoint};
 pub use rotation::UNIT_TOLERANCE;
 pub use rotation::{wrap_angle, QuatMode, QuatSpline};
 pub use spec::data::Data;
 pub use spec::error::SpecError;
-pub use spec::{AnimationSpec, CurveSpec, Value, MAX_POINTS};
+pub use spec::track::{TrackSpec, MAX_KEYS as MAX_TRACK_KEYS};
+pub use spec::{AnimationSpec, ChannelSpec, CurveSpec, Value, MAX_POINTS};
 pub use spring::Spring;
 pub use subdivision::{
     FlattenError, Leaf, MAX_DEPTH as MAX_FLATTEN_DEPTH, MAX_FLATTEN_POINTS, MIN_RELATIVE_TOLERANCE,

@@ -94,9 +94,11 @@ mod handles;
 mod stretch;
 
 pub use analysis::{Overshoot, TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE};
+pub(crate) use stretch::ease_second;
 pub use stretch::{EASE_EXTREMA_SAMPLES, TIME_ACCURACY};
 
 use crate::ease::{Ease, Family, Mode, MAX_STEPS};
+use crate::spring::Spring;
 use glam::DVec4;
 use handles::Found;
 use std::fmt;
@@ -378,7 +380,7 @@ pub enum TrackError {
     },
     /// An ease whose parameters break its rules: cubic-bezier `x1`, `x2` in `[0, 1]`,
     /// `steps` 1 to 2²⁰, accelerate/decelerate in `[0, 1]` with sum ≤ 1,
-    /// `0 ≤ k1 ≤ k2 ≤ 1`, all finite.
+    /// `0 ≤ k1 ≤ k2 ≤ 1`, a spring's stiffness > 0, damping ≥ 0, mass > 0, all finite.
     BadEase {
         /// Which key.
         key: usize,
@@ -442,7 +444,8 @@ impl fmt::Display for TrackError {
             TrackError::BadEase { key } => write!(
                 f,
                 "{}: parameters out of range (cubic-bezier x in [0, 1], steps 1 to 2^20, \
-                 accelerate + decelerate at most 1, 0 <= k1 <= k2 <= 1)",
+                 accelerate + decelerate at most 1, 0 <= k1 <= k2 <= 1, a spring's \
+                 stiffness > 0, damping >= 0, mass > 0, all finite)",
                 at(key, KeyField::Ease)
             ),
         }
@@ -461,6 +464,11 @@ fn ease_ok(e: &Ease) -> bool {
         Ease::Steps(n) => (1..=MAX_STEPS).contains(&n),
         Ease::Accelerate { a, d } => unit(a) && unit(d) && a + d <= 1.0,
         Ease::SineCruise { k1, k2 } => unit(k1) && unit(k2) && k1 <= k2,
+        Ease::Spring { spring, .. } => {
+            let s = spring;
+            Spring::try_new(s.stiffness, s.damping, s.mass, s.velocity).is_some()
+                && s.stiffness > 0.0
+        }
         _ => true,
     }
 }
@@ -523,14 +531,33 @@ enum Place {
 }
 
 /// `t − origin` as the exact pair `hi + lo` (Knuth's two-sum), and from it the cycle
-/// index `k = ⌊(t − origin) / P⌋` and the phase `r = t − origin − kP ∈ [0, P]`, the phase
-/// by a fused multiply-add so that `kP` is never rounded.
-pub(crate) fn reduce(t: f64, origin: f64, period: f64) -> (f64, f64) {
+/// index `k = ⌊(t − origin) / P⌋`, the phase `r = t − origin − kP ∈ [0, P]` and whether `k`
+/// is odd. While `|k| < 2⁵²` the phase comes from a fused multiply-add, so that `kP` is never
+/// rounded. Beyond, `k` itself is no longer exact in f64, and the phase and the parity come
+/// from the remainders of `hi` and `lo` by `2P`, which are exact (IEEE 754 `fmod`); `k` is
+/// then the nearest double, for the offset of cycles with offset.
+pub(crate) fn reduce(t: f64, origin: f64, period: f64) -> (f64, f64, bool) {
     let b = -origin;
     let hi = t + b;
     let bb = hi - t;
     let lo = (t - (hi - bb)) + (b - bb);
     let mut k = (hi / period).floor();
+    if k.abs() >= (1u64 << 52) as f64 {
+        let two = 2.0 * period;
+        let mut r = hi % two + lo % two;
+        // Within (−4P, 4P): a few steps into [0, 2P).
+        while r < 0.0 {
+            r += two;
+        }
+        while r >= two {
+            r -= two;
+        }
+        let odd = r >= period;
+        if odd {
+            r -= period;
+        }
+        return (((hi - r) / period).round(), r.max(0.0).min(period), odd);
+    }
     let mut r = (-k).mul_add(period, hi) + lo;
     if r < 0.0 {
         k -= 1.0;
@@ -539,7 +566,7 @@ pub(crate) fn reduce(t: f64, origin: f64, period: f64) -> (f64, f64) {
         k += 1.0;
         r -= period;
     }
-    (k, r.max(0.0).min(period))
+    (k, r.max(0.0).min(period), k.rem_euclid(2.0) == 1.0)
 }
 
 /// Where sampling left off: the stretch, and its last `τ` and `s` (a warm start for the
@@ -799,8 +826,8 @@ impl Track {
                 }
             };
         }
-        let (k, r) = reduce(t, first, period);
-        let flip = mode == Extrapolation::Mirror && k.rem_euclid(2.0) == 1.0;
+        let (k, r, odd) = reduce(t, first, period);
+        let flip = mode == Extrapolation::Mirror && odd;
         Place::Inside {
             t: if flip { last - r } else { first + r },
             cycles: if mode == Extrapolation::CycleOffset {
@@ -1011,24 +1038,91 @@ impl Track {
     /// so a sample costs no search.
     pub fn sample_into(&self, t0: f64, t1: f64, count: usize, out: &mut Vec<f64>) {
         let dim = self.dim;
-        out.reserve(count * dim);
+        let span = t1 - t0;
         let step = if count > 1 {
-            (t1 - t0) / (count - 1) as f64
+            span / (count - 1) as f64
         } else {
             0.0
         };
-        let mut cur = Self::new_cursor();
-        for k in 0..count {
-            let t = if k + 1 == count && count > 1 {
+        let time = |k: usize| {
+            if k + 1 == count && count > 1 {
                 t1
-            } else {
+            } else if span.is_finite() {
                 t0 + step * k as f64
-            };
-            let v = self.value_cursor(t, &mut cur);
-            match dim {
-                1 => out.push(v.x),
-                _ => out.extend_from_slice(&v.to_array()[..dim]),
+            } else {
+                // t1 − t0 beyond the doubles: the same times as a blend of the ends.
+                let s = k as f64 / (count - 1) as f64;
+                t0 * (1.0 - s) + t1 * s
             }
+        };
+        // Written in place (no capacity check or copy call per value).
+        let base = out.len();
+        out.resize(base + count * dim, 0.0);
+        let buf = &mut out[base..];
+        let put = |buf: &mut [f64], k: usize, v: DVec4| {
+            let v = v.to_array();
+            for j in 0..dim {
+                buf[k * dim + j] = v[j];
+            }
+        };
+        let mut cur = Self::new_cursor();
+        let (first, last) = (self.start(), self.end());
+        let mut k = 0;
+        while k < count {
+            let t = time(k);
+            // Times increasing inside the keys: the run of them in one stretch, with no
+            // extrapolation test or search per value, and a polynomial's cubic inline.
+            if step > 0.0 && t >= first && t < last {
+                let i = self.locate_from(cur.stretch, t);
+                let st = &self.stretches[i];
+                let end = self.times[i + 1];
+                if let Shape::Poly = st.shape {
+                    // The run's last value: the first at or after `end`, or the end.
+                    let mut stop = k + 1;
+                    while stop < count && time(stop) < end {
+                        stop += 1;
+                    }
+                    // τ ∈ [0, 1): t ≥ tᵢ, and comparisons rather than a clamp call.
+                    let (t0, inv_dt) = (st.t0, st.inv_dt);
+                    let tau = |k: usize| {
+                        let tau = (time(k) - t0) * inv_dt;
+                        if tau < 1.0 {
+                            tau
+                        } else {
+                            1.0
+                        }
+                    };
+                    let [c0, c1, c2, c3] = st.c;
+                    if dim == 1 {
+                        let [c0, c1, c2, c3] = [c0.x, c1.x, c2.x, c3.x];
+                        for (k, slot) in (k..stop).zip(&mut buf[k..stop]) {
+                            let s = tau(k);
+                            *slot = c0 + ((c3 * s + c2) * s + c1) * s;
+                        }
+                    } else {
+                        for k in k..stop {
+                            let s = tau(k);
+                            put(buf, k, c0 + ((c3 * s + c2) * s + c1) * s);
+                        }
+                    }
+                    k = stop;
+                    cur.stretch = i;
+                    cur.tau = f64::NAN;
+                } else {
+                    let mut t = t;
+                    while t < end {
+                        put(buf, k, self.value_local(t, &mut cur));
+                        k += 1;
+                        if k == count {
+                            break;
+                        }
+                        t = time(k);
+                    }
+                }
+                continue;
+            }
+            put(buf, k, self.value_cursor(t, &mut cur));
+            k += 1;
         }
     }
 
@@ -1123,7 +1217,7 @@ fn build_stretch(k0: &Key, k1: &Key, out: &mut Found, inn: &mut Found) -> Stretc
             st.end_ds = b - a;
         }
         Interpolation::Ease(e) => {
-            st.shape = Shape::Ease(e);
+            st.shape = Shape::Ease(e.with_duration(dt));
             st.c[1] = b - a;
         }
         Interpolation::Bezier => {
@@ -1935,6 +2029,10 @@ mod tests {
         let mut out = vec![1.0];
         constant(keyed(HandleMode::Auto)).sample_into(0.0, 1.0, 0, &mut out);
         assert_eq!(out, vec![1.0]);
+        // An interval longer than the doubles reach.
+        let t = constant(keyed(HandleMode::Auto));
+        let out = t.sample(-f64::MAX, f64::MAX, 3);
+        assert_eq!(out, vec![v(&t, -f64::MAX), v(&t, 0.0), v(&t, f64::MAX)]);
     }
 
     #[test]
@@ -2179,5 +2277,33 @@ mod tests {
             Key::scalar(1.0, 2.0),
         ]);
         assert_eq!(t.to_bezier()[0].values, [[1.0, 0.0, 0.0, 0.0]; 4]);
+    }
+
+    #[test]
+    fn cycles_stay_exact_beyond_2_to_the_52_periods() {
+        // Period 3: the phase of 2⁶⁰ is 2⁶⁰ mod 3 = 1 (2² ≡ 1), of 2⁶¹ it is 2; mirror
+        // flips on odd cycles: ⌊2⁶⁰/3⌋ = (2⁶⁰ − 1)/3 is odd.
+        let keys = vec![
+            Key::scalar(0.0, 0.0).with_interpolation(Interpolation::Linear),
+            Key::scalar(3.0, 3.0),
+        ];
+        let cycle = Track::new(1, keys.clone(), Extrapolation::Cycle, Extrapolation::Cycle);
+        let mirror = Track::new(1, keys, Extrapolation::Mirror, Extrapolation::Mirror);
+        let (p60, p61) = (2f64.powi(60), 2f64.powi(61));
+        assert_eq!(cycle.value_at(p60)[0], 1.0);
+        assert_eq!(cycle.value_at(p61)[0], 2.0);
+        assert_eq!(cycle.value_at(-p60)[0], 2.0, "−2⁶⁰ mod 3 = 2");
+        assert_eq!(
+            mirror.value_at(p60)[0],
+            2.0,
+            "an odd cycle, reversed: 3 − 1"
+        );
+        // Neighbouring doubles are 256 apart there (more than a period): a range spans
+        // whole cycles.
+        let r = cycle.range(p60, p60 + 512.0);
+        assert_eq!((r.min[0], r.max[0]), (0.0, 3.0));
+        // Far beyond: still a phase in the cycle, never stuck at an end.
+        let v = cycle.value_at(1e300)[0];
+        assert!((0.0..3.0).contains(&v));
     }
 }

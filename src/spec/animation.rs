@@ -1,10 +1,11 @@
-//! The animation spec, `{ path, duration, keyTimes?, speed?, ease?, loop?, orient?,
+//! The animation spec, `{ path, duration, keyTimes?, speed?, ease?, timing?, loop?, orient?,
 //! rotations?, channels? }`: read from plain data, checked, and built by [`Animation::new`] on
 //! the typed constructors.
 
 use super::curve::{catmull_rom, coordinate, CurveSpec};
 use super::data::{self, Data, Fields};
 use super::error::{finite, SpecError};
+use super::track::TrackSpec;
 use super::{at_most, MAX_POINTS};
 use crate::animation::{
     Animation, LoopMode, Orient, Speed, Timing, MAX_DURATION, MAX_FRAMES, MIN_DURATION, MIN_KEY_GAP,
@@ -14,6 +15,7 @@ use crate::ease::Ease;
 use crate::export::number::Num;
 use crate::kinds::Kind;
 use crate::rotation::{is_unit, UNIT_TOLERANCE};
+use crate::track::{Extrapolation, Track};
 use glam::{DQuat, DVec3};
 
 /// A keyed value: a number or a vector of numbers.
@@ -67,7 +69,31 @@ impl Value {
     }
 }
 
-/// An animation: `{ path, duration, keyTimes?, speed?, ease?, loop?, orient?, rotations?, channels? }`.
+/// A keyed parameter of an animation: one value per point of the path (interpolated with the
+/// path's kind at the same segment and local `t` as the position), or a track with keys and
+/// times of its own (evaluated at the time within the cycle).
+#[derive(Clone, Debug, PartialEq)]
+pub enum ChannelSpec {
+    /// One value per point.
+    PerPoint(Vec<Value>),
+    /// A track.
+    Track(TrackSpec),
+}
+
+impl ChannelSpec {
+    /// A track spec (an object) or per-point values (an array); `None` for null.
+    fn read(field: &str, d: Data) -> Result<Option<ChannelSpec>, SpecError> {
+        match d {
+            Data::Object(_) => Ok(Some(ChannelSpec::Track(
+                TrackSpec::read(d).map_err(|e| e.within(field))?,
+            ))),
+            d => Ok(Value::read_all(field, d)?.map(ChannelSpec::PerPoint)),
+        }
+    }
+}
+
+/// An animation: `{ path, duration, keyTimes?, speed?, ease?, timing?, loop?, orient?,
+/// rotations?, channels? }`.
 #[derive(Clone, Debug, PartialEq)]
 pub struct AnimationSpec {
     /// The path.
@@ -84,10 +110,13 @@ pub struct AnimationSpec {
     pub looping: LoopMode,
     /// `fixed` (default) or `path`.
     pub orient: Orient,
-    /// One rotation per point: an angle (2D) or a unit quaternion (3D).
-    pub rotations: Option<Vec<Value>>,
+    /// One rotation per point: an angle (2D) or a unit quaternion (3D); or a track of them.
+    pub rotations: Option<ChannelSpec>,
     /// Named channels, in the order given.
-    pub channels: Option<Vec<(String, Vec<Value>)>>,
+    pub channels: Option<Vec<(String, ChannelSpec)>>,
+    /// The distance travelled as a fraction of the path's length against the time within
+    /// the cycle (instead of `speed`, `ease` and `keyTimes`).
+    pub timing: Option<TrackSpec>,
 }
 
 impl AnimationSpec {
@@ -102,6 +131,7 @@ impl AnimationSpec {
         "orient",
         "rotations",
         "channels",
+        "timing",
     ];
 
     /// Read a spec, naming the bad field (`path.points[1]`, `keyTimes`), or `spec` for the
@@ -139,14 +169,23 @@ impl AnimationSpec {
             Data::Null => None,
             d => Some(Ease::from_data(d)?),
         };
+        let speed = f.take("speed");
+        let timing = match f.take("timing") {
+            Data::Null => None,
+            _ if ease.is_some() || speed != Data::Null || key_times != Data::Null => {
+                let rule = "replaces speed, ease and keyTimes: give timing, or those";
+                return Err(SpecError::new("timing", rule));
+            }
+            d => Some(TrackSpec::read(d).map_err(|e| e.within("timing"))?),
+        };
         let channels = match channels {
             Data::Null => None,
             Data::Object(fields) => {
                 let mut out = Vec::with_capacity(fields.len());
                 for (name, values) in fields {
                     let field = format!("channels.{name}");
-                    let values = Value::read_all(&field, values)?;
-                    out.push((name, values.unwrap_or_default()));
+                    let values = ChannelSpec::read(&field, values)?;
+                    out.push((name, values.unwrap_or(ChannelSpec::PerPoint(Vec::new()))));
                 }
                 Some(out)
             }
@@ -156,12 +195,13 @@ impl AnimationSpec {
             path,
             duration,
             key_times: data::numbers("keyTimes", key_times)?,
-            speed: data::choice("speed", f.take("speed"), &speeds)?.unwrap_or_default(),
+            speed: data::choice("speed", speed, &speeds)?.unwrap_or_default(),
             ease,
             looping: data::choice("loop", f.take("loop"), &loops)?.unwrap_or_default(),
             orient: data::choice("orient", f.take("orient"), &orients)?.unwrap_or_default(),
-            rotations: Value::read_all("rotations", rotations)?,
+            rotations: ChannelSpec::read("rotations", rotations)?,
             channels,
+            timing,
         })
     }
 }
@@ -249,14 +289,25 @@ impl Animation {
         // Each part is checked, then added; the orientation last, as its frames are the
         // work.
         let mut anim = Animation::from_path(path, timing);
-        anim = match rotations(spec, anim.path())? {
-            Rotations::None => anim,
-            Rotations::Angles(a) => anim.with_angles(&a),
-            Rotations::Quats(q) => anim.with_quaternions(&q),
+        if let Some(t) = &spec.timing {
+            anim = anim.with_timing(timing_track(t)?);
+        }
+        anim = match &spec.rotations {
+            None => anim,
+            Some(ChannelSpec::Track(t)) => rotation_track(anim, t)?,
+            Some(ChannelSpec::PerPoint(keys)) => match rotations(spec, keys, anim.path())? {
+                Rotations::Angles(a) => anim.with_angles(&a),
+                Rotations::Quats(q) => anim.with_quaternions(&q),
+            },
         };
         for (name, values) in spec.channels.iter().flatten() {
-            let (pts, dim, scalar) = channel(spec, name, values)?;
-            anim = anim.with_channel(name, &pts, dim, scalar);
+            anim = match values {
+                ChannelSpec::PerPoint(v) => {
+                    let (pts, dim, scalar) = channel(spec, name, v)?;
+                    anim.with_channel(name, &pts, dim, scalar)
+                }
+                ChannelSpec::Track(t) => anim.with_track_channel(name, t.track.clone(), t.scalar),
+            };
         }
         Ok(anim.with_orient(spec.orient))
     }
@@ -281,9 +332,60 @@ impl Animation {
 
 /// Key rotations, checked.
 enum Rotations {
-    None,
     Angles(Vec<f64>),
     Quats(Vec<DQuat>),
+}
+
+/// A timing track: numbers, and no handle of zero length in time with a value offset (a
+/// vertical tangent: infinite speed).
+fn timing_track(t: &TrackSpec) -> Result<Track, SpecError> {
+    if !t.scalar {
+        let rule = "must be numbers: fractions of the path's length";
+        return Err(SpecError::new("timing.keys[0].value", rule));
+    }
+    for (i, k) in t.track.resolved_keys().iter().enumerate() {
+        for (name, h) in [("in", k.in_handle), ("out", k.out_handle)] {
+            if h.dt == 0.0 && h.dv[0] != 0.0 {
+                let rule = "a handle of no length in time would make the speed infinite";
+                return Err(SpecError::new(format!("timing.keys[{i}].{name}"), rule));
+            }
+        }
+    }
+    Ok(t.track.clone())
+}
+
+/// A rotation track: angles (2D) or unit quaternions `[x, y, z, w]` (3D), checked.
+fn rotation_track(anim: Animation, t: &TrackSpec) -> Result<Animation, SpecError> {
+    let track = &t.track;
+    if anim.path().dim() == 2 {
+        if !t.scalar {
+            let rule = "a 2D rotation is an angle in radians";
+            return Err(SpecError::new("rotations.keys[0].value", rule));
+        }
+        return Ok(anim.with_angle_track(track.clone()));
+    }
+    if t.scalar || track.dim() != 4 {
+        let rule = "a 3D rotation is a unit quaternion [x, y, z, w]";
+        return Err(SpecError::new("rotations.keys[0].value", rule));
+    }
+    for (name, e) in [("before", track.before()), ("after", track.after())] {
+        if matches!(e, Extrapolation::Linear | Extrapolation::CycleOffset) {
+            let rule = "a rotation track extrapolates by constant, cycle or mirror";
+            return Err(SpecError::new(format!("rotations.{name}"), rule));
+        }
+    }
+    for (i, k) in track.keys().iter().enumerate() {
+        let q = DQuat::from_array(k.value);
+        if !is_unit(q) {
+            let rule = format!(
+                "must be a unit quaternion (|q| = 1 ± {}), got |q| = {}",
+                Num(UNIT_TOLERANCE),
+                Num(q.length())
+            );
+            return Err(SpecError::new(format!("rotations.keys[{i}].value"), rule));
+        }
+    }
+    Ok(anim.with_quaternion_track(track))
 }
 
 /// A hermite path gives its rotations and channels Catmull-Rom curves, whose options are
@@ -295,10 +397,7 @@ fn keyed_options(spec: &AnimationSpec, field: &str) -> Result<(), SpecError> {
     Ok(())
 }
 
-fn rotations(spec: &AnimationSpec, path: &Curve) -> Result<Rotations, SpecError> {
-    let Some(keys) = &spec.rotations else {
-        return Ok(Rotations::None);
-    };
+fn rotations(spec: &AnimationSpec, keys: &[Value], path: &Curve) -> Result<Rotations, SpecError> {
     let n = spec.path.point_count();
     if keys.len() != n {
         let rule = format!("must have one rotation per point ({n}), got {}", keys.len());

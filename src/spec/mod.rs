@@ -9,8 +9,9 @@ pub mod curve;
 pub(crate) mod data;
 pub(crate) mod ease;
 pub mod error;
+pub mod track;
 
-pub use animation::{AnimationSpec, Value};
+pub use animation::{AnimationSpec, ChannelSpec, Value};
 pub use curve::CurveSpec;
 use data::Data;
 use error::SpecError;

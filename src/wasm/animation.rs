@@ -3,8 +3,12 @@
 
 use super::{args, coords, err, set, view, MAX_TIMES, MAX_VIEW_TIMES};
 use crate::animation::Animation;
+use crate::export::number::Num;
+use crate::motion::MatchVelocityError;
+use crate::spec::error::SpecError;
 use crate::spec::AnimationSpec;
-use js_sys::{Float64Array, Object};
+use crate::track::Handle;
+use js_sys::{Array, Float64Array, Object};
 use wasm_bindgen::prelude::*;
 
 /// A keyframed animation. `new Animation({ path, duration, keyTimes?, speed?, ease?, loop?,
@@ -174,15 +178,17 @@ impl JsAnimation {
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
     ) -> Result<Object, JsError> {
-        let o = Object::new();
+        // As own data properties, whatever the names (`__proto__` too): Object.fromEntries.
+        let entries = Array::new();
         for (name, scalar, v) in self.inner.channels_at(args::number(t, "t")?) {
-            if scalar {
-                set(&o, name, v[0]);
+            let value: JsValue = if scalar {
+                v[0].into()
             } else {
-                set(&o, name, Float64Array::from(&v[..]));
-            }
+                Float64Array::from(&v[..]).into()
+            };
+            entries.push(&Array::of2(&name.into(), &value));
         }
-        Ok(o)
+        Object::from_entries(&entries).map_err(|_| JsError::new("channels: could not be listed"))
     }
 
     /// The path's `u` where the object is at time `t`.
@@ -225,5 +231,89 @@ impl JsAnimation {
         #[wasm_bindgen(unchecked_param_type = "number")] tau: &JsValue,
     ) -> Result<f64, JsError> {
         Ok(self.inner.ease().eval(args::number(tau, "tau")?))
+    }
+
+    /// The motion's continuity in time at every joint it passes (and every key of its
+    /// timing track): `[{ time, joint, key, position, velocity, acceleration, class }]`,
+    /// the jumps of position, velocity and acceleration there; `joint`, `key` −1 where
+    /// none.
+    #[wasm_bindgen(js_name = motionContinuity, unchecked_return_type = "MotionJoint[]")]
+    pub fn motion_continuity(&self) -> Array {
+        let out = Array::new();
+        let index = |i: Option<usize>| i.map_or(-1.0, |i| i as f64);
+        for j in self.inner.motion_continuity() {
+            let o = Object::new();
+            set(&o, "time", j.time);
+            set(&o, "joint", index(j.joint));
+            set(&o, "key", index(j.key));
+            set(&o, "position", j.position);
+            set(&o, "velocity", j.velocity);
+            set(&o, "acceleration", j.acceleration);
+            set(&o, "class", j.class.name());
+            out.push(&o);
+        }
+        out
+    }
+
+    /// `{ timing, speed: undefined, ease: undefined, keyTimes: undefined }`: a timing track that makes the speed
+    /// continuous at joint `joint`, keeping every joint's time and place; spread it over the
+    /// spec (`new Animation({ ...spec, ...a.matchVelocity(2) })`).
+    #[wasm_bindgen(js_name = matchVelocity, unchecked_return_type = "{ timing: TrackSpec; speed: undefined; ease: undefined; keyTimes: undefined }")]
+    pub fn match_velocity(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] joint: &JsValue,
+    ) -> Result<Object, JsError> {
+        let path = self.inner.path();
+        let m = path.segment_count();
+        let closed = path.is_closed();
+        let inner = if closed {
+            format!("an integer in [0, {}] (0: the seam)", m - 1)
+        } else {
+            format!("an integer in [1, {}]", m.saturating_sub(1))
+        };
+        let refuse = |rule: String| Err(err(SpecError::new("joint", rule)));
+        let joint = match args::count(joint, "joint", 0, m) {
+            Ok(j) => j,
+            Err(_) => {
+                let got = args::any_number(joint, "joint")?;
+                return refuse(format!("must be {inner}, got {}", Num(got)));
+            }
+        };
+        let track = match self.inner.match_velocity(joint) {
+            Ok(track) => track,
+            Err(MatchVelocityError::NotAJoint) => {
+                return refuse(format!("must be {inner} (an inner joint), got {joint}"));
+            }
+            Err(MatchVelocityError::NoLength) => {
+                return refuse("the path has no length: there is no speed to match".into());
+            }
+            Err(MatchVelocityError::SameMoment { joint: j }) => {
+                let rule = format!(
+                    "the motion passes joint {j} no later than joint {} (a steps ease, a stop, \
+                     or a joint never reached): no timing can key it",
+                    j - 1
+                );
+                return refuse(rule);
+            }
+        };
+        let keys = Array::new();
+        for k in track.resolved_keys() {
+            let o = Object::new();
+            set(&o, "time", k.time);
+            set(&o, "value", k.value[0]);
+            set(&o, "handles", "free");
+            let pair = |h: Handle| Array::of2(&h.dt.into(), &h.dv[0].into());
+            set(&o, "in", pair(k.in_handle));
+            set(&o, "out", pair(k.out_handle));
+            keys.push(&o);
+        }
+        let timing = Object::new();
+        set(&timing, "keys", keys);
+        let o = Object::new();
+        set(&o, "timing", timing);
+        set(&o, "speed", JsValue::UNDEFINED);
+        set(&o, "ease", JsValue::UNDEFINED);
+        set(&o, "keyTimes", JsValue::UNDEFINED);
+        Ok(o)
     }
 }

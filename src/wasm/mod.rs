@@ -20,11 +20,13 @@ mod args;
 mod curve;
 mod functions;
 mod tape;
+mod track;
 mod view;
 
 pub use animation::JsAnimation;
 pub use curve::JsCurve;
 pub use functions::*;
+pub use track::JsTrack;
 
 use crate::spec::error::SpecError;
 use glam::DVec3;
@@ -63,7 +65,10 @@ export type Ease =
   | { accelerate: number; decelerate?: number }
   | { sineCruise: [number, number] }
   | { cubicBezier: [number, number, number, number] }
-  | { steps: number };
+  | { steps: number }
+  /** A damped spring from 0 to 1: constants per second (evaluated at τ · duration), or
+   * SwiftUI's bounce in [0, 1) and settle time in units of the duration (default 1). */
+  | { spring: { stiffness: number; damping: number; mass?: number; velocity?: number } | { bounce: number; settle?: number } };
 /** One joint of a curve, as `continuity()` gives it: the jumps in Q, dQ/dt and d²Q/dt². */
 export interface Joint {
   /** Joint k lies between segments k − 1 and k; joint 0 is a closed curve's seam. */
@@ -84,10 +89,81 @@ export interface AnimationSpec {
   ease?: Ease;
   loop?: "once" | "repeat" | "pingpong";
   orient?: "fixed" | "path";
-  /** One per point: angles in radians (2D) or unit quaternions [x, y, z, w] (3D). */
-  rotations?: (number | [number, number, number, number])[];
-  /** Other keyed values, one per point: numbers or vectors of 1 to 3 numbers. */
-  channels?: Record<string, (number | number[])[]>;
+  /** One per point: angles in radians (2D) or unit quaternions [x, y, z, w] (3D); or a
+   * track of its own (angles, or quaternions: slerp after linear keys, squad after Bézier
+   * and eased ones). */
+  rotations?: (number | [number, number, number, number])[] | TrackSpec;
+  /** Other keyed values: one per point (numbers or vectors of 1 to 3 numbers), or a track
+   * of its own, evaluated at the time within the cycle. */
+  channels?: Record<string, (number | number[])[] | TrackSpec>;
+  /** The distance travelled, as a fraction of the path's length, against the time within
+   * the cycle: instead of speed and ease. */
+  timing?: TrackSpec;
+}
+/** The motion's continuity in time at one moment, as `motionContinuity()` gives it. */
+export interface MotionJoint {
+  time: number;
+  /** The path's joint passed then, or −1. */
+  joint: number;
+  /** The timing track's key then, or −1. */
+  key: number;
+  position: number;
+  velocity: number;
+  acceleration: number;
+  class: "C2" | "C1" | "G1" | "C0" | "none";
+}
+/** The stretch after a key: hold, linear, bezier, or an ease. */
+export type Interpolation = "hold" | "linear" | "bezier" | Ease;
+/** How a key's handles are found. */
+export type HandleMode = "free" | "aligned" | "vector" | "auto" | "auto-clamped" | "monotone" | "tcb";
+/** A key's value: a number, or an array of 1 to 4 numbers (one form for every key). */
+export type TrackValue = number | Numbers;
+/** A handle: its time offset from the key (≤ 0 in, ≥ 0 out) and its value offset. */
+export type TrackHandle = [number, TrackValue];
+/** One key of a track. */
+export interface TrackKey {
+  time: number;
+  value: TrackValue;
+  /** The stretch to the next key (default: the spec's, else "bezier"). */
+  interpolation?: Interpolation;
+  /** Default: the spec's, else "auto-clamped". */
+  handles?: HandleMode;
+  /** Free and aligned keys only, and required there. */
+  in?: TrackHandle;
+  out?: TrackHandle;
+  /** TCB keys only, each in [-1, 1] (default 0). */
+  tension?: number;
+  continuity?: number;
+  bias?: number;
+}
+type Extrapolation = "constant" | "linear" | "cycle" | "cycle-offset" | "mirror";
+/** One parameter over time. */
+export interface TrackSpec {
+  /** Times strictly increasing. */
+  keys: TrackKey[];
+  interpolation?: Interpolation;
+  handles?: HandleMode;
+  /** Before the first key and after the last (default "constant"). */
+  before?: Extrapolation;
+  after?: Extrapolation;
+}
+/** A key with its handles as found, as `resolvedKeys()` gives it. */
+export interface ResolvedKey {
+  time: number;
+  value: number | Float64Array;
+  interpolation: Interpolation;
+  handles: HandleMode;
+  in: [number, number | Float64Array];
+  out: [number, number | Float64Array];
+}
+/** A track's continuity at one key: the jumps of its value, slope and second derivative. */
+export interface TrackJoint {
+  key: number;
+  time: number;
+  value: number;
+  slope: number;
+  curvature: number;
+  class: "C2" | "C1" | "G1" | "C0" | "none";
 }
 "#;
 
