@@ -136,6 +136,22 @@ export function toDocument(scene) {
 }
 
 /**
+ * Throws when the animation has parts the playground cannot edit yet: its own tracks
+ * (`timing`, a rotation or channel track) or channels beside the scale. Refused, named,
+ * rather than dropped: a file or link opened here and saved again must not lose them.
+ */
+function untracked(a) {
+  const track = (v) => v !== undefined && v !== null && !Array.isArray(v);
+  const library = "the playground does not edit tracks yet (new Animation(spec) in the library plays them)";
+  if (a.timing !== undefined && a.timing !== null) throw new Error(`animation.timing: ${library}`);
+  if (track(a.rotations)) throw new Error(`animation.rotations: ${library}`);
+  for (const [name, v] of Object.entries(a.channels ?? {})) {
+    if (name !== "scale") throw new Error(`animation.channels.${name}: the playground edits the scale channel only`);
+    if (track(v)) throw new Error(`animation.channels.scale: ${library}`);
+  }
+}
+
+/**
  * A scene from an exported document. Throws an Error naming what is wrong; `validate`
  * (the core's Animation constructor) has the last word on every number.
  */
@@ -146,6 +162,7 @@ export function fromDocument(doc, validate) {
   if (doc.title !== undefined && typeof doc.title !== "string") throw new Error("title: must be a string");
   const a = doc.animation;
   validate(a); // throws the core's message for anything out of range
+  untracked(a);
   const path = a.path;
   const pts = path.points;
   if (path.points[0].length !== 2) throw new Error("animation.path.points: the playground edits 2D scenes");
