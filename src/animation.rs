@@ -726,6 +726,14 @@ impl Animation {
         out
     }
 
+    /// The channels that are tracks of their own: name, whether a scalar, the track.
+    pub fn track_channels(&self) -> impl Iterator<Item = (&str, bool, &Track)> {
+        self.channels.iter().filter_map(|c| match &c.values {
+            ChannelValues::Track(t) => Some((c.name.as_str(), c.scalar, t)),
+            ChannelValues::Path(_) => None,
+        })
+    }
+
     /// The channels at time `t`: name, whether a scalar, and the value's components.
     pub fn channels_at(&self, t: f64) -> Vec<(&str, bool, Vec<f64>)> {
         let p = self.place(t);

@@ -9,11 +9,23 @@
 //! [`GLTF_TOLERANCE`] of the path's size (floored at its
 //! [`crate::Curve::resolution`]). Rotations are always sampled, 32 per segment
 //! (glTF slerps between them). Numbers are f32, as glTF requires: about 6e-8 relative.
+//!
+//! A `scale` channel that is a track of its own (a number, uniform, or 3 components) is
+//! the node's scale, with a sampler of its own (`track_sampler`): `STEP` when every
+//! stretch holds, `LINEAR` when every one is linear, `CUBICSPLINE` when each is linear or
+//! a cubic Hermite in time (a Bézier stretch whose handles are a third of it long in time:
+//! every found handle), all exact (tangents the slopes per second); otherwise, or where
+//! keys lie outside the cycle or extrapolation other than constant shows in it (glTF holds
+//! a sampler's ends), sampled for `LINEAR` by halving until the straight pieces stay within
+//! [`GLTF_TOLERANCE`] of the track's value range. Other channels have no glTF target and
+//! are left out.
 
 use crate::animation::Animation;
 use crate::ease::Ease;
 use crate::export::number::Num;
+use crate::geom::numeric::halve_until;
 use crate::spec::error::SpecError;
+use crate::track::{Extrapolation, Interpolation, Track};
 use glam::{DQuat, DVec3};
 use std::fmt::{self, Write};
 
@@ -186,6 +198,20 @@ impl Animation {
             )
         });
 
+        let scale = self
+            .track_channels()
+            .find(|(name, scalar, t)| *name == "scale" && (*scalar || t.dim() == 3))
+            .map(|(_, _, track)| {
+                let (times, values, interpolation) = track_sampler(track, self.duration());
+                let t32: Vec<f32> = times.iter().map(|&t| t as f32).collect();
+                let v32: Vec<f32> = values.iter().map(|&v| v as f32).collect();
+                (
+                    buf.push(&t32, "SCALAR", 1, true),
+                    buf.push(&v32, "VEC3", 3, false),
+                    interpolation,
+                )
+            });
+
         let mut j = Json(String::with_capacity(buf.bytes.len() * 4 / 3 + 1024));
         j.raw(r#"{"asset":{"version":"2.0","generator":"inbetween"},"scene":0,"#);
         j.raw(r#""scenes":[{"nodes":[0]}],"nodes":[{"name":"object"}],"#);
@@ -233,13 +259,129 @@ impl Animation {
             j.raw(",");
             j.sampler(rt, rv, "LINEAR");
         }
+        if let Some((st, sv, interpolation)) = scale {
+            j.raw(",");
+            j.sampler(st, sv, interpolation);
+        }
         j.raw(r#"],"channels":[{"sampler":0,"target":{"node":0,"path":"translation"}}"#);
         if rotation.is_some() {
             j.raw(r#",{"sampler":1,"target":{"node":0,"path":"rotation"}}"#);
         }
+        if scale.is_some() {
+            j.raw(r#",{"sampler":"#);
+            j.num(1 + usize::from(rotation.is_some()));
+            j.raw(r#","target":{"node":0,"path":"scale"}}"#);
+        }
         j.raw("]}]}");
         Ok(j.0)
     }
+}
+
+/// A scale track's glTF sampler over one cycle `[0, duration]`: its input times, its
+/// output (VEC3 per time; `CUBICSPLINE`: in-tangent, value, out-tangent per key) and its
+/// interpolation (see the module's documentation for which is chosen).
+pub(crate) fn track_sampler(track: &Track, duration: f64) -> (Vec<f64>, Vec<f64>, &'static str) {
+    let vec3 = |v: [f64; 4]| {
+        if track.dim() == 1 {
+            [v[0]; 3]
+        } else {
+            [v[0], v[1], v[2]]
+        }
+    };
+    let keys = track.resolved_keys();
+    let n = keys.len();
+    let stretches = &keys[..n.saturating_sub(1)];
+    let all = |f: &dyn Fn(&crate::track::ResolvedKey) -> bool| stretches.iter().all(f);
+    // Exact samplers need keys within the cycle, held beyond them as glTF holds a
+    // sampler's ends (or at the cycle's very ends).
+    let inside = n > 1 && keys.iter().all(|k| (0.0..=duration).contains(&k.time));
+    let held = inside
+        && (track.before() == Extrapolation::Constant || keys[0].time == 0.0)
+        && (track.after() == Extrapolation::Constant || keys[n - 1].time == duration);
+    if held {
+        let times: Vec<f64> = keys.iter().map(|k| k.time).collect();
+        if all(&|k| k.interpolation == Interpolation::Hold) {
+            return (
+                times,
+                keys.iter().flat_map(|k| vec3(k.value)).collect(),
+                "STEP",
+            );
+        }
+        if all(&|k| k.interpolation == Interpolation::Linear) {
+            return (
+                times,
+                keys.iter().flat_map(|k| vec3(k.value)).collect(),
+                "LINEAR",
+            );
+        }
+        let third = |k: usize| {
+            let dt = keys[k + 1].time - keys[k].time;
+            let ok = |h: f64| (h - dt / 3.0).abs() <= 1e-12 * dt;
+            match keys[k].interpolation {
+                Interpolation::Linear => true,
+                Interpolation::Bezier => ok(keys[k].out_handle.dt) && ok(-keys[k + 1].in_handle.dt),
+                _ => false,
+            }
+        };
+        if (0..n - 1).all(third) {
+            // Per key: the slope into it and out of it, per second (0 outside the keys).
+            let slope = |k: usize, out: bool| -> [f64; 3] {
+                let (i, dt) = if out {
+                    (k, keys.get(k + 1).map(|x| x.time - keys[k].time))
+                } else {
+                    (
+                        k.wrapping_sub(1),
+                        k.checked_sub(1).map(|j| keys[k].time - keys[j].time),
+                    )
+                };
+                let Some(dt) = dt else { return [0.0; 3] };
+                let (a, b) = (vec3(keys[i].value), vec3(keys[i + 1].value));
+                if keys[i].interpolation == Interpolation::Linear {
+                    return [0, 1, 2].map(|j| (b[j] - a[j]) / dt);
+                }
+                let h = if out {
+                    keys[k].out_handle
+                } else {
+                    keys[k].in_handle
+                };
+                let dv = vec3(h.dv);
+                [0, 1, 2].map(|j| dv[j] / h.dt)
+            };
+            let out: Vec<f64> = (0..n)
+                .flat_map(|k| {
+                    let [a, v, b] = [slope(k, false), vec3(keys[k].value), slope(k, true)];
+                    a.into_iter().chain(v).chain(b)
+                })
+                .collect();
+            return (times, out, "CUBICSPLINE");
+        }
+    }
+    // Sampled: halving until the chords stay within the tolerance of the value range.
+    let range = track.range(0.0, duration);
+    let extent = (0..track.dim())
+        .map(|j| range.max[j] - range.min[j])
+        .fold(0.0f64, f64::max);
+    let tol = GLTF_TOLERANCE * if extent > 0.0 { extent } else { 1.0 };
+    let value = |t: f64| glam::DVec3::from_array(vec3(track.value_at(t)));
+    let mut times = vec![0.0];
+    halve_until(
+        0.0,
+        duration,
+        18,
+        &mut |a, b| {
+            let (va, vb) = (value(a), value(b));
+            (1..8).any(|k| {
+                let s = k as f64 / 8.0;
+                value(a + (b - a) * s).distance(va.lerp(vb, s)) > 0.9 * tol
+            })
+        },
+        &mut |b| times.push(b),
+    );
+    let values = times
+        .iter()
+        .flat_map(|&t| vec3(track.value_at(t)))
+        .collect();
+    (times, values, "LINEAR")
 }
 
 /// The JSON of the document, written in order: constant parts as they are, numbers
@@ -294,5 +436,43 @@ mod tests {
         ] {
             assert_eq!(base64(raw.as_bytes()), enc);
         }
+    }
+
+    #[test]
+    fn track_samplers_are_exact_where_gltf_can_say_it() {
+        use crate::track::{HandleMode, Key};
+        let keys = |i: Interpolation| {
+            vec![
+                Key::scalar(0.0, 1.0).with_interpolation(i),
+                Key::scalar(1.0, 3.0).with_interpolation(i),
+                Key::scalar(2.0, 2.0),
+            ]
+        };
+        let c = Extrapolation::Constant;
+        let hold = Track::new(1, keys(Interpolation::Hold), c, c);
+        assert_eq!(
+            track_sampler(&hold, 2.0),
+            (
+                vec![0.0, 1.0, 2.0],
+                vec![1.0, 1.0, 1.0, 3.0, 3.0, 3.0, 2.0, 2.0, 2.0],
+                "STEP"
+            )
+        );
+        // Bessel's slope at the middle key, (1·2 + 1·(−1)) / 2 = 0.5, in and out.
+        let auto: Vec<Key> = keys(Interpolation::Bezier)
+            .into_iter()
+            .map(|k| k.with_handles(HandleMode::Auto))
+            .collect();
+        let (times, out, kind) = track_sampler(&Track::new(1, auto, c, c), 2.0);
+        assert_eq!((times.len(), kind), (3, "CUBICSPLINE"));
+        let middle = &out[9..18];
+        assert!(
+            (middle[0] - 0.5).abs() < 1e-12 && (middle[8] - 0.5).abs() < 1e-12,
+            "{middle:?}"
+        );
+        assert_eq!(middle[3], 3.0);
+        // Keys beyond the cycle: sampled.
+        let (_, _, kind) = track_sampler(&hold, 1.5);
+        assert_eq!(kind, "LINEAR");
     }
 }

@@ -68,3 +68,41 @@ test("a turning object gets a rotation channel of unit quaternions", async () =>
   assert.ok(Math.abs(d) < 0.02, `heading ${angle} vs ${s[2]}`);
   assert.equal(doc.asset.version, "2.0");
 });
+
+test("a scale track is the node's scale: STEP, LINEAR and CUBICSPLINE exact, anything else sampled within 1e-4 of its range", async () => {
+  const K = (time, value, x = {}) => ({ time, value, ...x });
+  const keys = [K(0, 1), K(1, 2), K(2.5, 0.5), K(4, 1.5)];
+  for (const [track, interpolation, tol] of [
+    [{ keys, interpolation: "hold" }, "STEP", 1e-7],
+    [{ keys, interpolation: "linear" }, "LINEAR", 1e-6],
+    [{ keys }, "CUBICSPLINE", 1e-6], // auto-clamped: found handles, a third of each stretch
+    [{ keys, handles: "monotone" }, "CUBICSPLINE", 1e-6],
+    [{ keys, interpolation: "sine-in-out" }, "LINEAR", 1e-4 * 1.5],
+    [{ keys: [K(0.5, 1), K(3, 2)], after: "mirror" }, "LINEAR", 1e-4 * 1.0],
+  ]) {
+    const a = new core.Animation({ path: PATH, duration: 4, channels: { scale: track } });
+    const doc = JSON.parse(a.toGltf());
+    const channel = doc.animations[0].channels.find((c) => c.target.path === "scale");
+    assert.ok(channel, "a scale channel");
+    assert.equal(doc.animations[0].samplers[channel.sampler].interpolation, interpolation, JSON.stringify(track));
+    const gltf = await load(a.toGltf());
+    const node = gltf.scene.getObjectByName("object");
+    const mixer = new AnimationMixer(gltf.scene);
+    mixer.clipAction(gltf.animations[0]).play();
+    let max = 0;
+    for (let k = 0; k <= 200; k++) {
+      const t = (4 * k) / 200 * (1 - 1e-9);
+      // A hold's jump falls between two samples of a step: compare just after each key.
+      if (interpolation === "STEP" && keys.some((x) => Math.abs(x.time - t) < 1e-6)) continue;
+      mixer.setTime(t);
+      const want = a.channelsAt(t).scale;
+      max = Math.max(max, Math.abs(node.scale.x - want), Math.abs(node.scale.z - want));
+    }
+    assert.ok(max <= tol, `${JSON.stringify(track)}: off by ${max}`);
+    a.free();
+  }
+  // Channels glTF cannot target are left out.
+  const b = new core.Animation({ path: PATH, duration: 4, channels: { opacity: { keys } } });
+  assert.deepEqual(JSON.parse(b.toGltf()).animations[0].channels.map((c) => c.target.path), ["translation"]);
+  b.free();
+});
