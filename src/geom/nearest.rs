@@ -61,7 +61,6 @@
 //! 7e-16, and `d/S` at most 5e-15 for the points on the curve.
 
 use crate::geom::cubic::CubicBez;
-use crate::geom::numeric::{solve_increasing, Tolerance};
 use crate::geom::scale::{exponent, ldexp, ldexp3};
 use glam::DVec3;
 
@@ -129,6 +128,10 @@ fn quintic(c: &[f64; 6], s: f64) -> (f64, f64) {
 /// would leave the bracket, until a step or the bracket is below ε (an ulp of 1). `c` itself, not the cubic, is evaluated, so the signs agree with
 /// the ones that isolated the root: a root at an end of the interval (where `c0` or `c5`
 /// is 0) cannot capture the iteration.
+///
+/// Its own loop rather than [`crate::geom::numeric::solve_increasing`]: that solver
+/// measured the nearest point 1.5× slower (`cargo bench --bench core`), where this loop's
+/// end on a converged step, before the bracket's test, saves iterations.
 fn polish(c: &[f64; 6]) -> f64 {
     // The secant of the ends' values, kept off the ends (where a root of the interval's end
     // may sit): a start one or two Newton steps nearer than the middle.
@@ -138,22 +141,31 @@ fn polish(c: &[f64; 6]) -> f64 {
     } else {
         0.5
     };
-    // `quintic` gives the value and the slope at once; the solver asks for the slope only
-    // right after the value at the same `s`.
-    let slope = std::cell::Cell::new(0.0);
-    let f = |s: f64| {
+    let (mut lo, mut hi, mut s) = (0.0, 1.0, s0);
+    for _ in 0..100 {
         let (f, fp) = quintic(c, s);
-        slope.set(fp);
-        f
-    };
-    let tol = Tolerance {
-        value: 0.0,
-        step_error: 0.0,
-        step: f64::EPSILON,
-        width: f64::EPSILON,
-        iterations: 100,
-    };
-    solve_increasing(f, |_| slope.get(), |_| f64::INFINITY, s0, (0.0, 1.0), &tol).0
+        if f < 0.0 {
+            lo = s;
+        } else if f > 0.0 {
+            hi = s;
+        } else {
+            return s;
+        }
+        let step = f / fp;
+        if fp > 0.0 && step.abs() <= f64::EPSILON {
+            // Converged: the step is below an ulp of 1.
+            return (s - step).max(0.0).min(1.0);
+        }
+        s = if fp > 0.0 && s - step > lo && s - step < hi {
+            s - step
+        } else {
+            0.5 * (lo + hi)
+        };
+        if hi - lo <= f64::EPSILON {
+            return s;
+        }
+    }
+    s
 }
 
 /// The number of sign changes of `c`, zeros skipped, and the sign of its first non-zero
