@@ -6,12 +6,16 @@ cd "$(dirname "$0")/.."
 
 step() { printf '\n\033[1m== %s\033[0m\n' "$*" >&2; }
 
+step "import layers (scripts/layers.mjs)"
+node scripts/layers.mjs
 step "rustfmt"
 cargo fmt --check
 step "clippy (native)"
 cargo clippy --all-targets -- -D warnings
 step "clippy (wasm32)"
 cargo clippy --lib --tests --target wasm32-unknown-unknown -- -D warnings  # benches are native tools
+step "cargo doc (no warnings)"
+RUSTDOCFLAGS="-D warnings" cargo doc --no-deps
 step "native unit and integration tests"
 cargo test
 step "wasm tests in headless Chromium"

@@ -12,20 +12,21 @@
 //! path and carries it on around a closed one. Rotations and channels are evaluated at the
 //! same segment and local `t` as the position, so they share the path's kind and timing.
 
-use crate::curve::{coordinate, Curve, MAX_COORDINATE};
-use crate::data::{self, Data, Fields};
+use crate::curve::Curve;
 use crate::ease::Ease;
-use crate::error::{finite, SpecError};
-use crate::number::Num;
+use crate::geom::numeric::halve_until;
+use crate::kinds::Kind;
 use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, QuatSpline};
-use crate::spec::{at_most, CurveSpec, Kind, MAX_POINTS};
+use crate::track::{Interpolation, Key, Track};
 use glam::{DQuat, DVec3};
 
 /// How the object's progress maps onto the path.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Speed {
     #[default]
+    /// Segment `i` is traversed by its own `t` between `keyTimes[i]` and `keyTimes[i + 1]`.
     Keyed,
+    /// Arc length proportional to the eased time: constant speed for the linear ease.
     Constant,
 }
 
@@ -52,157 +53,14 @@ pub enum Orient {
     Path,
 }
 
-/// A keyed value: a number or a vector of numbers.
-#[derive(Clone, Debug, PartialEq)]
-pub enum Value {
-    Scalar(f64),
-    Vector(Vec<f64>),
-}
-
-impl Value {
-    fn as_slice(&self) -> &[f64] {
-        match self {
-            Value::Scalar(x) => std::slice::from_ref(x),
-            Value::Vector(v) => v,
-        }
-    }
-
-    /// Per-point values at `field`: numbers, or arrays of numbers; `None` for null.
-    fn read_all(field: &str, d: Data) -> Result<Option<Vec<Value>>, SpecError> {
-        match d {
-            Data::Null => Ok(None),
-            Data::Numbers(v) => Ok(Some(v.into_iter().map(Value::Scalar).collect())),
-            Data::Rows { width, values } => Ok(Some(
-                values
-                    .chunks_exact(width)
-                    .map(|r| Value::Vector(r.to_vec()))
-                    .collect(),
-            )),
-            Data::Array(items) => {
-                let mut out = Vec::with_capacity(items.len());
-                for (i, item) in items.into_iter().enumerate() {
-                    out.push(match item {
-                        Data::Number(x) => Value::Scalar(x),
-                        Data::Numbers(v) => Value::Vector(v),
-                        d => {
-                            let field = format!("{field}[{i}]");
-                            return Err(data::invalid(
-                                &field,
-                                &d,
-                                "a number or an array of numbers",
-                            ));
-                        }
-                    });
-                }
-                Ok(Some(out))
-            }
-            d => Err(data::invalid(field, &d, "an array, one value per point")),
-        }
-    }
-}
-
-/// An animation: `{ path, duration, keyTimes?, speed?, ease?, loop?, orient?, rotations?, channels? }`.
-#[derive(Clone, Debug, PartialEq)]
-pub struct AnimationSpec {
-    pub path: CurveSpec,
-    pub duration: f64,
-    pub key_times: Option<Vec<f64>>,
-    pub speed: Speed,
-    pub ease: Option<Ease>,
-    /// `loop` in specs.
-    pub looping: LoopMode,
-    pub orient: Orient,
-    pub rotations: Option<Vec<Value>>,
-    /// Named channels, in the order given.
-    pub channels: Option<Vec<(String, Vec<Value>)>>,
-}
-
-impl AnimationSpec {
-    /// The fields an animation spec may have (see [`CurveSpec::FIELDS`]).
-    pub const FIELDS: &'static [&'static str] = &[
-        "path",
-        "duration",
-        "keyTimes",
-        "speed",
-        "ease",
-        "loop",
-        "orient",
-        "rotations",
-        "channels",
-    ];
-
-    /// Read a spec, naming the bad field (`path.points[1]`, `keyTimes`), or `spec` for the
-    /// object itself.
-    pub fn from_data(d: Data) -> Result<Self, SpecError> {
-        Self::read(d).map_err(|e| e.or_whole("spec"))
-    }
-
-    fn read(d: Data) -> Result<Self, SpecError> {
-        let what = "an animation spec object { path, duration, … }";
-        let mut f = Fields::new(d, Self::FIELDS, what)?;
-        // Every list is counted before any is read (reading copies them, rotations and
-        // channels one value at a time). A closed path of MAX_POINTS points has one key time
-        // more.
-        let key_times = f.take("keyTimes");
-        at_most("keyTimes", &key_times, MAX_POINTS + 1, "times")?;
-        let rotations = f.take("rotations");
-        at_most("rotations", &rotations, MAX_POINTS, "rotations")?;
-        let channels = f.take("channels");
-        if let Data::Object(fields) = &channels {
-            for (name, values) in fields {
-                at_most(&format!("channels.{name}"), values, MAX_POINTS, "values")?;
-            }
-        }
-        let path = CurveSpec::read(f.require("path")?).map_err(|e| e.within("path"))?;
-        let duration = data::number("duration", f.require("duration")?)?.unwrap_or(f64::NAN);
-        let speeds = [("keyed", Speed::Keyed), ("constant", Speed::Constant)];
-        let loops = [
-            ("once", LoopMode::Once),
-            ("repeat", LoopMode::Repeat),
-            ("pingpong", LoopMode::Pingpong),
-        ];
-        let orients = [("fixed", Orient::Fixed), ("path", Orient::Path)];
-        let ease = match f.take("ease") {
-            Data::Null => None,
-            d => Some(Ease::from_data(d)?),
-        };
-        let channels = match channels {
-            Data::Null => None,
-            Data::Object(fields) => {
-                let mut out = Vec::with_capacity(fields.len());
-                for (name, values) in fields {
-                    let field = format!("channels.{name}");
-                    let values = Value::read_all(&field, values)?;
-                    out.push((name, values.unwrap_or_default()));
-                }
-                Some(out)
-            }
-            d => return Err(data::invalid("channels", &d, "an object { name: values }")),
-        };
-        Ok(AnimationSpec {
-            path,
-            duration,
-            key_times: data::numbers("keyTimes", key_times)?,
-            speed: data::choice("speed", f.take("speed"), &speeds)?.unwrap_or_default(),
-            ease,
-            looping: data::choice("loop", f.take("loop"), &loops)?.unwrap_or_default(),
-            orient: data::choice("orient", f.take("orient"), &orients)?.unwrap_or_default(),
-            rotations: Value::read_all("rotations", rotations)?,
-            channels,
-        })
-    }
-}
-
 /// The shortest and longest durations accepted, in seconds: beyond them speeds and key
 /// times lose their meaning in f64.
 pub const MIN_DURATION: f64 = 1e-6;
+/// See [`MIN_DURATION`].
 pub const MAX_DURATION: f64 = 1e9;
 
 /// The smallest gap between key times, as a fraction of the duration.
 pub const MIN_KEY_GAP: f64 = 1e-9;
-
-/// How far CSS keyframes may stray from the animation, relative to the path's size.
-pub const CSS_POSITION_TOLERANCE: f64 = 0.005;
 
 /// The steps of `τ` on which [`Animation::joint_times`] looks for each joint's first
 /// arrival before bisecting.
@@ -214,9 +72,6 @@ pub const JOINT_TIME_ACCURACY: f64 = 1.0 / (1u64 << 44) as f64;
 
 /// The most frames `inbetweens` returns.
 pub const MAX_FRAMES: usize = 1 << 20;
-
-/// The largest quaternion norm error accepted for a "unit" quaternion key.
-pub const UNIT_TOLERANCE: f64 = 1e-6;
 
 /// Frames of the rotation-minimizing table per segment (3D, `orient: "path"`).
 const FRAMES_PER_SEGMENT: usize = 32;
@@ -236,20 +91,64 @@ enum Rotations {
         winding: f64,
     },
     Quats(QuatSpline),
+    /// 2D: a track of angles, as given (no shorter-arc unwrapping).
+    AngleTrack(Track),
+    /// 3D: keyed quaternions at times of their own.
+    QuatTrack(QuatTrack),
 }
 
-/// One keyed channel: a curve of the path's kind through its values.
+/// Quaternion keys at times of their own: `index` is a track through `(tᵢ, i)` with the
+/// keys' interpolations (a Bézier key's stretch linear in it), so its value `i + f` names the
+/// stretch and how far into it; the stretch is then slerp (linear keys) or squad (Bézier
+/// keys, and eases) at `f`, held for hold keys.
+#[derive(Clone, Debug)]
+struct QuatTrack {
+    index: Track,
+    slerp: QuatSpline,
+    squad: QuatSpline,
+    smooth: Vec<bool>,
+}
+
+impl QuatTrack {
+    fn eval(&self, t: f64) -> DQuat {
+        let n = self.smooth.len() + 1;
+        let v = self.index.value_at(t)[0];
+        if n == 1 || v <= 0.0 {
+            return self.slerp.eval(0, 0.0);
+        }
+        let i = (v.floor() as usize).min(n - 2);
+        let f = (v - i as f64).max(0.0).min(1.0);
+        if self.smooth[i] {
+            self.squad.eval(i, f)
+        } else {
+            self.slerp.eval(i, f)
+        }
+    }
+}
+
+/// What a channel's values are interpolated by.
+#[derive(Clone, Debug)]
+enum ChannelValues {
+    /// A curve of the path's kind through one value per point.
+    Path(Curve),
+    /// A track of its own.
+    Track(Track),
+}
+
+/// One keyed channel.
 #[derive(Clone, Debug)]
 struct Channel {
     name: String,
     scalar: bool,
-    curve: Curve,
+    values: ChannelValues,
 }
 
 /// Where the object is at a moment: the segment, its local `t`, and how fast `t` runs.
 #[derive(Clone, Copy, Debug)]
 pub struct Place {
+    /// The segment of the path.
     pub segment: usize,
+    /// The local `t` in that segment.
     pub t: f64,
     /// `u` on the path.
     pub u: f64,
@@ -257,11 +156,15 @@ pub struct Place {
     pub speed: f64,
     /// Arc length travelled in this cycle.
     pub travelled: f64,
-    /// +1 forwards, −1 backwards (the second half of pingpong).
+    /// +1 forwards, −1 backwards (the second half of pingpong, or a timing track that
+    /// goes back).
     pub direction: f64,
+    /// The time within the cycle, `τ · duration`: where tracks are evaluated.
+    pub time: f64,
 }
 
-/// A validated, ready-to-query animation.
+/// A ready-to-query animation: built by [`Animation::from_path`] and the `with_` methods,
+/// or from a spec ([`Animation::new`]).
 #[derive(Clone, Debug)]
 pub struct Animation {
     path: Curve,
@@ -274,245 +177,195 @@ pub struct Animation {
     rotations: Rotations,
     channels: Vec<Channel>,
     frames: Vec<DQuat>,
+    timing: Option<Track>,
 }
 
-fn increasing(field: &str, v: &[f64], first: f64, last: f64) -> Result<(), SpecError> {
-    // Named only on failure: a name for each of a million times is slow to build.
-    if let Some(i) = v.iter().position(|x| !x.is_finite()) {
-        finite(&format!("{field}[{i}]"), v[i])?;
-    }
-    if v[0] != first {
-        return Err(SpecError::new(
-            format!("{field}[0]"),
-            format!("must be 0, got {}", Num(v[0])),
-        ));
-    }
-    let n = v.len();
-    if v[n - 1] != last {
-        let rule = format!("must equal duration ({}), got {}", Num(last), Num(v[n - 1]));
-        return Err(SpecError::new(format!("{field}[{}]", n - 1), rule));
-    }
-    for i in 1..n {
-        if v[i] <= v[i - 1] {
-            let rule = format!(
-                "must be strictly increasing, got {} after {}",
-                Num(v[i]),
-                Num(v[i - 1])
-            );
-            return Err(SpecError::new(format!("{field}[{i}]"), rule));
-        }
-        if v[i] - v[i - 1] < MIN_KEY_GAP * last {
-            let rule = format!(
-                "must be at least {} of the duration after the one before",
-                Num(MIN_KEY_GAP)
-            );
-            return Err(SpecError::new(format!("{field}[{i}]"), rule));
-        }
-    }
-    Ok(())
+/// The timing of an animation: how long a cycle lasts, when the keys are passed, how the
+/// progress maps onto the path, the ease, and what happens after a cycle.
+#[derive(Clone, Debug, PartialEq)]
+pub struct Timing {
+    /// One cycle, in seconds: within [[`MIN_DURATION`], [`MAX_DURATION`]].
+    pub duration: f64,
+    /// The time the object passes each joint of the path, `m + 1` for `m` segments: from 0
+    /// to `duration`, increasing by at least [`MIN_KEY_GAP`] of it. `None`: equal steps.
+    pub key_times: Option<Vec<f64>>,
+    /// Keyed or constant speed.
+    pub speed: Speed,
+    /// The ease of each cycle.
+    pub ease: Ease,
+    /// What happens after one cycle.
+    pub looping: LoopMode,
 }
 
+impl Timing {
+    /// One cycle of `duration` seconds, keyed, equal key steps, the linear ease, once.
+    pub fn new(duration: f64) -> Self {
+        Timing {
+            duration,
+            key_times: None,
+            speed: Speed::Keyed,
+            ease: Ease::Linear,
+            looping: LoopMode::Once,
+        }
+    }
+}
+
+/// The typed constructors: they cannot fail, and their preconditions are documented on
+/// [`Timing`] and each method; the spec reader ([`Animation::new`]) checks them all and says
+/// which field breaks which rule.
 impl Animation {
-    pub fn new(spec: &AnimationSpec) -> Result<Animation, SpecError> {
-        let path = Curve::new(&spec.path).map_err(|e| e.within("path"))?;
-        let duration = finite("duration", spec.duration)?;
-        if duration <= 0.0 {
-            return Err(SpecError::new(
-                "duration",
-                format!("must be > 0, got {}", Num(duration)),
-            ));
-        }
-        if !(MIN_DURATION..=MAX_DURATION).contains(&duration) {
-            let rule = format!(
-                "must be in [{}, {}] seconds, got {}",
-                Num(MIN_DURATION),
-                Num(MAX_DURATION),
-                Num(duration)
-            );
-            return Err(SpecError::new("duration", rule));
-        }
+    /// The object moved along `path` with `timing`, turned only by key rotations (see
+    /// [`Animation::with_orient`]).
+    pub fn from_path(path: Curve, timing: Timing) -> Animation {
         let m = path.segment_count();
-        let key_times = match &spec.key_times {
-            None => (0..=m).map(|i| duration * i as f64 / m as f64).collect(),
-            Some(kt) => {
-                if kt.len() != m + 1 {
-                    let rule = format!(
-                        "must have one time per key{} ({}), got {}",
-                        if path.is_closed() {
-                            " and one for the return to the first"
-                        } else {
-                            ""
-                        },
-                        m + 1,
-                        kt.len()
-                    );
-                    return Err(SpecError::new("keyTimes", rule));
-                }
-                increasing("keyTimes", kt, 0.0, duration)?;
-                kt.clone()
-            }
-        };
-        let rotations = Self::rotations(spec, &path)?;
-        let mut channels = Vec::new();
-        for (name, values) in spec.channels.iter().flatten() {
-            channels.push(Self::channel(spec, name, values)?);
-        }
-        let mut anim = Animation {
+        let Timing {
+            duration,
+            key_times,
+            speed,
+            ease,
+            looping,
+        } = timing;
+        let key_times =
+            key_times.unwrap_or_else(|| (0..=m).map(|i| duration * i as f64 / m as f64).collect());
+        Animation {
             path,
             duration,
             key_times,
-            speed: spec.speed,
-            ease: spec.ease.unwrap_or(Ease::Linear),
-            looping: spec.looping,
-            orient: spec.orient,
-            rotations,
-            channels,
+            speed,
+            // A spring's constants are per second: it runs for the cycle's duration.
+            ease: ease.with_duration(duration),
+            looping,
+            orient: Orient::Fixed,
+            rotations: Rotations::None,
+            channels: Vec::new(),
             frames: Vec::new(),
-        };
-        if anim.orient == Orient::Path && anim.path.dim() == 3 {
-            anim.frames = anim.frame_table();
+            timing: None,
         }
-        Ok(anim)
     }
 
-    /// A curve of the path's kind and options through per-point values (hermite, which has
-    /// no tangents for them, gives them Catmull-Rom's).
-    fn keyed_curve(
-        spec: &AnimationSpec,
+    /// The distance travelled, as a fraction of the path's length, against the time within
+    /// the cycle: `timing`'s value at `τ · duration`, in place of the speed mode and the
+    /// ease. Preconditions: a one-component track with no handle of zero length in time
+    /// and a value offset (a vertical tangent: an infinite speed). Beyond [0, 1] the object
+    /// holds at the ends of an open path and wraps around a closed one; where the track
+    /// goes down, the object goes back (and turns round with `orient: "path"`).
+    pub fn with_timing(mut self, timing: Track) -> Animation {
+        self.timing = Some(timing);
+        self
+    }
+
+    /// The object turned as `orient` says: along the path's tangent (in 3D by
+    /// rotation-minimizing frames, tabulated here), with the key rotations on top, or by
+    /// the key rotations only.
+    pub fn with_orient(mut self, orient: Orient) -> Animation {
+        self.orient = orient;
+        self.frames = if orient == Orient::Path && self.path.dim() == 3 {
+            self.frame_table()
+        } else {
+            Vec::new()
+        };
+        self
+    }
+
+    /// 2D key rotations: one angle in radians per point of the path, unwrapped (each turn
+    /// the shorter way round) and interpolated like the path.
+    pub fn with_angles(mut self, angles: &[f64]) -> Animation {
+        let n = angles.len();
+        let mut un = unwrap_angles(angles);
+        // A closed path carries its winding (a whole number of turns) separately, as
+        // `winding · u`, so that the angle curve itself is periodic.
+        let winding = if self.path.is_closed() {
+            let last = un[n - 1];
+            last + wrap_angle(un[0] - last) - un[0]
+        } else {
+            0.0
+        };
+        for (i, a) in un.iter_mut().enumerate() {
+            *a -= winding * i as f64 / n as f64;
+        }
+        let pts: Vec<DVec3> = un.iter().map(|a| DVec3::new(*a, 0.0, 0.0)).collect();
+        let curve = self.path.keyed(&pts, 1);
+        self.rotations = Rotations::Angles { curve, winding };
+        self
+    }
+
+    /// 3D key rotations: one unit quaternion per point of a path through its points (not
+    /// Bézier or B-spline), interpolated by slerp (linear paths) or the quaternion spline.
+    pub fn with_quaternions(mut self, keys: &[DQuat]) -> Animation {
+        let smooth = self.path.kind() != Kind::Linear;
+        self.rotations = Rotations::Quats(QuatSpline::new(keys, self.path.is_closed(), smooth));
+        self
+    }
+
+    /// A keyed channel `name`: one value of `dim` components (1 to 3) per point of the path,
+    /// interpolated like the path; `scalar` says whether it reads as a number or a vector.
+    pub fn with_channel(
+        mut self,
+        name: &str,
         values: &[DVec3],
         dim: usize,
-        field: &str,
-    ) -> Result<Curve, SpecError> {
-        let mut s = spec.path.clone();
-        if s.kind == Kind::Hermite {
-            s.kind = Kind::CatmullRom;
-        }
-        Curve::from_vectors(&s, values, None, dim).map_err(|e| e.within(field))
-    }
-
-    fn rotations(spec: &AnimationSpec, path: &Curve) -> Result<Rotations, SpecError> {
-        let Some(keys) = &spec.rotations else {
-            return Ok(Rotations::None);
-        };
-        let n = spec.path.point_count();
-        if keys.len() != n {
-            let rule = format!("must have one rotation per point ({n}), got {}", keys.len());
-            return Err(SpecError::new("rotations", rule));
-        }
-        if path.dim() == 2 {
-            let mut angles = Vec::with_capacity(n);
-            for (i, k) in keys.iter().enumerate() {
-                match k {
-                    Value::Scalar(a) if a.is_finite() && a.abs() <= MAX_COORDINATE => {
-                        angles.push(*a)
-                    }
-                    Value::Scalar(a) => {
-                        coordinate(&format!("rotations[{i}]"), *a)?;
-                    }
-                    Value::Vector(_) => {
-                        let rule = "a 2D rotation is an angle in radians";
-                        return Err(SpecError::new(format!("rotations[{i}]"), rule));
-                    }
-                }
-            }
-            let mut un = unwrap_angles(&angles);
-            let closed = path.is_closed();
-            // A closed path carries its winding (a whole number of turns) separately, as
-            // `winding · u`, so that the angle curve itself is periodic.
-            let winding = if closed {
-                let last = un[n - 1];
-                last + wrap_angle(un[0] - last) - un[0]
-            } else {
-                0.0
-            };
-            for (i, a) in un.iter_mut().enumerate() {
-                *a -= winding * i as f64 / n as f64;
-            }
-            let pts: Vec<DVec3> = un.iter().map(|a| DVec3::new(*a, 0.0, 0.0)).collect();
-            let curve = Self::keyed_curve(spec, &pts, 1, "rotations")?;
-            return Ok(Rotations::Angles { curve, winding });
-        }
-        if !spec.path.kind.is_interpolating() {
-            let rule =
-                "3D rotations need a path through its keys (linear, hermite, catmull-rom, natural)";
-            return Err(SpecError::new("rotations", rule));
-        }
-        let smooth = spec.path.kind != Kind::Linear;
-        let mut quats = Vec::with_capacity(n);
-        for (i, k) in keys.iter().enumerate() {
-            // Named only on failure.
-            let field = || format!("rotations[{i}]");
-            let v = match k {
-                Value::Vector(v) if v.len() == 4 => v,
-                _ => {
-                    return Err(SpecError::new(
-                        field(),
-                        "a 3D rotation is a unit quaternion [x, y, z, w]",
-                    ))
-                }
-            };
-            if let Some(j) = v.iter().position(|x| !x.is_finite()) {
-                finite(&format!("{}[{j}]", field()), v[j])?;
-            }
-            let q = DQuat::from_xyzw(v[0], v[1], v[2], v[3]);
-            if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
-                let rule = format!(
-                    "must be a unit quaternion (|q| = 1 ± {}), got |q| = {}",
-                    Num(UNIT_TOLERANCE),
-                    Num(q.length())
-                );
-                return Err(SpecError::new(field(), rule));
-            }
-            quats.push(q.normalize());
-        }
-        Ok(Rotations::Quats(QuatSpline::new(
-            &quats,
-            path.is_closed(),
-            smooth,
-        )))
-    }
-
-    fn channel(spec: &AnimationSpec, name: &str, values: &[Value]) -> Result<Channel, SpecError> {
-        let field = format!("channels.{name}");
-        let n = spec.path.point_count();
-        if values.len() != n {
-            let rule = format!("must have one value per point ({n}), got {}", values.len());
-            return Err(SpecError::new(field, rule));
-        }
-        let dim = values[0].as_slice().len();
-        if !(1..=3).contains(&dim) {
-            return Err(SpecError::new(
-                format!("{field}[0]"),
-                format!("must have 1 to 3 components, got {dim}"),
-            ));
-        }
-        let scalar = matches!(values[0], Value::Scalar(_));
-        let mut pts = Vec::with_capacity(n);
-        for (i, v) in values.iter().enumerate() {
-            let s = v.as_slice();
-            if s.len() != dim || matches!(v, Value::Scalar(_)) != scalar {
-                return Err(SpecError::new(
-                    format!("{field}[{i}]"),
-                    format!("must be like {field}[0]"),
-                ));
-            }
-            let mut p = [0.0; 3];
-            for (j, &x) in s.iter().enumerate() {
-                // Named only on failure.
-                p[j] = if x.is_finite() && x.abs() <= MAX_COORDINATE {
-                    x
-                } else {
-                    coordinate(&format!("{field}[{i}]"), x)?
-                };
-            }
-            pts.push(DVec3::from_array(p));
-        }
-        let curve = Self::keyed_curve(spec, &pts, dim, &field)?;
-        Ok(Channel {
+        scalar: bool,
+    ) -> Animation {
+        let curve = self.path.keyed(values, dim);
+        self.channels.push(Channel {
             name: name.to_string(),
             scalar,
-            curve,
-        })
+            values: ChannelValues::Path(curve),
+        });
+        self
+    }
+
+    /// A channel `name` with keys and times of its own, evaluated at the time within the
+    /// cycle; `scalar` says whether it reads as a number or a vector.
+    pub fn with_track_channel(mut self, name: &str, track: Track, scalar: bool) -> Animation {
+        self.channels.push(Channel {
+            name: name.to_string(),
+            scalar,
+            values: ChannelValues::Track(track),
+        });
+        self
+    }
+
+    /// 2D rotations from a track of angles in radians at the time within the cycle, as
+    /// given (a track from 0 to 4π turns twice). Precondition: one component.
+    pub fn with_angle_track(mut self, angles: Track) -> Animation {
+        self.rotations = Rotations::AngleTrack(angles);
+        self
+    }
+
+    /// 3D rotations from a track of unit quaternions `[x, y, z, w]` at the time within the
+    /// cycle: slerp after linear keys, squad after Bézier and eased keys (at the eased
+    /// fraction), held after hold keys. Preconditions: four components, unit quaternions,
+    /// constant, cycle or mirror extrapolation.
+    pub fn with_quaternion_track(mut self, track: &Track) -> Animation {
+        let keys = track.keys();
+        let quats: Vec<DQuat> = keys
+            .iter()
+            .map(|k| DQuat::from_array(k.value).normalize())
+            .collect();
+        let index_keys = keys
+            .iter()
+            .enumerate()
+            .map(|(i, k)| {
+                let interpolation = match k.interpolation {
+                    Interpolation::Bezier => Interpolation::Linear,
+                    other => other,
+                };
+                Key::scalar(k.time, i as f64).with_interpolation(interpolation)
+            })
+            .collect();
+        let index = Track::new(1, index_keys, track.before(), track.after());
+        let smooth = keys[..keys.len() - 1]
+            .iter()
+            .map(|k| matches!(k.interpolation, Interpolation::Bezier | Interpolation::Ease(_)))
+            .collect();
+        self.rotations = Rotations::QuatTrack(QuatTrack {
+            index,
+            slerp: QuatSpline::new(&quats, false, false),
+            squad: QuatSpline::new(&quats, false, true),
+            smooth,
+        });
+        self
     }
 
     /// Rotation-minimizing frames at `FRAMES_PER_SEGMENT` steps of `u` per segment, at most
@@ -527,7 +380,7 @@ impl Animation {
 
     /// The path's tangent direction at `u`, falling back to the neighbourhood where it vanishes.
     fn tangent(&self, u: f64) -> DVec3 {
-        let d = self.path.derivative_at(u, 1);
+        let d = self.path.deriv(u);
         if d.length_squared() > 0.0 {
             return d;
         }
@@ -545,20 +398,43 @@ impl Animation {
         }
     }
 
+    /// The path.
     pub fn path(&self) -> &Curve {
         &self.path
     }
 
+    /// One cycle, in seconds.
     pub fn duration(&self) -> f64 {
         self.duration
     }
 
+    /// The time the object passes each joint, `m + 1` of them.
     pub fn key_times(&self) -> &[f64] {
         &self.key_times
     }
 
+    /// The ease of each cycle.
     pub fn ease(&self) -> Ease {
         self.ease
+    }
+
+    /// What happens after one cycle.
+    pub fn looping(&self) -> LoopMode {
+        self.looping
+    }
+
+    /// The timing track, if one was given (in place of speed and ease).
+    pub fn timing(&self) -> Option<&Track> {
+        self.timing.as_ref()
+    }
+
+    /// The progress at normalized time `τ` in the cycle: the ease's value, or the timing
+    /// track's at `τ · duration`.
+    fn progress_at(&self, tau: f64) -> f64 {
+        match &self.timing {
+            Some(t) => t.value_at(tau * self.duration)[0],
+            None => self.ease.eval(tau),
+        }
     }
 
     /// The times within one cycle, `0 ≤ t ≤ duration`, at which the object first reaches
@@ -583,8 +459,8 @@ impl Animation {
         let m = self.path.segment_count();
         let len = self.path.length();
         let progress = |j: usize| match self.speed {
-            Speed::Keyed => self.key_times[j] / self.duration,
-            Speed::Constant if len > 0.0 => {
+            Speed::Keyed if self.timing.is_none() => self.key_times[j] / self.duration,
+            _ if len > 0.0 => {
                 let table = self.path.arc_table();
                 let s = if j == m {
                     len
@@ -593,13 +469,13 @@ impl Animation {
                 };
                 s / len
             }
-            Speed::Constant => 0.0,
+            _ => 0.0,
         };
         // The ease on the grid, with its running maximum and minimum: the first step at which
         // the ease reaches a level is a binary search in them.
         let n = JOINT_GRID;
         let grid: Vec<f64> = (0..=n)
-            .map(|k| self.ease.eval(k as f64 / n as f64))
+            .map(|k| self.progress_at(k as f64 / n as f64))
             .collect();
         let mut high = grid.clone();
         let mut low = grid.clone();
@@ -634,7 +510,7 @@ impl Animation {
             let (mut lo, mut hi) = ((k - 1) as f64 / n as f64, k as f64 / n as f64);
             while hi - lo > JOINT_TIME_ACCURACY {
                 let mid = 0.5 * (lo + hi);
-                if reached(self.ease.eval(mid)) {
+                if reached(self.progress_at(mid)) {
                     hi = mid;
                 } else {
                     lo = mid;
@@ -647,7 +523,7 @@ impl Animation {
 
     /// Whether segment `i` is traversed by its own `t` over `[keyTimes[i], keyTimes[i+1]]`.
     pub fn is_keyed(&self) -> bool {
-        self.speed == Speed::Keyed
+        self.speed == Speed::Keyed && self.timing.is_none()
     }
 
     /// The normalized time within the cycle, the direction, and whether the object moves
@@ -679,13 +555,24 @@ impl Animation {
     /// Where the object is at time `t`.
     pub fn place(&self, t: f64) -> Place {
         let (tau, direction, moving) = self.cycle(t);
-        let e = self.ease.eval_dual(tau);
-        // d e / d time: dτ/dt = ±1/duration.
-        let e_rate = if moving {
-            e.d * direction / self.duration
-        } else {
-            0.0
+        let time = tau * self.duration;
+        // A timing track that goes back turns the object around.
+        let mut reverse = false;
+        // The progress e (a fraction of the path: keyed, or of its length) and its rate.
+        let (e, rate) = match &self.timing {
+            Some(tr) => {
+                let rate = tr.deriv(time)[0];
+                reverse = rate < 0.0;
+                (tr.value_at(time)[0], rate.abs())
+            }
+            None => {
+                // d e / d time: dτ/dt = ±1/duration.
+                let e = self.ease.eval_dual(tau);
+                (e.v, e.d * direction / self.duration)
+            }
         };
+        let e = crate::ease::Dual::new(e, rate);
+        let e_rate = if moving { e.d } else { 0.0 };
         let closed = self.path.is_closed();
         let m = self.path.segment_count();
         let len = self.path.length();
@@ -698,7 +585,7 @@ impl Animation {
         let held = !closed && (e.v < 0.0 || e.v > 1.0);
         let e_rate = if held { 0.0 } else { e_rate.abs() };
         let (segment, lt, speed) = match self.speed {
-            Speed::Keyed => {
+            Speed::Keyed if self.timing.is_none() => {
                 // Segment i runs by its own t over [kt[i], kt[i+1]]: dt/dtime = ė·D/span.
                 let x = frac * self.duration;
                 let kt = &self.key_times;
@@ -708,7 +595,7 @@ impl Animation {
                 let v = self.path.segments()[i].deriv(lt).length();
                 (i, lt, v * (e_rate * (self.duration / span)))
             }
-            Speed::Constant => {
+            _ => {
                 let (i, lt) = self
                     .path
                     .arc_table()
@@ -717,7 +604,7 @@ impl Animation {
             }
         };
         let u = self.path.u_of(segment, lt);
-        let along = if self.speed == Speed::Constant {
+        let along = if !self.is_keyed() {
             frac * len
         } else {
             self.path
@@ -736,10 +623,12 @@ impl Animation {
             u,
             speed,
             travelled,
-            direction,
+            direction: if reverse { -direction } else { direction },
+            time,
         }
     }
 
+    /// The object's position at time `t`.
     pub fn position_at(&self, t: f64) -> DVec3 {
         let p = self.place(t);
         self.path.segments()[p.segment].eval(p.t)
@@ -766,8 +655,12 @@ impl Animation {
                 let d = self.tangent(p.u) * p.direction;
                 angle = d.y.atan2(d.x);
             }
-            if let Rotations::Angles { curve, winding } = &self.rotations {
-                angle += curve.segments()[p.segment].eval(p.t).x + winding * p.u;
+            match &self.rotations {
+                Rotations::Angles { curve, winding } => {
+                    angle += curve.segments()[p.segment].eval(p.t).x + winding * p.u;
+                }
+                Rotations::AngleTrack(track) => angle += track.value_at(p.time)[0],
+                _ => {}
             }
             out.extend_from_slice(&[pos.x, pos.y, angle]);
         } else {
@@ -778,8 +671,10 @@ impl Animation {
                     q *= DQuat::from_rotation_z(std::f64::consts::PI);
                 }
             }
-            if let Rotations::Quats(s) = &self.rotations {
-                q *= s.eval(p.segment, p.t);
+            match &self.rotations {
+                Rotations::Quats(s) => q *= s.eval(p.segment, p.t),
+                Rotations::QuatTrack(s) => q *= s.eval(p.time),
+                _ => {}
             }
             let q = q.normalize();
             out.extend_from_slice(&[pos.x, pos.y, pos.z, q.x, q.y, q.z, q.w]);
@@ -802,85 +697,15 @@ impl Animation {
         self.frames[k].slerp(self.frames[k + 1], x - k as f64)
     }
 
-    /// The frame times `k / fps` of one cycle, `k = 0 … ⌈duration · fps⌉ − 1`.
-    pub fn frame_times(&self, fps: f64) -> Result<Vec<f64>, SpecError> {
-        if !(fps.is_finite() && fps > 0.0) {
-            return Err(SpecError::new(
-                "fps",
-                format!("must be a finite number > 0, got {}", Num(fps)),
-            ));
-        }
+    /// The frame times `k / fps` of one cycle, `k = 0 … ⌈duration · fps⌉ − 1`, for a
+    /// finite `fps > 0`; `None` when they would be more than [`MAX_FRAMES`]. (The checked
+    /// form, naming `fps`, is [`Animation::frame_times`].)
+    pub fn try_frame_times(&self, fps: f64) -> Option<Vec<f64>> {
         let count = (self.duration * fps).ceil();
         if count > MAX_FRAMES as f64 {
-            let rule = format!("too high for this duration: more than {MAX_FRAMES} frames");
-            return Err(SpecError::new("fps", rule));
+            return None;
         }
-        Ok((0..count as usize).map(|k| k as f64 / fps).collect())
-    }
-
-    /// CSS `@keyframes` named `name` that move an element along one cycle: `translate`
-    /// (and `rotate`) keyframes, linear between them, placed by halving the cycle until the
-    /// straight moves between keyframes stay within [`CSS_POSITION_TOLERANCE`] of the
-    /// path's size of the animation (checked at 8 points of every piece), and at least
-    /// the path's [`Curve::resolution`] (a path of size 0 gets two keyframes). A comment gives
-    /// the `animation` declaration that plays it with this loop mode.
-    pub fn to_css_keyframes(&self, name: &str) -> Result<String, SpecError> {
-        let ident = name.len() <= 100
-            && name
-                .chars()
-                .next()
-                .is_some_and(|c| c.is_ascii_alphabetic() || c == '_')
-            && name
-                .chars()
-                .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
-        if !ident {
-            let rule =
-                "must be a CSS name: a letter or _, then letters, digits, - or _ (at most 100)";
-            return Err(SpecError::new("name", rule));
-        }
-        let d = self.duration;
-        let tol = self.path.relative_tolerance(CSS_POSITION_TOLERANCE);
-        let times = self.sample_times(d * (1.0 - 1e-12), tol);
-        let count = match self.looping {
-            LoopMode::Once => "1 forwards",
-            LoopMode::Repeat => "infinite",
-            LoopMode::Pingpong => "infinite alternate",
-        };
-        let mut css = format!(
-            "/* animation: {name} {}s linear {count}; */\n@keyframes {name} {{\n",
-            Num(d)
-        );
-        let mut state = Vec::with_capacity(7);
-        for &t in &times {
-            state.clear();
-            self.state_into(t, &mut state);
-            let pct = Num((100.0 * t / d * 1e4).round() / 1e4);
-            let r = |x: f64| Num((x * 1e4).round() / 1e4);
-            let transform = if self.path.dim() == 2 {
-                format!(
-                    "translate({}px, {}px) rotate({}rad)",
-                    r(state[0]),
-                    r(state[1]),
-                    r(state[2])
-                )
-            } else {
-                let q = DQuat::from_xyzw(state[3], state[4], state[5], state[6]);
-                let (axis, angle) = q.to_axis_angle();
-                format!(
-                    "translate3d({}px, {}px, {}px) rotate3d({}, {}, {}, {}rad)",
-                    r(state[0]),
-                    r(state[1]),
-                    r(state[2]),
-                    r(axis.x),
-                    r(axis.y),
-                    r(axis.z),
-                    r(angle)
-                )
-            };
-            css += &format!("  {pct}% {{ transform: {transform}; }}\n");
-        }
-        css += "}\n";
-        Ok(css)
+        Some((0..count as usize).map(|k| k as f64 / fps).collect())
     }
 
     /// Times from 0 to `end`, halving until the straight moves between consecutive times stay
@@ -890,23 +715,23 @@ impl Animation {
     pub(crate) fn sample_times(&self, end: f64, tol: f64) -> Vec<f64> {
         let tol = tol.max(self.path.resolution());
         let mut out = vec![0.0];
-        self.halve(0.0, end, tol, 0, &mut out);
+        let strays = &mut |a: f64, b: f64| {
+            let (pa, pb) = (self.position_at(a), self.position_at(b));
+            (1..8).any(|k| {
+                let s = k as f64 / 8.0;
+                self.position_at(a + (b - a) * s).distance(pa.lerp(pb, s)) > 0.9 * tol
+            })
+        };
+        halve_until(0.0, end, 18, strays, &mut |b| out.push(b));
         out
     }
 
-    fn halve(&self, a: f64, b: f64, tol: f64, depth: u32, out: &mut Vec<f64>) {
-        let (pa, pb) = (self.position_at(a), self.position_at(b));
-        let strays = (1..8).any(|k| {
-            let s = k as f64 / 8.0;
-            self.position_at(a + (b - a) * s).distance(pa.lerp(pb, s)) > 0.9 * tol
-        });
-        if strays && depth < 18 {
-            let m = 0.5 * (a + b);
-            self.halve(a, m, tol, depth + 1, out);
-            self.halve(m, b, tol, depth + 1, out);
-        } else {
-            out.push(b);
-        }
+    /// The channels that are tracks of their own: name, whether a scalar, the track.
+    pub fn track_channels(&self) -> impl Iterator<Item = (&str, bool, &Track)> {
+        self.channels.iter().filter_map(|c| match &c.values {
+            ChannelValues::Track(t) => Some((c.name.as_str(), c.scalar, t)),
+            ChannelValues::Path(_) => None,
+        })
     }
 
     /// The channels at time `t`: name, whether a scalar, and the value's components.
@@ -915,12 +740,16 @@ impl Animation {
         self.channels
             .iter()
             .map(|c| {
-                let v = c.curve.segments()[p.segment].eval(p.t);
-                (
-                    c.name.as_str(),
-                    c.scalar,
-                    v.to_array()[..c.curve.dim()].to_vec(),
-                )
+                let v = match &c.values {
+                    ChannelValues::Path(curve) => {
+                        let v = curve.segments()[p.segment].eval(p.t);
+                        v.to_array()[..curve.dim()].to_vec()
+                    }
+                    ChannelValues::Track(track) => {
+                        track.value_at(p.time)[..track.dim()].to_vec()
+                    }
+                };
+                (c.name.as_str(), c.scalar, v)
             })
             .collect()
     }

@@ -17,8 +17,8 @@
 //! `1e-12` of the curve's length (tested against closed forms at `1e-10`, loops and
 //! cusps included). Queries cost `O(log m + log pieces)`.
 
-use crate::curve::Curve;
-use crate::segment::{sort_breaks, Segment};
+use crate::geom::numeric::{gauss_legendre5, gauss_legendre8, solve_increasing, Tolerance};
+use crate::geom::segment::{sort_breaks, Segment};
 use glam::DVec3;
 
 /// The accuracy of each piece of the quadrature, relative to its segment's polygon length.
@@ -30,29 +30,9 @@ const MAX_DEPTH: u32 = 40;
 /// The most pieces one segment's quadrature splits into (a near-cusp takes a few dozen).
 const MAX_SPLITS: usize = 1 << 12;
 
-/// 8-point Gauss–Legendre nodes on [−1, 1] (positive half) and weights.
-const GL8_X: [f64; 4] = [
-    0.183_434_642_495_649_8,
-    0.525_532_409_916_329,
-    0.796_666_477_413_626_7,
-    0.960_289_856_497_536_3,
-];
-const GL8_W: [f64; 4] = [
-    0.362_683_783_378_362,
-    0.313_706_645_877_887_3,
-    0.222_381_034_453_374_5,
-    0.101_228_536_290_376_3,
-];
-
 /// `∫ₐᵇ |Q′(t)| dt` by 8-point Gauss–Legendre.
 pub fn gauss_length(seg: &Segment, a: f64, b: f64) -> f64 {
-    let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
-    let mut sum = 0.0;
-    for k in 0..4 {
-        let dx = h * GL8_X[k];
-        sum += GL8_W[k] * (seg.deriv(c - dx).length() + seg.deriv(c + dx).length());
-    }
-    sum * h
+    gauss_legendre8(|t| seg.deriv(t).length(), a, b)
 }
 
 /// The arc-length table of a curve: built once, queried in `O(log)`.
@@ -74,6 +54,7 @@ struct Node {
 }
 
 impl ArcTable {
+    /// The table of `segments`' arc length, integrated to [`ARC_ACCURACY`].
     pub fn new(segments: &[Segment]) -> Self {
         let mut table = ArcTable {
             seg_start: vec![0.0],
@@ -141,6 +122,71 @@ impl ArcTable {
         let k = nodes.partition_point(|n| n.s < s).clamp(1, nodes.len() - 1);
         (i, solve(&segments[i], nodes[k - 1], nodes[k], s))
     }
+
+    /// `count ≥ 2` points equally spaced along the curve of `segs` (closed or not), both
+    /// ends included, appended to `out` with `dim` coordinates each.
+    ///
+    /// The points are found in order, each from the last: a second-order step of the
+    /// inverse, `Δt = Δs/v − v′Δs²/(2v³)` (`v = |Q′|`), then one Newton correction with the
+    /// arc length of the short step by 5-point Gauss–Legendre. Where that would not be
+    /// safe (near zero speed, across a segment's end, or a correction that is not small),
+    /// the table's own search is used instead. Either way the spacing is within the
+    /// table's error bound.
+    pub fn sample_evenly_into(
+        &self,
+        segs: &[Segment],
+        closed: bool,
+        dim: usize,
+        count: usize,
+        out: &mut Vec<f64>,
+    ) {
+        let table = self;
+        let len = table.length();
+        let m = segs.len();
+        out.reserve(count * dim);
+        let push = |p: DVec3, out: &mut Vec<f64>| out.extend_from_slice(&p.to_array()[..dim]);
+        push(segs[0].bez.p0, out);
+        let step = len / (count - 1) as f64;
+        // The last point found: segment, local t, arc length from the start; and the
+        // table's piece that holds it.
+        let (mut i, mut t, mut s) = (0usize, 0.0f64, 0.0f64);
+        let mut piece = table.first[0];
+        for k in 1..count - 1 {
+            let target = step * k as f64;
+            while i + 1 < m && table.seg_start[i + 1] < target {
+                i += 1;
+                (t, s) = (0.0, table.seg_start[i]);
+                piece = table.first[i];
+            }
+            while piece + 2 < table.first[i + 1] && table.nodes[piece + 1].s < target {
+                piece += 1;
+            }
+            // Step from whichever is nearer below the target: the last point or the piece's start.
+            let Node { t: pt, s: ps, .. } = table.nodes[piece];
+            if ps > s {
+                (t, s) = (pt, ps);
+            }
+            let seg = &segs[i];
+            let next = step_along(
+                seg,
+                t,
+                target - s,
+                table.seg_start[i + 1] - table.seg_start[i],
+            );
+            t = match next {
+                Some(t1) => t1,
+                None => table.locate(segs, target).1,
+            };
+            s = target;
+            push(seg.eval(t), out);
+        }
+        let end = if closed {
+            segs[0].bez.p0
+        } else {
+            segs[m - 1].bez.p3
+        };
+        push(end, out);
+    }
 }
 
 /// The adaptive quadrature of one segment, appending the ends of accepted pieces.
@@ -188,7 +234,7 @@ fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
     if s >= sb {
         return tb;
     }
-    let (mut lo, mut hi) = (ta, tb);
+    let (lo, hi) = (ta, tb);
     let (h, u) = (sb - sa, (s - sa) / (sb - sa));
     let (va, vb) = (seg.deriv(ta).length(), seg.deriv(tb).length());
     let mut t = if va > 0.0 && vb > 0.0 {
@@ -204,161 +250,36 @@ fn solve(seg: &Segment, a: Node, b: Node, s: f64) -> f64 {
         t = ta + (tb - ta) * u;
     }
     let done = 1e-14 * (sb - sa);
-    for _ in 0..60 {
-        let f = sa + gauss_length(seg, ta, t) - s;
-        if f.abs() <= done {
-            return t;
-        }
-        if f < 0.0 {
-            lo = t;
-        } else {
-            hi = t;
-        }
-        let speed = seg.deriv(t).length();
-        let newton = t - f / speed;
-        let next = if speed > 0.0 && newton > lo && newton < hi {
-            // After this step the arc length is off by at most max|v′| f² / (2v²), where
-            // |v′| = |Q′·Q″| / |Q′| ≤ |Q″|, which is linear in t and so largest at an end of
-            // the step. Within half of `done`, the step is the answer, and checking it would
-            // cost another quadrature.
-            let q2 = seg.deriv2(t).length().max(seg.deriv2(newton).length());
-            if q2 * f * f <= done * speed * speed {
-                return newton;
-            }
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if (next - t).abs() <= 1e-16 * (1.0 + t.abs()) || hi - lo <= 1e-15 {
-            return next;
-        }
-        t = next;
-    }
-    t
+    // After a Newton step the arc length is off by at most max|v′| f² / (2v²), where
+    // |v′| = |Q′·Q″| / |Q′| ≤ |Q″|, which is linear in t and so largest at an end of the
+    // step: within half of `done`, the step is the answer, and checking it would cost
+    // another quadrature.
+    let tol = Tolerance {
+        value: done,
+        step_error: 0.5 * done,
+        step: 1e-16 * (1.0 + tb.abs()),
+        width: 1e-15,
+        iterations: 60,
+    };
+    let f = |t: f64| sa + gauss_length(seg, ta, t) - s;
+    let speed = |t: f64| seg.deriv(t).length();
+    let bound = |t: f64| seg.deriv2(t).length();
+    solve_increasing(f, speed, bound, t, (lo, hi), &tol).0
 }
 
-impl Curve {
-    /// The arc-length table, built on first use.
-    pub fn arc_table(&self) -> &ArcTable {
-        self.arc.get_or_init(|| ArcTable::new(self.segments()))
-    }
-
-    /// The curve's length.
-    pub fn length(&self) -> f64 {
-        self.arc_table().length()
-    }
-
-    /// Arc length from the start to `u` (clamped or wrapped as for `point_at`).
-    pub fn distance_at(&self, u: f64) -> f64 {
-        let (i, t) = self.locate(u);
-        self.arc_table().distance_at(self.segments(), i, t)
-    }
-
-    /// `s` clamped to `[0, length]` (open) or wrapped (closed).
-    pub fn normalize_distance(&self, s: f64) -> f64 {
-        let len = self.length();
-        if self.is_closed() && len > 0.0 {
-            s.rem_euclid(len)
-        } else {
-            s.max(0.0).min(len)
-        }
-    }
-
-    /// The `u` at arc length `s` from the start.
-    pub fn u_at_distance(&self, s: f64) -> f64 {
-        let s = self.normalize_distance(s);
-        let (i, t) = self.arc_table().locate(self.segments(), s);
-        self.u_of(i, t)
-    }
-
-    /// The point at arc length `s` from the start.
-    pub fn point_at_distance(&self, s: f64) -> DVec3 {
-        let s = self.normalize_distance(s);
-        let (i, t) = self.arc_table().locate(self.segments(), s);
-        self.segments()[i].eval(t)
-    }
-
-    /// `count ≥ 2` points equally spaced along the curve, both ends included, appended to
-    /// `out` with `dim` coordinates each.
-    ///
-    /// The points are found in order, each from the last: a second-order step of the
-    /// inverse, `Δt = Δs/v − v′Δs²/(2v³)` (`v = |Q′|`), then one Newton correction with the
-    /// arc length of the short step by 5-point Gauss–Legendre. Where that would not be
-    /// safe (near zero speed, across a segment's end, or a correction that is not small),
-    /// the table's own search is used instead. Either way the spacing is within the
-    /// table's error bound.
-    pub fn sample_evenly_into(&self, count: usize, out: &mut Vec<f64>) {
-        let table = self.arc_table();
-        let segs = self.segments();
-        let len = table.length();
-        let dim = self.dim();
-        let m = segs.len();
-        out.reserve(count * dim);
-        let push = |p: DVec3, out: &mut Vec<f64>| out.extend_from_slice(&p.to_array()[..dim]);
-        push(segs[0].bez.p0, out);
-        let step = len / (count - 1) as f64;
-        // The last point found: segment, local t, arc length from the start; and the
-        // table's piece that holds it.
-        let (mut i, mut t, mut s) = (0usize, 0.0f64, 0.0f64);
-        let mut piece = table.first[0];
-        for k in 1..count - 1 {
-            let target = step * k as f64;
-            while i + 1 < m && table.seg_start[i + 1] < target {
-                i += 1;
-                (t, s) = (0.0, table.seg_start[i]);
-                piece = table.first[i];
-            }
-            while piece + 2 < table.first[i + 1] && table.nodes[piece + 1].s < target {
-                piece += 1;
-            }
-            // Step from whichever is nearer below the target: the last point or the piece's start.
-            let Node { t: pt, s: ps, .. } = table.nodes[piece];
-            if ps > s {
-                (t, s) = (pt, ps);
-            }
-            let seg = &segs[i];
-            let next = step_along(
-                seg,
-                t,
-                target - s,
-                table.seg_start[i + 1] - table.seg_start[i],
-            );
-            t = match next {
-                Some(t1) => t1,
-                None => table.locate(segs, target).1,
-            };
-            s = target;
-            push(seg.eval(t), out);
-        }
-        let end = if self.is_closed() {
-            segs[0].bez.p0
-        } else {
-            segs[m - 1].bez.p3
-        };
-        push(end, out);
-    }
-}
-
-/// 5-point Gauss–Legendre nodes (positive half, centre first) and weights.
-const GL5_X: [f64; 3] = [0.0, 0.538_469_310_105_683_1, 0.906_179_845_938_664];
-const GL5_W: [f64; 3] = [
-    0.568_888_888_888_888_9,
-    0.478_628_670_499_366_5,
-    0.236_926_885_056_189_1,
-];
-
+/// `∫ₐᵇ |Q′(t)| dt` by 5-point Gauss–Legendre, for short steps.
 fn gauss5_length(seg: &Segment, a: f64, b: f64) -> f64 {
-    let (c, h) = (0.5 * (a + b), 0.5 * (b - a));
-    let mut sum = GL5_W[0] * seg.deriv(c).length();
-    for k in 1..3 {
-        let dx = h * GL5_X[k];
-        sum += GL5_W[k] * (seg.deriv(c - dx).length() + seg.deriv(c + dx).length());
-    }
-    sum * h
+    gauss_legendre5(|t| seg.deriv(t).length(), a, b)
 }
 
 /// The `t` at arc length `ds` past `t0` in `seg` (whose length is `seg_len`), or `None`
 /// where the fast step is not safe.
+///
+/// Not [`solve_increasing`]: this is a predictor and at most four unbracketed corrections,
+/// which gives up (`None`) rather than bisect, the caller then taking the bracketed solve of
+/// the table ([`ArcTable::locate`]); and it ends on the corrected step's end, where the
+/// solver ends on the point it evaluated. Made one, the even spacing would need more
+/// quadratures per point or be less accurate.
 fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
     let d0 = seg.deriv(t0);
     let v0 = d0.length();
@@ -402,16 +323,7 @@ fn step_along(seg: &Segment, t0: f64, ds: f64, seg_len: f64) -> Option<f64> {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::basis::Basis;
-
-    #[test]
-    fn gauss_legendre_weights_sum_to_two_and_integrate_degree_15() {
-        let w: f64 = GL8_W.iter().sum::<f64>() * 2.0;
-        assert!((w - 2.0).abs() < 1e-15);
-        // ∫₋₁¹ x¹⁴ dx = 2/15.
-        let s: f64 = (0..4).map(|k| 2.0 * GL8_W[k] * GL8_X[k].powi(14)).sum();
-        assert!((s - 2.0 / 15.0).abs() < 1e-15);
-    }
+    use crate::geom::basis::Basis;
 
     #[test]
     fn a_straight_segment_is_its_chord() {

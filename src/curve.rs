@@ -10,16 +10,12 @@
 //! * 2D curves are stored with `z = 0`; `dim` says how many coordinates go out.
 
 use crate::arclen::ArcTable;
-use crate::cubic::CubicBez;
-use crate::error::{finite, SpecError};
-use crate::kinds::{self, check_count};
-use crate::nearest::nearest_on_cubic;
-use crate::number::Num;
-use crate::scale::{self, exponent, ldexp, ldexp3};
-use crate::segment::Segment;
-use crate::spec::{CurveSpec, Kind, MAX_POINTS};
+use crate::geom::cubic::CubicBez;
+use crate::geom::nearest::nearest_on_cubic;
+use crate::geom::scale::{self, exponent, ldexp, ldexp3};
+use crate::geom::segment::Segment;
+use crate::kinds::{self, Kind};
 use glam::DVec3;
-use std::cell::OnceCell;
 
 /// The largest coordinate magnitude accepted, so that squared distances cannot overflow.
 pub const MAX_COORDINATE: f64 = 1e100;
@@ -38,18 +34,46 @@ pub const CONTINUITY_TOLERANCE: f64 = 1e-9;
 /// thousand over the rounding.
 pub const ROUNDING_FLOOR: f64 = 1e-12;
 
-/// A spline curve, built and validated from a [`CurveSpec`].
+/// Where a curve keeps its arc table, built on first use: a `std::sync::OnceLock`, so that
+/// curves are `Send + Sync`, except on wasm32 without the `atomics` feature, where no memory
+/// is shared between threads and a `OnceCell` does the same in 0.4 KB less of the download.
+#[cfg(not(all(target_arch = "wasm32", not(target_feature = "atomics"))))]
+type ArcCell = std::sync::OnceLock<ArcTable>;
+
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+#[derive(Clone, Debug)]
+struct ArcCell(std::cell::OnceCell<ArcTable>);
+
+// SAFETY: wasm32 without the `atomics` feature runs one thread: nothing is ever shared.
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+unsafe impl Sync for ArcCell {}
+
+#[cfg(all(target_arch = "wasm32", not(target_feature = "atomics")))]
+impl ArcCell {
+    fn new() -> Self {
+        ArcCell(std::cell::OnceCell::new())
+    }
+
+    fn get_or_init(&self, f: impl FnOnce() -> ArcTable) -> &ArcTable {
+        self.0.get_or_init(f)
+    }
+}
+
+/// A spline curve: segments over `u ∈ [0, 1]`, built by a typed constructor
+/// ([`Curve::catmull_rom`] and the like) or from a spec ([`Curve::new`]).
 #[derive(Clone, Debug)]
 pub struct Curve {
     kind: Kind,
     dim: usize,
     closed: bool,
+    /// The kind's options, for curves of the same kind through other values ([`Curve::keyed`]).
+    options: Options,
     segments: Vec<Segment>,
     size: f64,
     /// The largest coordinate magnitude of the control points.
     magnitude: f64,
     /// The arc-length table, built on first use (see [`crate::arclen`]).
-    pub(crate) arc: OnceCell<ArcTable>,
+    arc: ArcCell,
 }
 
 /// The continuity class of a joint, from strongest to weakest.
@@ -68,6 +92,7 @@ pub enum Continuity {
 }
 
 impl Continuity {
+    /// `"none"`, `"C0"`, `"G1"`, `"C1"` or `"C2"`.
     pub fn name(self) -> &'static str {
         match self {
             Continuity::None => "none",
@@ -84,178 +109,227 @@ impl Continuity {
 pub struct Joint {
     /// Joint `k` lies between segments `k − 1` and `k`; joint 0 is a closed curve's seam.
     pub joint: usize,
+    /// The distance between the segments' ends.
     pub position: f64,
+    /// The length of the jump in `dQ/dt`.
     pub first: f64,
+    /// The length of the jump in `d²Q/dt²`.
     pub second: f64,
+    /// The continuity class these jumps make (see [`CONTINUITY_TOLERANCE`]).
     pub class: Continuity,
 }
 
-/// `x` as a coordinate: finite and within ±[`MAX_COORDINATE`], or an error naming `field`.
-pub fn coordinate(field: &str, x: f64) -> Result<f64, SpecError> {
-    finite(field, x)?;
-    if x.abs() > MAX_COORDINATE {
-        return Err(SpecError::new(
-            field,
-            format!("must be within ±{}, got {}", Num(MAX_COORDINATE), Num(x)),
-        ));
-    }
-    Ok(x)
+/// Catmull-Rom's options: the knot exponent `alpha` (0 uniform, 0.5 centripetal, 1
+/// chordal) and the cardinal `tension` (tangents scaled by `1 − tension`). The default is the
+/// uniform spline at tension 0.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct CatmullRom {
+    /// The knot exponent, in `[0, 1]`.
+    pub alpha: f64,
+    /// The tension, in `[-1, 1]`.
+    pub tension: f64,
 }
 
-/// The `dim`-coordinate points of a spec, one after another, as vectors: checked finite and
-/// within ±[`MAX_COORDINATE`].
-fn vectors(field: &str, flat: &[f64], dim: usize) -> Result<Vec<DVec3>, SpecError> {
-    if flat.len() % dim != 0 {
-        let rule = format!("must hold {dim} numbers per point, got {}", flat.len());
-        return Err(SpecError::new(field, rule));
+/// Checks a constructor's precondition `ok`, panicking with `rule` when it is broken. Only
+/// natively: in the wasm the spec reader has checked every rule before, and a broken one
+/// would trap there anyway (`panic = "abort"`), so the check would be bytes of the download
+/// that never act.
+#[inline]
+fn precondition(ok: bool, rule: &'static str) {
+    if cfg!(not(target_arch = "wasm32")) && !ok {
+        panic!("{rule}")
     }
-    let mut out = Vec::with_capacity(flat.len() / dim);
-    for (i, p) in flat.chunks_exact(dim).enumerate() {
-        let mut v = [0.0; 3];
-        for (j, &x) in p.iter().enumerate() {
-            // Named only on failure: building the name for every coordinate is slow.
-            v[j] = if x.is_finite() && x.abs() <= MAX_COORDINATE {
-                x
-            } else {
-                coordinate(&format!("{field}[{i}][{j}]"), x)?
-            };
+}
+
+/// The typed constructors' `dim`: 2 when every `z` is 0, else 3.
+fn dim_of(points: &[DVec3]) -> usize {
+    if points.iter().all(|p| p.z == 0.0) {
+        2
+    } else {
+        3
+    }
+}
+
+/// The options of the kinds that have them: a B-spline's `clamped` (default true) and
+/// Catmull-Rom's [`CatmullRom`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) struct Options {
+    pub clamped: bool,
+    pub catmull_rom: CatmullRom,
+}
+
+impl Default for Options {
+    fn default() -> Self {
+        Options {
+            clamped: true,
+            catmull_rom: CatmullRom::default(),
         }
-        out.push(DVec3::from_array(v));
     }
-    Ok(out)
 }
 
+/// The typed constructors: each builds the curve of one kind through `points` (2D points
+/// have `z = 0`, and the curve's [`Curve::dim`] is then 2, else 3; [`Curve::with_dim`] sets
+/// it). They cannot fail; their precondition is the kind's point count
+/// ([`Kind::segment_count`] is `Some`), and they panic without it. Coordinates are expected
+/// finite and within ±[`MAX_COORDINATE`] (beyond, distances may overflow); the spec reader
+/// ([`Curve::new`]) checks all of this and says which field breaks which rule.
 impl Curve {
-    /// Build the curve a spec describes, or say which field breaks which rule.
-    pub fn new(spec: &CurveSpec) -> Result<Curve, SpecError> {
-        let dim = spec.dim;
-        if !(2..=3).contains(&dim) {
-            let rule = format!("must have 2 or 3 coordinates, got {dim}");
-            return Err(SpecError::new("points[0]", rule));
-        }
-        // A spec built in Rust rather than read: counted here, before anything is built.
-        let n = spec.points.len() / dim;
-        if n > MAX_POINTS {
-            let rule = format!("at most {MAX_POINTS} points, got {n}");
-            return Err(SpecError::new("points", rule));
-        }
-        let points = vectors("points", &spec.points, dim)?;
-        let tangents = match (spec.kind, &spec.tangents) {
-            (Kind::Hermite, None) => {
-                return Err(SpecError::new(
-                    "tangents",
-                    "hermite needs one tangent per point",
-                ))
-            }
-            (Kind::Hermite, Some(t)) if t.len() != spec.points.len() => {
-                let rule = format!(
-                    "must have one tangent per point ({n}), got {}",
-                    t.len() / dim
-                );
-                return Err(SpecError::new("tangents", rule));
-            }
-            (Kind::Hermite, Some(t)) => Some(vectors("tangents", t, dim)?),
-            _ => None,
-        };
-        Curve::from_vectors(spec, &points, tangents.as_deref(), dim)
+    /// Straight segments between consecutive points; closed adds the one back to the first.
+    pub fn linear(points: &[DVec3], closed: bool) -> Curve {
+        Curve::of_kind(
+            Kind::Linear,
+            points,
+            &[],
+            closed,
+            Options::default(),
+            dim_of(points),
+        )
     }
 
-    /// The curve of `spec`'s kind and options through `points`, vectors already checked,
-    /// of which `dim` coordinates count (1 to 3: animation channels use 1). `tangents` is
-    /// required for hermite; `spec.points` and `spec.tangents` are not read.
-    pub fn from_vectors(
-        spec: &CurveSpec,
+    /// Hermite segments through `points`, with one tangent per point (per unit of the
+    /// segment's own `t`).
+    ///
+    /// # Panics
+    /// When `tangents` and `points` differ in length, or the count is too small.
+    pub fn hermite(points: &[DVec3], tangents: &[DVec3], closed: bool) -> Curve {
+        Curve::of_kind(
+            Kind::Hermite,
+            points,
+            tangents,
+            closed,
+            Options::default(),
+            dim_of(points),
+        )
+    }
+
+    /// A chain of cubic Béziers, `V0 V1 V2 V3=W0 W1 …`: `3m + 1` points, or `3m` closed (the
+    /// last segment ends on the first point).
+    pub fn bezier(points: &[DVec3], closed: bool) -> Curve {
+        Curve::of_kind(
+            Kind::Bezier,
+            points,
+            &[],
+            closed,
+            Options::default(),
+            dim_of(points),
+        )
+    }
+
+    /// The uniform cubic B-spline over the de Boor `points`; `clamped` repeats each end of
+    /// an open spline three times, so that the curve meets it.
+    pub fn bspline(points: &[DVec3], closed: bool, clamped: bool) -> Curve {
+        let options = Options {
+            clamped,
+            ..Options::default()
+        };
+        Curve::of_kind(Kind::BSpline, points, &[], closed, options, dim_of(points))
+    }
+
+    /// The Catmull-Rom spline through `points` with `options` (see [`CatmullRom`]; the
+    /// ranges are a precondition, checked by the spec reader).
+    pub fn catmull_rom(points: &[DVec3], options: CatmullRom, closed: bool) -> Curve {
+        let options = Options {
+            catmull_rom: options,
+            ..Options::default()
+        };
+        Curve::of_kind(
+            Kind::CatmullRom,
+            points,
+            &[],
+            closed,
+            options,
+            dim_of(points),
+        )
+    }
+
+    /// The natural C2 spline through `points` (zero curvature at the ends of an open one).
+    pub fn natural(points: &[DVec3], closed: bool) -> Curve {
+        Curve::of_kind(
+            Kind::Natural,
+            points,
+            &[],
+            closed,
+            Options::default(),
+            dim_of(points),
+        )
+    }
+
+    /// The curve of `kind` through `points` (`tangents`: hermite's), with `dim` coordinates
+    /// going out. One body for every kind, which the
+    /// constructors and the spec reader share.
+    pub(crate) fn of_kind(
+        kind: Kind,
         points: &[DVec3],
-        tangents: Option<&[DVec3]>,
+        tangents: &[DVec3],
+        closed: bool,
+        options: Options,
         dim: usize,
-    ) -> Result<Curve, SpecError> {
-        let n = points.len();
-        let closed = spec.closed;
-        if closed {
-            check_count(n, n >= 3, "a closed curve needs at least 3 points")?;
-        }
-        let segments = match spec.kind {
-            Kind::Linear => {
-                check_count(n, n >= 2, "linear needs at least 2 points")?;
-                kinds::linear::segments(points, closed)
-            }
+    ) -> Curve {
+        let Options {
+            clamped,
+            catmull_rom: CatmullRom { alpha, tension },
+        } = options;
+        let fits = kind.segment_count(points.len(), closed, clamped).is_some();
+        precondition(fits, "a point count the kind takes (Kind::segment_count)");
+        let segments = match kind {
+            Kind::Linear => kinds::linear::segments(points, closed),
             Kind::Hermite => {
-                check_count(n, n >= 2, "hermite needs at least 2 points")?;
-                let d =
-                    tangents.ok_or_else(|| SpecError::new("tangents", "hermite needs tangents"))?;
-                kinds::hermite::segments(points, d, closed)
+                precondition(tangents.len() == points.len(), "one tangent per point");
+                kinds::hermite::segments(points, tangents, closed)
             }
-            Kind::Bezier => {
-                if closed {
-                    check_count(n, n % 3 == 0, "a closed bezier chain needs 3m points")?;
-                } else {
-                    check_count(
-                        n,
-                        n >= 4 && (n - 1) % 3 == 0,
-                        "bezier needs 3m + 1 points (4, 7, 10, …)",
-                    )?;
-                }
-                kinds::bezier::segments(points, closed)
-            }
-            Kind::BSpline => {
-                let clamped = spec.clamped.unwrap_or(true);
-                if clamped {
-                    check_count(n, n >= 2, "a clamped bspline needs at least 2 points")?;
-                } else {
-                    check_count(n, n >= 4, "an unclamped bspline needs at least 4 points")?;
-                }
-                kinds::bspline::segments(points, closed, clamped)
-            }
-            Kind::CatmullRom => {
-                check_count(n, n >= 2, "catmull-rom needs at least 2 points")?;
-                let alpha = finite("alpha", spec.alpha.unwrap_or(0.0))?;
-                if !(0.0..=1.0).contains(&alpha) {
-                    return Err(SpecError::new(
-                        "alpha",
-                        format!("must be in [0, 1], got {}", Num(alpha)),
-                    ));
-                }
-                let tension = finite("tension", spec.tension.unwrap_or(0.0))?;
-                if !(-1.0..=1.0).contains(&tension) {
-                    return Err(SpecError::new(
-                        "tension",
-                        format!("must be in [-1, 1], got {}", Num(tension)),
-                    ));
-                }
-                kinds::catmull_rom::segments(points, closed, alpha, tension)
-            }
-            Kind::Natural => {
-                check_count(n, n >= 2, "natural needs at least 2 points")?;
-                kinds::natural::segments(points, closed)
-            }
+            Kind::Bezier => kinds::bezier::segments(points, closed),
+            Kind::BSpline => kinds::bspline::segments(points, closed, clamped),
+            Kind::CatmullRom => kinds::catmull_rom::segments(points, closed, alpha, tension),
+            Kind::Natural => kinds::natural::segments(points, closed),
         };
-        Ok(Curve::from_segments(spec.kind, dim, closed, segments))
+        let mut curve = Curve::from_segments(kind, dim, closed, segments);
+        curve.options = options;
+        curve
     }
 
-    /// A curve from segments already built (e.g. by [`Curve::new`]).
+    /// A curve of this one's kind and options through other values, one per point of this
+    /// curve (an animation's rotations and channels), with `dim` coordinates going out.
+    /// Hermite, which has no tangents for them, gives them Catmull-Rom's.
+    pub(crate) fn keyed(&self, values: &[DVec3], dim: usize) -> Curve {
+        let kind = match self.kind {
+            Kind::Hermite => Kind::CatmullRom,
+            k => k,
+        };
+        Curve::of_kind(kind, values, &[], self.closed, self.options, dim)
+    }
+
+    /// The same curve with `dim` coordinates going out (1 to 3: animation channels use 1);
+    /// only the output changes, and in 2D the sign of [`Curve::curvature_at`].
+    pub fn with_dim(mut self, dim: usize) -> Curve {
+        self.dim = dim;
+        self
+    }
+
+    /// A curve from segments already built.
+    ///
+    /// # Panics
+    /// When `segments` is empty: every curve has at least one.
     pub fn from_segments(kind: Kind, dim: usize, closed: bool, segments: Vec<Segment>) -> Curve {
+        precondition(!segments.is_empty(), "a curve has at least one segment");
         let (lo, hi) = segments
             .iter()
             .flat_map(|s| s.bez.to_array())
             .fold((DVec3::INFINITY, DVec3::NEG_INFINITY), |(lo, hi), p| {
                 (lo.min(p), hi.max(p))
             });
-        let (size, magnitude) = if segments.is_empty() {
-            (0.0, 0.0)
-        } else {
-            (lo.distance(hi), lo.abs().max(hi.abs()).max_element())
-        };
         Curve {
             kind,
             dim,
             closed,
+            options: Options::default(),
             segments,
-            size,
-            magnitude,
-            arc: OnceCell::new(),
+            size: lo.distance(hi),
+            magnitude: lo.abs().max(hi.abs()).max_element(),
+            arc: ArcCell::new(),
         }
     }
 
+    /// The kind the curve was built as.
     pub fn kind(&self) -> Kind {
         self.kind
     }
@@ -265,14 +339,17 @@ impl Curve {
         self.dim
     }
 
+    /// Whether the curve loops back to its first point.
     pub fn is_closed(&self) -> bool {
         self.closed
     }
 
+    /// How many segments: `m`.
     pub fn segment_count(&self) -> usize {
         self.segments.len()
     }
 
+    /// The segments, in order of `u`.
     pub fn segments(&self) -> &[Segment] {
         &self.segments
     }
@@ -324,13 +401,17 @@ impl Curve {
         self.segments[i].eval(t)
     }
 
-    /// `dQ/dt` (order 1) or `d²Q/dt²` (order 2) of the segment that holds `u`.
-    pub fn derivative_at(&self, u: f64, order: u8) -> DVec3 {
+    /// `dQ/dt` at `u`: the derivative in the local `t` of the segment that holds `u` (see
+    /// the module's conventions for joints).
+    pub fn deriv(&self, u: f64) -> DVec3 {
         let (i, t) = self.locate(u);
-        match order {
-            1 => self.segments[i].deriv(t),
-            _ => self.segments[i].deriv2(t),
-        }
+        self.segments[i].deriv(t)
+    }
+
+    /// `d²Q/dt²` at `u`, as for [`Curve::deriv`].
+    pub fn deriv2(&self, u: f64) -> DVec3 {
+        let (i, t) = self.locate(u);
+        self.segments[i].deriv2(t)
     }
 
     /// The curvature vector `κ N = (Q′ × Q″) × Q′ / |Q′|⁴` at `u` (zero where the speed is).
@@ -436,28 +517,6 @@ impl Curve {
         }
     }
 
-    /// The SVG path data of the curve as exact cubic Béziers: `M x y C x1 y1 x2 y2 x y …`,
-    /// closed curves ending in `Z`. 2D curves only (`None` in 3D). Numbers are written in
-    /// the shortest form that reads back to the same f64.
-    pub fn to_svg_path(&self) -> Option<String> {
-        if self.dim != 2 {
-            return None;
-        }
-        let v = self.to_bezier();
-        let mut d = format!("M{} {}", Num(v[0].x), Num(v[0].y));
-        for c in v[1..].chunks(3) {
-            d += " C";
-            for (k, p) in c.iter().enumerate() {
-                let sep = if k == 0 { "" } else { " " };
-                d += &format!("{sep}{} {}", Num(p.x), Num(p.y));
-            }
-        }
-        if self.closed {
-            d += " Z";
-        }
-        Some(d)
-    }
-
     /// The segment holding `u` as a Bézier cubic, and the local `t`.
     pub fn bezier_at(&self, u: f64) -> (CubicBez, f64) {
         let (i, t) = self.locate(u);
@@ -506,9 +565,56 @@ impl Curve {
             .collect()
     }
 
+    /// The arc-length table, built on first use.
+    pub fn arc_table(&self) -> &ArcTable {
+        self.arc.get_or_init(|| ArcTable::new(&self.segments))
+    }
+
+    /// The curve's length.
+    pub fn length(&self) -> f64 {
+        self.arc_table().length()
+    }
+
+    /// Arc length from the start to `u` (clamped or wrapped as for `point_at`).
+    pub fn distance_at(&self, u: f64) -> f64 {
+        let (i, t) = self.locate(u);
+        self.arc_table().distance_at(self.segments(), i, t)
+    }
+
+    /// `s` clamped to `[0, length]` (open) or wrapped (closed).
+    pub fn normalize_distance(&self, s: f64) -> f64 {
+        let len = self.length();
+        if self.is_closed() && len > 0.0 {
+            s.rem_euclid(len)
+        } else {
+            s.max(0.0).min(len)
+        }
+    }
+
+    /// The `u` at arc length `s` from the start.
+    pub fn u_at_distance(&self, s: f64) -> f64 {
+        let s = self.normalize_distance(s);
+        let (i, t) = self.arc_table().locate(self.segments(), s);
+        self.u_of(i, t)
+    }
+
+    /// The point at arc length `s` from the start.
+    pub fn point_at_distance(&self, s: f64) -> DVec3 {
+        let s = self.normalize_distance(s);
+        let (i, t) = self.arc_table().locate(self.segments(), s);
+        self.segments()[i].eval(t)
+    }
+
+    /// `count ≥ 2` points equally spaced along the curve, both ends included, appended to
+    /// `out` with `dim` coordinates each (see [`ArcTable::sample_evenly_into`]).
+    pub fn sample_evenly_into(&self, count: usize, out: &mut Vec<f64>) {
+        self.arc_table()
+            .sample_evenly_into(&self.segments, self.closed, self.dim, count, out);
+    }
+
     /// The `u` of the curve point nearest to `p`, and the distance: exact by construction,
     /// each segment's candidates being the roots of the quintic `(Q − p)·Q′` and its ends
-    /// (see [`crate::nearest`]). The distance `d` returned is that of `Q(u)` and satisfies
+    /// (see [`crate::geom::nearest`]). The distance `d` returned is that of `Q(u)` and satisfies
     /// `d² ≤ d_min² + NEAREST_ACCURACY · S²` with `NEAREST_ACCURACY = 2⁻³⁸ ≈ 3.6e-12` and `S`
     /// the farthest Bézier control point, from `p`, of the segment holding the nearest point
     /// (`S ≤ d_min + size()`): so `d − d_min ≤ 2⁻³⁸ S² / (d + d_min)`. Any finite `p` is

@@ -4,22 +4,25 @@
 //! Every ease is written once, over [`Dual`] numbers, so its derivative (the speed
 //! profile) comes with its value and cannot disagree with it.
 
-use crate::data::{self, Data};
-use crate::error::SpecError;
-use crate::number::Num;
+use crate::geom::numeric::{solve_increasing, Tolerance};
+use crate::spring::Spring;
 use std::f64::consts::{FRAC_PI_2, PI, TAU};
 
 /// A value and its derivative with respect to `τ`: forward-mode differentiation.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Dual {
+    /// The value.
     pub v: f64,
+    /// The derivative.
     pub d: f64,
 }
 
 impl Dual {
+    /// The value `v` with derivative `d`.
     pub const fn new(v: f64, d: f64) -> Self {
         Dual { v, d }
     }
+    /// A constant: derivative 0.
     pub const fn constant(v: f64) -> Self {
         Dual { v, d: 0.0 }
     }
@@ -84,23 +87,36 @@ impl std::ops::Neg for Dual {
 /// Robert Penner's easing families.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Family {
+    /// `τ²`.
     Quad,
+    /// `τ³`.
     Cubic,
+    /// `τ⁴`.
     Quart,
+    /// `τ⁵`.
     Quint,
+    /// `1 − cos(πτ/2)`.
     Sine,
+    /// `2^(10(τ − 1))`.
     Expo,
+    /// `1 − √(1 − τ²)`.
     Circ,
+    /// Overshooting back first (Penner's `s = 1.70158`).
     Back,
+    /// A decaying spring (period 0.3).
     Elastic,
+    /// Bounces (Penner's four arcs).
     Bounce,
 }
 
 /// Which end of the motion a Penner ease shapes.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Mode {
+    /// The family's curve.
     In,
+    /// Mirrored: `1 − f(1 − τ)`.
     Out,
+    /// The first half in, the second out.
     InOut,
 }
 
@@ -116,17 +132,48 @@ pub enum Ease {
     /// Constant acceleration over the first fraction `a` of the time, cruise, constant
     /// deceleration over the last `d`; the velocity is continuous (Parent, *Computer
     /// Animation*, §3.2.4).
-    Accelerate { a: f64, d: f64 },
+    Accelerate {
+        /// The fraction of the time spent accelerating.
+        a: f64,
+        /// The fraction spent decelerating (`a + d ≤ 1`).
+        d: f64,
+    },
     /// Sinusoidal ease-in to `k1`, constant speed, sinusoidal ease-out from `k2` (Parent,
     /// *Computer Animation*, §3.2.4), velocity continuous.
-    SineCruise { k1: f64, k2: f64 },
+    SineCruise {
+        /// The end of the ease-in (`0 ≤ k1 ≤ k2 ≤ 1`).
+        k1: f64,
+        /// The start of the ease-out.
+        k2: f64,
+    },
     /// CSS's `cubic-bezier(x1, y1, x2, y2)`: the Bézier from (0, 0) to (1, 1), `y` at the
     /// parameter whose `x` is `τ`, solved to 1e-12.
-    CubicBezier { x1: f64, y1: f64, x2: f64, y2: f64 },
+    CubicBezier {
+        /// The first control point's time, in `[0, 1]`.
+        x1: f64,
+        /// Its value.
+        y1: f64,
+        /// The second control point's time, in `[0, 1]`.
+        x2: f64,
+        /// Its value.
+        y2: f64,
+    },
     /// CSS's `steps(n)` (jump-end): `⌊nτ⌋ / n`.
     Steps(u32),
     /// A Penner ease with his constants.
     Penner(Family, Mode),
+    /// A damped spring from 0 toward 1 ([`Spring`], solved exactly), at `τ · seconds` of
+    /// its own time: `Some(seconds)` for a spring whose constants are per second (an
+    /// animation or a track stretch sets `seconds` to its duration, see
+    /// [`Ease::with_duration`]; 1 until then), `None` for one whose time unit is the
+    /// duration itself (`{ bounce, settle }`). At `τ = 1` the ease is 1: a spring that has
+    /// not settled by then jumps the rest of the way.
+    Spring {
+        /// The oscillator.
+        spring: Spring,
+        /// Seconds per unit of `τ`, or `None`: `τ` itself.
+        seconds: Option<f64>,
+    },
 }
 
 const BACK_S: f64 = 1.701_58;
@@ -186,6 +233,10 @@ impl Ease {
             Ease::CubicBezier { y1, y2, .. } => {
                 (0.0..=1.0).contains(y1) && (0.0..=1.0).contains(y2)
             }
+            // At least critically damped, released toward the target: x′ ≥ 0 throughout.
+            Ease::Spring { spring, .. } => {
+                spring.damping_ratio() >= 1.0 && spring.velocity >= 0.0
+            }
             _ => true,
         }
     }
@@ -200,8 +251,29 @@ impl Ease {
             Ease::CubicBezier { x1, y1, x2, y2 } => cubic_bezier(t, x1, y1, x2, y2),
             Ease::Steps(n) => Dual::constant((t.v * n as f64).floor() / n as f64),
             Ease::Penner(family, mode) => penner(family, mode, t),
+            Ease::Spring { spring, seconds } => {
+                let k = seconds.unwrap_or(1.0);
+                let (x, dx) = spring.eval(t.v * k);
+                Dual::new(x, dx * k * t.d)
+            }
         }
     }
+
+    /// The same ease for an animation or stretch of `duration` seconds: a spring whose
+    /// constants are per second runs for that long; every other ease is unit-free.
+    pub fn with_duration(self, duration: f64) -> Ease {
+        match self {
+            Ease::Spring {
+                spring,
+                seconds: Some(_),
+            } => Ease::Spring {
+                spring,
+                seconds: Some(duration),
+            },
+            e => e,
+        }
+    }
+
 }
 
 fn accelerate(t: Dual, a: f64, d: f64) -> Dual {
@@ -280,36 +352,27 @@ impl CubicEase {
     /// The `s ∈ [lo, 1]` with `|x(s) − τ| ≤ 1e-15`, starting from `s0`: `x` is monotone for
     /// `x1, x2 ∈ [0, 1]`, so Newton's method, with bisection of the bracket as the fallback.
     fn solve(self, tau: f64, lo: f64, s0: f64) -> f64 {
-        let (mut lo, mut hi, mut s) = (lo, 1.0, s0);
-        for _ in 0..100 {
-            let f = self.x.at(s) - tau;
-            if f.abs() <= 1e-15 {
-                break;
-            }
-            if f < 0.0 {
-                lo = s;
-            } else {
-                hi = s;
-            }
-            let d = self.x.slope(s);
-            let newton = s - f / d;
-            if d > 0.0 && newton > lo && newton < hi {
-                // After the step |x(s) − τ| ≤ max|x″| f² / (2x′²), the max over the step
-                // (x″ is linear, so at one of its ends): within half the tolerance, the step
-                // is the answer without another evaluation.
-                let x2 = self.x.second(s).abs().max(self.x.second(newton).abs());
-                if x2 * f * f <= 1e-15 * d * d {
-                    return newton;
-                }
-                s = newton;
-            } else {
-                s = 0.5 * (lo + hi);
-            }
-            if hi - lo <= 1e-15 {
-                break;
-            }
-        }
-        s
+        // After a Newton step |x(s) − τ| ≤ max|x″| f² / (2x′²), the max over the step (x″
+        // is linear, so at one of its ends): within half the tolerance, the step is the
+        // answer without another evaluation.
+        let tol = Tolerance {
+            value: 1e-15,
+            step_error: 0.5e-15,
+            step: 0.0,
+            width: 1e-15,
+            iterations: 100,
+        };
+        let x = self.x;
+        let f = |s: f64| x.at(s) - tau;
+        solve_increasing(
+            f,
+            |s| x.slope(s),
+            |s| x.second(s).abs(),
+            s0,
+            (lo, 1.0),
+            &tol,
+        )
+        .0
     }
 
     /// The ease at `t` from the solution `s`, with `dy/dτ = y′(s) / x′(s)` chained onto
@@ -443,181 +506,21 @@ impl Ease {
         Some(Ease::Penner(family, mode))
     }
 
-    /// Build and check the object forms.
-    fn from_object(key: &str, values: &[f64]) -> Result<Ease, String> {
-        let finite = values.iter().all(|v| v.is_finite());
-        let want = |n: usize| {
-            if values.len() == n && finite {
-                Ok(())
-            } else {
-                Err(format!("{key}: must be {n} finite number(s)"))
+    /// The ease's name, for the eases that have one ([`Ease::try_from_name`]'s inverse).
+    pub fn name(&self) -> Option<String> {
+        match *self {
+            Ease::Linear => Some("linear".into()),
+            Ease::Sine => Some("sine".into()),
+            Ease::Smoothstep => Some("smoothstep".into()),
+            Ease::Penner(family, mode) => {
+                let f = FAMILIES.iter().find(|(_, g)| *g == family)?.0;
+                let m = ["in", "out", "in-out"][mode as usize];
+                Some(format!("{f}-{m}"))
             }
-        };
-        let unit = |name: &str, v: f64| {
-            if (0.0..=1.0).contains(&v) {
-                Ok(v)
-            } else {
-                Err(format!("{name}: must be in [0, 1], got {}", Num(v)))
-            }
-        };
-        match key {
-            "accelerate" => {
-                let [a, d] = [values[0], values[1]];
-                let (a, d) = (unit("accelerate", a)?, unit("decelerate", d)?);
-                if a + d > 1.0 {
-                    return Err(format!("accelerate + decelerate must be at most 1, got {}", Num(a + d)));
-                }
-                Ok(Ease::Accelerate { a, d })
-            }
-            "sineCruise" => {
-                want(2)?;
-                let (k1, k2) = (unit("sineCruise[0]", values[0])?, unit("sineCruise[1]", values[1])?);
-                if k1 > k2 {
-                    return Err(format!("sineCruise: k1 must not exceed k2, got [{}, {}]", Num(k1), Num(k2)));
-                }
-                Ok(Ease::SineCruise { k1, k2 })
-            }
-            "cubicBezier" => {
-                want(4)?;
-                let x1 = unit("cubicBezier[0]", values[0])?;
-                let x2 = unit("cubicBezier[2]", values[2])?;
-                Ok(Ease::CubicBezier { x1, y1: values[1], x2, y2: values[3] })
-            }
-            "steps" => {
-                want(1)?;
-                let n = values[0];
-                if n.fract() != 0.0 || !(1.0..=MAX_STEPS as f64).contains(&n) {
-                    return Err(format!("steps: must be an integer in [1, {MAX_STEPS}], got {}", Num(n)));
-                }
-                Ok(Ease::Steps(n as u32))
-            }
-            _ => Err(format!(
-                "unknown ease object key `{key}`, expected accelerate/decelerate, sineCruise, cubicBezier or steps"
-            )),
-        }
-    }
-}
-
-impl Ease {
-    /// Read an ease: `"name"` or `{ accelerate, decelerate }`, `{ sineCruise: [k1, k2] }`,
-    /// `{ cubicBezier: [x1, y1, x2, y2] }`, `{ steps: n }`. Errors are at `ease`, with the
-    /// part that is wrong in the rule (`ease: steps: must be …`).
-    pub fn from_data(d: Data) -> Result<Ease, SpecError> {
-        Self::read(d).map_err(|rule| SpecError::new("ease", rule))
-    }
-
-    fn read(d: Data) -> Result<Ease, String> {
-        let fields = match d {
-            Data::String(s) => {
-                return Ease::try_from_name(&s).ok_or_else(|| {
-                    let names = Ease::names().join(", ");
-                    format!("unknown ease \"{s}\", expected one of {names}")
-                })
-            }
-            Data::Object(fields) => fields,
-            Data::Numbers(_) | Data::Rows { .. } | Data::Array(_) => {
-                return Err("an ease is a name or an object, not an array".into())
-            }
-            d => {
-                let got = d.describe();
-                return Err(format!(
-                    "invalid type: {got}, expected an ease name or an ease object"
-                ));
-            }
-        };
-        const KEYS: [&str; 5] = [
-            "accelerate",
-            "decelerate",
-            "sineCruise",
-            "cubicBezier",
-            "steps",
-        ];
-        if let Some((k, _)) = fields.iter().find(|(k, _)| !KEYS.contains(&k.as_str())) {
-            return Err(format!(
-                "unknown ease object key `{k}`, expected accelerate/decelerate, sineCruise, cubicBezier or steps"
-            ));
-        }
-        // accelerate and decelerate are one form.
-        let form = |k: &str| if k == "decelerate" { "accelerate" } else { k }.to_string();
-        let key = form(&fields.first().ok_or("an empty ease object")?.0);
-        if fields.iter().any(|(k, _)| form(k) != key) {
-            return Err("an ease object has one form".into());
-        }
-        let mut values = if key == "accelerate" {
-            vec![0.0; 2]
-        } else {
-            Vec::new()
-        };
-        for (k, v) in fields {
-            let bad = |e: SpecError| e.to_string();
-            match k.as_str() {
-                "accelerate" => values[0] = data::number(&k, v).map_err(bad)?.unwrap_or(0.0),
-                "decelerate" => values[1] = data::number(&k, v).map_err(bad)?.unwrap_or(0.0),
-                "steps" => values = data::number(&k, v).map_err(bad)?.into_iter().collect(),
-                _ => values = data::numbers(&k, v).map_err(bad)?.unwrap_or_default(),
-            }
-        }
-        Ease::from_object(&key, &values)
-    }
-}
-
-/// The largest gap, in the ease's own units, between an ease and its CSS `linear()` form.
-pub const CSS_TOLERANCE: f64 = 0.005;
-
-impl Ease {
-    /// The ease as a CSS timing function: `cubic-bezier()` or `steps()` where that is exact
-    /// (including smoothstep and the quad and cubic Penner eases, which are cubics in τ),
-    /// otherwise `linear()` with stops placed by halving until the polyline is within
-    /// [`CSS_TOLERANCE`] of the ease everywhere (checked at 16 points of every piece).
-    pub fn to_css(&self) -> String {
-        const T: f64 = 1.0 / 3.0;
-        let cubic = |y1: f64, y2: f64| Some((T, y1, 2.0 * T, y2));
-        let exact = match *self {
-            Ease::Linear => return "linear".into(),
-            Ease::Steps(n) => return format!("steps({n}, jump-end)"),
-            Ease::CubicBezier { x1, y1, x2, y2 } => Some((x1, y1, x2, y2)),
-            // With x(s) = s, y is the Bernstein cubic with inner coefficients y1, y2.
-            Ease::Smoothstep => cubic(0.0, 1.0),
-            Ease::Penner(Family::Quad, Mode::In) => cubic(0.0, T),
-            Ease::Penner(Family::Quad, Mode::Out) => cubic(2.0 * T, 1.0),
-            Ease::Penner(Family::Cubic, Mode::In) => cubic(0.0, 0.0),
-            Ease::Penner(Family::Cubic, Mode::Out) => cubic(1.0, 1.0),
             _ => None,
-        };
-        if let Some((x1, y1, x2, y2)) = exact {
-            let [x1, y1, x2, y2] = [x1, y1, x2, y2].map(Num);
-            return format!("cubic-bezier({x1}, {y1}, {x2}, {y2})");
-        }
-        let mut stops = vec![(0.0, 0.0)];
-        self.css_stops(0.0, 1.0, 0, &mut stops);
-        let body: Vec<String> = stops
-            .iter()
-            .map(|(t, v)| format!("{} {}%", Num(round6(*v)), Num(round6(100.0 * t))))
-            .collect();
-        format!("linear({})", body.join(", "))
-    }
-
-    /// Append the stops after `a` up to `b`, halving while the chord strays.
-    fn css_stops(&self, a: f64, b: f64, depth: u32, out: &mut Vec<(f64, f64)>) {
-        let (va, vb) = (self.eval(a), self.eval(b));
-        let strays = (1..16).any(|k| {
-            let t = a + (b - a) * k as f64 / 16.0;
-            let chord = va + (vb - va) * (t - a) / (b - a);
-            (self.eval(t) - chord).abs() > 0.9 * CSS_TOLERANCE
-        });
-        if strays && depth < 12 {
-            let m = 0.5 * (a + b);
-            self.css_stops(a, m, depth + 1, out);
-            self.css_stops(m, b, depth + 1, out);
-        } else {
-            out.push((b, vb));
         }
     }
-}
 
-/// `x` to 6 decimals, without trailing zeros (CSS numbers need no more).
-fn round6(x: f64) -> f64 {
-    (x * 1e6).round() / 1e6
 }
 
 #[cfg(test)]
@@ -631,72 +534,6 @@ mod tests {
         let h = 1e-6;
         let g = |x: f64| (x * x).sin() / (1.0 + x);
         assert!((f.d - (g(0.3 + h) - g(0.3 - h)) / (2.0 * h)).abs() < 1e-9);
-    }
-
-    /// Evaluate a CSS `linear()` function the way browsers do: piecewise linear in the stops.
-    fn css_linear(css: &str, t: f64) -> f64 {
-        let inner = css
-            .strip_prefix("linear(")
-            .unwrap()
-            .strip_suffix(')')
-            .unwrap();
-        let stops: Vec<(f64, f64)> = inner
-            .split(", ")
-            .map(|s| {
-                let (v, p) = s.split_once(' ').unwrap();
-                (
-                    p.trim_end_matches('%').parse::<f64>().unwrap() / 100.0,
-                    v.parse().unwrap(),
-                )
-            })
-            .collect();
-        let i = stops.partition_point(|s| s.0 < t).clamp(1, stops.len() - 1);
-        let ((t0, v0), (t1, v1)) = (stops[i - 1], stops[i]);
-        v0 + (v1 - v0) * (t - t0) / (t1 - t0)
-    }
-
-    #[test]
-    fn css_forms_are_exact_or_within_the_tolerance() {
-        assert_eq!(Ease::Linear.to_css(), "linear");
-        assert_eq!(Ease::Steps(4).to_css(), "steps(4, jump-end)");
-        let cb = Ease::CubicBezier {
-            x1: 0.25,
-            y1: 0.1,
-            x2: 0.25,
-            y2: 1.0,
-        };
-        assert_eq!(cb.to_css(), "cubic-bezier(0.25, 0.1, 0.25, 1)");
-        // The cubic forms are exact: the CSS curve with those points is the ease itself.
-        for name in ["smoothstep", "quad-in", "quad-out", "cubic-in", "cubic-out"] {
-            let e = Ease::try_from_name(name).unwrap();
-            let css = e.to_css();
-            let nums: Vec<f64> = css["cubic-bezier(".len()..css.len() - 1]
-                .split(", ")
-                .map(|x| x.parse().unwrap())
-                .collect();
-            let as_css = Ease::CubicBezier {
-                x1: nums[0],
-                y1: nums[1],
-                x2: nums[2],
-                y2: nums[3],
-            };
-            for k in 0..=100 {
-                let t = k as f64 / 100.0;
-                assert!((as_css.eval(t) - e.eval(t)).abs() < 1e-12, "{name} at {t}");
-            }
-        }
-        for name in Ease::names() {
-            let e = Ease::try_from_name(&name).unwrap();
-            let css = e.to_css();
-            if !css.starts_with("linear(") {
-                continue;
-            }
-            for k in 0..=2000 {
-                let t = k as f64 / 2000.0;
-                let d = (css_linear(&css, t) - e.eval(t)).abs();
-                assert!(d <= CSS_TOLERANCE, "{name} at {t}: {d}");
-            }
-        }
     }
 
     #[test]

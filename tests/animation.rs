@@ -4,9 +4,9 @@ mod common;
 
 use common::*;
 use glam::{DQuat, DVec3};
-use inbetween::animation::{Animation, AnimationSpec};
-use inbetween::data::Data;
-use inbetween::ease::Ease;
+use inbetween::Data;
+use inbetween::Ease;
+use inbetween::{Animation, AnimationSpec};
 
 #[cfg(target_arch = "wasm32")]
 use wasm_bindgen_test::wasm_bindgen_test as test;
@@ -375,11 +375,11 @@ fn path_orientation_follows_the_tangent_in_2d() {
     .unwrap();
     let mut s = Vec::new();
     a.state_into(0.0, &mut s);
-    let d = a.path().derivative_at(0.0, 1);
+    let d = a.path().deriv(0.0);
     assert!((s[2] - d.y.atan2(d.x)).abs() < 1e-12);
     s.clear();
     a.state_into(2.0, &mut s);
-    let d = a.path().derivative_at(1.0, 1);
+    let d = a.path().deriv(1.0);
     assert!(
         (s[2] - (d.y.atan2(d.x) + 1.0)).abs() < 1e-12,
         "key rotation on top"
@@ -400,7 +400,7 @@ fn angle_keys_take_the_shorter_arc_and_loop_with_their_winding() {
     assert!((angle(1.0) - 1.5).abs() < 1e-12);
     // 4.5 → 6.0 is +1.5; 6.0 back to 0 is +0.283 (mod 2π): the loop winds once.
     let h = 1e-6;
-    let jump = inbetween::rotation::wrap_angle(angle(5.0 + h) - angle(5.0 - h));
+    let jump = inbetween::wrap_angle(angle(5.0 + h) - angle(5.0 - h));
     assert!(jump.abs() < 1e-4, "no jump at the seam");
 }
 

@@ -8,9 +8,9 @@
 #![cfg(not(target_arch = "wasm32"))]
 
 use glam::DVec3;
-use inbetween::animation::{Animation, AnimationSpec, LoopMode, Orient, Speed, Value};
-use inbetween::data::Data;
-use inbetween::ease::Ease;
+use inbetween::Data;
+use inbetween::Ease;
+use inbetween::{Animation, AnimationSpec, ChannelSpec, LoopMode, Orient, Speed, Value};
 use inbetween::{Curve, CurveSpec, Kind, SpecError};
 use proptest::prelude::*;
 use proptest::strategy::ValueTree;
@@ -115,7 +115,7 @@ fn finite(v: DVec3) -> bool {
 /// Every query on a built curve, with finite arguments (the binding rejects the others).
 fn exercise(c: &Curve, u: f64, count: usize, p: DVec3) -> Result<(), TestCaseError> {
     prop_assert!(finite(c.point_at(u)));
-    prop_assert!(finite(c.derivative_at(u, 1)) && finite(c.derivative_at(u, 2)));
+    prop_assert!(finite(c.deriv(u)) && finite(c.deriv2(u)));
     let mut out = Vec::new();
     c.sample_into(count, &mut out);
     prop_assert!(out.iter().all(|x| x.is_finite()));
@@ -294,11 +294,12 @@ proptest! {
                 let x = rot[i % rot.len()];
                 if quat { Value::Vector(vec![0.0, 0.0, x.sin(), x.cos()]) } else { Value::Scalar(x) }
             }).collect()
-        });
-        let scale = (0..n).map(|i| Value::Scalar(rot.get(i).copied().unwrap_or(1.0))).collect();
+        }).map(ChannelSpec::PerPoint);
+        let scale = ChannelSpec::PerPoint((0..n).map(|i| Value::Scalar(rot.get(i).copied().unwrap_or(1.0))).collect());
         let channels = vec![("scale".to_string(), scale)];
         let spec = AnimationSpec {
             path, duration, key_times, speed, ease, looping, orient, rotations, channels: Some(channels),
+            timing: None,
         };
         match Animation::new(&spec) {
             Err(e) => prop_assert!(!e.field.is_empty() && !e.rule.is_empty()),

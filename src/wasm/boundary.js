@@ -103,14 +103,15 @@ export function readNumbers(v, max) {
 /** The most numbers on the tape: 2^24, 128 MiB (as a curve's points, 5.6 million in 3D). */
 const MAX_NUMBERS = 1 << 24;
 /** The most UTF-16 units of all strings together, and of any one string. */
-const MAX_TEXT = 1 << 22;
+const MAX_TEXT = 1 << 23;
 const MAX_STRING = 1024;
 /** The deepest nesting read. */
 const MAX_DEPTH = 64;
 // Arrays and objects walked before the rest reads as too large: shared sub-arrays (or a
 // value that contains itself) could otherwise make the walk exponential. Arrays of points
-// count once; 100,000 points that are not all arrays of numbers take less than half of it.
-const BUDGET = 1 << 18;
+// count once; 100,000 points that are not all arrays of numbers take 100,001 of it, and a
+// track of 100,000 keys with free handles 300,001 (each key, its `in` and its `out`).
+const BUDGET = 1 << 20;
 
 const TOO_MANY = { message: `: too large to read: more than ${MAX_NUMBERS} numbers` };
 const TOO_LONG = { message: `: too large to read: more than ${MAX_TEXT} characters of names and keys` };

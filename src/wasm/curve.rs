@@ -4,7 +4,7 @@
 use super::args;
 use super::{coords, err, flat, set, MAX_COMB, MAX_DISTANCES, MAX_SAMPLES};
 use crate::curve::{Continuity, Curve};
-use crate::error::SpecError;
+use crate::spec::error::SpecError;
 use crate::spec::CurveSpec;
 use glam::DVec3;
 use js_sys::{Array, Float64Array, Object};
@@ -29,6 +29,7 @@ const _: () = assert!(Continuity::None as usize == 0 && Continuity::C2 as usize 
 
 #[wasm_bindgen(js_class = Curve)]
 impl JsCurve {
+    /// The curve a spec describes; throws an Error naming the field and the rule it breaks.
     #[wasm_bindgen(constructor)]
     pub fn new(
         #[wasm_bindgen(unchecked_param_type = "CurveSpec")] spec: &JsValue,
@@ -39,21 +40,25 @@ impl JsCurve {
         })
     }
 
+    /// 2 or 3: the coordinates of each point.
     #[wasm_bindgen(getter)]
     pub fn dim(&self) -> usize {
         self.inner.dim()
     }
 
+    /// The number of segments.
     #[wasm_bindgen(getter, js_name = segmentCount)]
     pub fn segment_count(&self) -> usize {
         self.inner.segment_count()
     }
 
+    /// Whether the curve loops back to its first point.
     #[wasm_bindgen(getter)]
     pub fn closed(&self) -> bool {
         self.inner.is_closed()
     }
 
+    /// The kind, as in specs.
     #[wasm_bindgen(getter, unchecked_return_type = "Kind")]
     pub fn kind(&self) -> String {
         self.inner.kind().name().to_string()
@@ -78,10 +83,14 @@ impl JsCurve {
     ) -> Result<Vec<f64>, JsError> {
         let u = args::number(u, "u")?;
         let order = args::count(order, "order", 1, 2)?;
-        Ok(coords(
-            self.inner.derivative_at(u, order as u8),
-            self.inner.dim(),
-        ))
+        let (i, t) = self.inner.locate(u);
+        let seg = &self.inner.segments()[i];
+        let d = if order == 1 {
+            seg.deriv(t)
+        } else {
+            seg.deriv2(t)
+        };
+        Ok(coords(d, self.inner.dim()))
     }
 
     /// `count` points at `u = k/(count − 1)`, interleaved; `count` an integer in [2, 2^22].
@@ -207,7 +216,7 @@ impl JsCurve {
         #[wasm_bindgen(unchecked_param_type = "number")] epsilon: &JsValue,
     ) -> Result<Vec<f64>, JsError> {
         let epsilon = args::any_number(epsilon, "epsilon")?;
-        let points = self.inner.flatten(epsilon).map_err(err)?;
+        let points = self.inner.flatten(epsilon).map_err(|e| err(e.into()))?;
         Ok(flat(&points, self.inner.dim()))
     }
 
@@ -220,7 +229,10 @@ impl JsCurve {
     ) -> Result<Vec<f64>, JsError> {
         let epsilon = args::any_number(epsilon, "epsilon")?;
         let dim = self.inner.dim();
-        let leaves = self.inner.flatten_tree(epsilon).map_err(err)?;
+        let leaves = self
+            .inner
+            .flatten_tree(epsilon)
+            .map_err(|e| err(e.into()))?;
         let mut out = Vec::with_capacity(leaves.len() * (4 + 2 * dim));
         for l in &leaves {
             out.extend_from_slice(&[l.segment as f64, l.t0, l.t1, l.depth as f64]);
@@ -237,7 +249,10 @@ impl JsCurve {
         #[wasm_bindgen(unchecked_param_type = "number")] tolerance: &JsValue,
     ) -> Result<Vec<f64>, JsError> {
         let tolerance = args::any_number(tolerance, "tolerance")?;
-        let points = self.inner.flatten_tolerance(tolerance).map_err(err)?;
+        let points = self
+            .inner
+            .flatten_tolerance(tolerance)
+            .map_err(|e| err(e.into()))?;
         Ok(flat(&points, self.inner.dim()))
     }
 

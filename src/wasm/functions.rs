@@ -1,13 +1,13 @@
 //! The exported functions: eases, bases, quaternions.
 
 use super::{args, err, MAX_EASE_SAMPLES, MAX_QUATERNION_KEYS};
-use crate::animation::UNIT_TOLERANCE;
-use crate::basis::Basis;
 use crate::ease::Ease;
-use crate::error::SpecError;
-use crate::number::Num;
-use crate::rotation::{interpolate, QuatMode};
-use crate::spec::Kind;
+use crate::export::number::Num;
+use crate::geom::basis::Basis;
+use crate::kinds::Kind;
+use crate::rotation::{interpolate, is_unit, QuatMode};
+use crate::spec::data::list;
+use crate::spec::error::SpecError;
 use glam::DQuat;
 use js_sys::Array;
 use wasm_bindgen::prelude::*;
@@ -57,7 +57,7 @@ pub fn interpolate_quaternions(
     let mut qs = Vec::with_capacity(keys.len() / 4);
     for (i, c) in keys.chunks_exact(4).enumerate() {
         let q = DQuat::from_xyzw(c[0], c[1], c[2], c[3]);
-        if (q.length() - 1.0).abs() > UNIT_TOLERANCE {
+        if !is_unit(q) {
             return Err(err(SpecError::new(
                 format!("keys[{i}]"),
                 "must be a unit quaternion",
@@ -94,18 +94,36 @@ pub fn ease_names() -> Vec<String> {
 fn basis_of(kind: &JsValue) -> Result<Basis, JsError> {
     let name = args::string(kind, "kind")?;
     let kind = Kind::try_from_name(&name).ok_or_else(|| {
-        let names: Vec<String> = Kind::ALL.iter().map(|k| k.name().to_string()).collect();
-        let rule = format!("must be one of {}, got \"{name}\"", names.join(", "));
+        let names = list(Kind::ALL.iter().map(|k| k.name()), "");
+        let rule = format!("must be one of {names}, got \"{name}\"");
         err(SpecError::new("kind", rule))
     })?;
-    Ok(match kind {
-        Kind::Linear => Basis::Linear,
-        Kind::Hermite | Kind::Natural => Basis::Hermite,
-        Kind::Bezier => Basis::Bezier,
-        Kind::BSpline => Basis::BSpline,
-        Kind::CatmullRom => Basis::Cardinal(0.0),
-    })
+    Ok(kind.basis())
 }
+
+/// The kinds' rules of point counts, the core's own (`Kind::count_rule`): for each kind in
+/// the order of `Kind` (linear, hermite, bezier, bspline, catmull-rom, natural), for each of
+/// open, closed, open unclamped and closed unclamped (unclamped counts for bspline only),
+/// `minPoints, per, offset`: `n ≥ minPoints` points, with `n + offset` a multiple of `per`,
+/// make `(n + offset) / per` segments. 72 numbers.
+#[wasm_bindgen(js_name = kindRules)]
+pub fn kind_rules() -> Vec<f64> {
+    KIND_RULES.iter().map(|&x| f64::from(x)).collect()
+}
+
+/// [`kind_rules`]' table, computed when the crate compiles.
+const KIND_RULES: [i8; 72] = {
+    let mut out = [0; 72];
+    let mut k = 0;
+    while k < 24 {
+        let r = Kind::ALL[k / 4].count_rule(k % 2 == 1, k % 4 < 2);
+        out[3 * k] = r.min_points as i8;
+        out[3 * k + 1] = r.per as i8;
+        out[3 * k + 2] = r.offset as i8;
+        k += 1;
+    }
+    out
+};
 
 /// The kind's basis matrix `M` as 4 rows of 4 numbers (natural splines use Hermite's).
 #[wasm_bindgen(js_name = basisMatrix, unchecked_return_type = "number[][]")]

@@ -60,8 +60,8 @@
 //! each and one on each, against the golden-section reference: `(d² − d_min²)/S²` at most
 //! 7e-16, and `d/S` at most 5e-15 for the points on the curve.
 
-use crate::cubic::CubicBez;
-use crate::scale::{exponent, ldexp, ldexp3};
+use crate::geom::cubic::CubicBez;
+use crate::geom::scale::{exponent, ldexp, ldexp3};
 use glam::DVec3;
 
 /// The narrowest interval of `t` the root isolation halves.
@@ -128,6 +128,10 @@ fn quintic(c: &[f64; 6], s: f64) -> (f64, f64) {
 /// would leave the bracket, until a step or the bracket is below ε (an ulp of 1). `c` itself, not the cubic, is evaluated, so the signs agree with
 /// the ones that isolated the root: a root at an end of the interval (where `c0` or `c5`
 /// is 0) cannot capture the iteration.
+///
+/// Its own loop rather than [`crate::geom::numeric::solve_increasing`]: that solver
+/// measured the nearest point 1.5× slower (`cargo bench --bench core`), where this loop's
+/// end on a converged step, before the bracket's test, saves iterations.
 fn polish(c: &[f64; 6]) -> f64 {
     // The secant of the ends' values, kept off the ends (where a root of the interval's end
     // may sit): a start one or two Newton steps nearer than the middle.
@@ -261,7 +265,7 @@ pub fn nearest_on_cubic(bez: &CubicBez, p: DVec3) -> (f64, f64) {
 
 #[cfg(test)]
 mod tests {
-    use crate::cubic::CubicBez;
+    use crate::geom::cubic::CubicBez;
     use crate::{Curve, CurveSpec, Kind};
     use glam::DVec3;
 
@@ -375,11 +379,7 @@ mod tests {
             assert!(d * d <= d_exact * d_exact + ACC * s * s, "{d} vs {d_exact}");
             // A simple minimum: d² − d_min² ≈ f′(t*) δt² with f′ = |Q′|² + (Q − p)·Q″, so the
             // bound on d² bounds δt (measured: 1e-16).
-            let (q, d1, d2) = (
-                c.point_at(u) - p,
-                c.derivative_at(u, 1),
-                c.derivative_at(u, 2),
-            );
+            let (q, d1, d2) = (c.point_at(u) - p, c.deriv(u), c.deriv2(u));
             let fp = d1.length_squared() + q.dot(d2);
             assert!(
                 (u - u_exact).abs() <= s * (ACC / fp).sqrt(),
@@ -592,8 +592,8 @@ mod tests {
             v2(1e200, -3.0),
         ] {
             let (u, d) = c.nearest(p);
-            let at = crate::scale::length(c.point_at(u) - p);
-            let far = crate::scale::length(p);
+            let at = crate::geom::scale::length(c.point_at(u) - p);
+            let far = crate::geom::scale::length(p);
             assert!(
                 d.is_finite() && (d - at).abs() <= 4.0 * f64::EPSILON * d,
                 "{p}: {d}"

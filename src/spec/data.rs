@@ -5,22 +5,27 @@
 //! [`crate::ease::Ease::from_data`]) then take fields one by one with the helpers here, so
 //! every error names the field's path (`points[2][0]`) and the rule it breaks.
 
-use crate::error::SpecError;
+use crate::spec::error::SpecError;
 
 /// A JSON-like value.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Data {
     /// `null`, `undefined`, or a field that is not there.
     Null,
+    /// `true` or `false`.
     Bool(bool),
+    /// A number.
     Number(f64),
+    /// A string.
     String(String),
     /// An array whose items are all numbers, the empty array included.
     Numbers(Vec<f64>),
     /// An array whose items are all arrays of `width ≥ 1` numbers (points, say), row
     /// after row.
     Rows {
+        /// The numbers per row.
         width: usize,
+        /// The rows, one after another.
         values: Vec<f64>,
     },
     /// Any other array.
@@ -67,7 +72,7 @@ impl Data {
         match self {
             Data::Null => "null".into(),
             Data::Bool(b) => format!("boolean `{b}`"),
-            Data::Number(x) => format!("number {}", crate::number::Num(*x)),
+            Data::Number(x) => format!("number {}", crate::export::number::Num(*x)),
             Data::String(s) => format!("string \"{s}\""),
             Data::Numbers(_) | Data::Rows { .. } | Data::Array(_) => "an array".into(),
             Data::Object(_) => "an object".into(),
@@ -75,7 +80,7 @@ impl Data {
         }
     }
 
-    /// Read a JSON text (RFC 8259), nested at most [`MAX_DEPTH`] deep.
+    /// Read a JSON text (RFC 8259), nested at most 64 deep (`MAX_DEPTH`).
     pub fn from_json(text: &str) -> Result<Data, SpecError> {
         let mut p = Json {
             s: text.as_bytes(),
@@ -192,14 +197,25 @@ pub fn choice<T: Copy>(
     match choices.iter().find(|(n, _)| *n == name) {
         Some((_, v)) => Ok(Some(*v)),
         None => {
-            let names: Vec<String> = choices.iter().map(|(n, _)| format!("`{n}`")).collect();
-            let rule = format!(
-                "unknown variant `{name}`, expected one of {}",
-                names.join(", ")
-            );
+            let names = list(choices.iter().map(|(n, _)| *n), "`");
+            let rule = format!("unknown variant `{name}`, expected one of {names}");
             Err(SpecError::new(field, rule))
         }
     }
+}
+
+/// `items` joined by `", "`, each between `quote`s: ``"`a`, `b`"``.
+pub(crate) fn list<'a>(items: impl IntoIterator<Item = &'a str>, quote: &str) -> String {
+    let mut out = String::new();
+    for (i, item) in items.into_iter().enumerate() {
+        if i > 0 {
+            out.push_str(", ");
+        }
+        out.push_str(quote);
+        out.push_str(item);
+        out.push_str(quote);
+    }
+    out
 }
 
 /// An object's fields, taken one at a time. Errors about the object itself (a wrong type,
@@ -214,11 +230,8 @@ impl Fields {
             d => return Err(invalid("", &d, what)),
         };
         if let Some((key, _)) = fields.iter().find(|(k, _)| !names.contains(&k.as_str())) {
-            let names: Vec<String> = names.iter().map(|n| format!("`{n}`")).collect();
-            let rule = format!(
-                "unknown field `{key}`, expected one of {}",
-                names.join(", ")
-            );
+            let names = list(names.iter().copied(), "`");
+            let rule = format!("unknown field `{key}`, expected one of {names}");
             return Err(SpecError::new("", rule));
         }
         Ok(Fields(fields))
