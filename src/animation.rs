@@ -428,6 +428,15 @@ impl Animation {
         self.timing.as_ref()
     }
 
+    /// The channels given as tracks of numbers (not per point), by name: what the CSS
+    /// export writes as properties of their own.
+    pub fn scalar_track_channels(&self) -> impl Iterator<Item = (&str, &Track)> {
+        self.channels.iter().filter_map(|c| match &c.values {
+            ChannelValues::Track(t) if t.dim() == 1 => Some((c.name.as_str(), t)),
+            _ => None,
+        })
+    }
+
     /// The progress at normalized time `τ` in the cycle: the ease's value, or the timing
     /// track's at `τ · duration`.
     fn progress_at(&self, tau: f64) -> f64 {

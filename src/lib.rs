@@ -127,7 +127,10 @@ pub use curve::{
     CatmullRom, Continuity, Curve, Joint, CONTINUITY_TOLERANCE, MAX_COORDINATE, ROUNDING_FLOOR,
 };
 pub use ease::{Dual, Ease, Family, Mode, MAX_STEPS};
-pub use export::css::{CSS_POSITION_TOLERANCE, CSS_TOLERANCE};
+pub use export::css::{
+    css_property, idl_name, CssKeyframe, CssTiming, CSS_POSITION_TOLERANCE, CSS_TOLERANCE,
+    CSS_TRACK_TOLERANCE,
+};
 pub use export::gltf::GLTF_TOLERANCE;
 pub use geom::basis::{Basis, Matrix4};
 pub use geom::cubic::CubicBez;

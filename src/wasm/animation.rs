@@ -3,6 +3,7 @@
 
 use super::{args, coords, err, set, view, MAX_TIMES, MAX_VIEW_TIMES};
 use crate::animation::Animation;
+use crate::export::css::idl_name;
 use crate::export::number::Num;
 use crate::motion::MatchVelocityError;
 use crate::spec::error::SpecError;
@@ -315,5 +316,25 @@ impl JsAnimation {
         set(&o, "ease", JsValue::UNDEFINED);
         set(&o, "keyTimes", JsValue::UNDEFINED);
         Ok(o)
+    }
+
+    /// `{ keyframes, options }` for `element.animate(...)`: the `transform` keyframes of
+    /// `toCssKeyframes` (unrounded), and each channel CSS can carry as keyframes of its own
+    /// property, all in order of offset; duration in ms, `iterations` ∞ and `direction`
+    /// `alternate` as the loop mode says.
+    #[wasm_bindgen(js_name = toWebAnimation, unchecked_return_type = "WebAnimation")]
+    pub fn to_web_animation(&self) -> Object {
+        let mut out = Vec::new();
+        for (offset, transform) in self.inner.transform_keyframes(false) {
+            let o = Object::new();
+            set(&o, "offset", offset);
+            set(&o, "transform", transform);
+            set(&o, "easing", "linear");
+            out.push((offset, o));
+        }
+        for (property, frames) in self.inner.css_channels() {
+            super::track::web_keyframes(&idl_name(property), &frames, &mut out);
+        }
+        super::track::web_animation(out, self.inner.css_timing())
     }
 }

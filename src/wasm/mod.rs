@@ -156,6 +156,14 @@ export interface ResolvedKey {
   in: [number, number | Float64Array];
   out: [number, number | Float64Array];
 }
+/** Keyframes and options for `element.animate(keyframes, options)`: each keyframe has
+ * its offset, its easing (the stretch after it) and one property (camel case: `zIndex`;
+ * a custom property as it is), a number, or the `transform` of an animation's path. */
+export interface WebAnimation {
+  keyframes: ({ offset: number; easing: string } & Record<string, number | string>)[];
+  /** Duration and delay in milliseconds. */
+  options: { duration: number; delay: number; fill: "both"; iterations: number; direction: "normal" | "alternate" };
+}
 /** A track's continuity at one key: the jumps of its value, slope and second derivative. */
 export interface TrackJoint {
   key: number;

@@ -4,6 +4,7 @@
 
 use super::{args, err, set, MAX_SAMPLES};
 use crate::ease::Ease;
+use crate::export::css::{css_property, idl_name, CssKeyframe, CssTiming};
 use crate::export::number::Num;
 use crate::spec::error::SpecError;
 use crate::spec::track::{handle_name, TrackSpec};
@@ -93,6 +94,48 @@ fn interpolation(i: Interpolation) -> JsValue {
         _ => {}
     }
     o.into()
+}
+
+/// Each keyframe as `(offset, { offset, [property]: value, easing })`, merged into `out`
+/// by offset (both in order: Web Animations wants them so; a merge, since a sort would add
+/// kilobytes to the download).
+pub(super) fn web_keyframes(property: &str, frames: &[CssKeyframe], out: &mut Vec<(f64, Object)>) {
+    let mut merged = Vec::with_capacity(out.len() + frames.len());
+    let mut old = std::mem::take(out).into_iter().peekable();
+    for f in frames {
+        while let Some(o) = old.next_if(|o| o.0 <= f.offset) {
+            merged.push(o);
+        }
+        let o = Object::new();
+        set(&o, "offset", f.offset);
+        set(&o, property, f.value);
+        set(&o, "easing", f.easing.as_str());
+        merged.push((f.offset, o));
+    }
+    merged.extend(old);
+    *out = merged;
+}
+
+/// `{ keyframes, options }` for `element.animate(keyframes, options)`: times in ms.
+pub(super) fn web_animation(frames: Vec<(f64, Object)>, t: CssTiming) -> Object {
+    let options = Object::new();
+    set(&options, "duration", 1e3 * t.duration);
+    set(&options, "delay", 1e3 * t.delay);
+    set(&options, "fill", "both");
+    set(&options, "iterations", t.iterations);
+    set(
+        &options,
+        "direction",
+        if t.alternate { "alternate" } else { "normal" },
+    );
+    let o = Object::new();
+    set(
+        &o,
+        "keyframes",
+        Array::from_iter(frames.into_iter().map(|f| f.1)),
+    );
+    set(&o, "options", options);
+    o
 }
 
 #[wasm_bindgen(js_class = Track)]
@@ -264,5 +307,37 @@ impl JsTrack {
             out.push(&o);
         }
         out
+    }
+
+    /// CSS: a comment with the `animation` declaration, then `@keyframes name { … }` of
+    /// `property` (a CSS property of plain numbers: `opacity`, `--x`), one keyframe per key
+    /// with the timing function of the stretch after it, exact (an ease that is not a cubic
+    /// or steps: `linear()` within 0.5 % of it).
+    #[wasm_bindgen(js_name = toCssKeyframes)]
+    pub fn to_css_keyframes(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "string")] property: &JsValue,
+    ) -> Result<String, JsError> {
+        let (name, property) = (
+            args::string(name, "name")?,
+            args::string(property, "property")?,
+        );
+        self.inner.to_css_keyframes(&name, &property).map_err(err)
+    }
+
+    /// `{ keyframes, options }` for `element.animate(...)`: the keyframes of
+    /// `toCssKeyframes`, with `property` in camel case (`zIndex`), duration and delay in ms.
+    #[wasm_bindgen(js_name = toWebAnimation, unchecked_return_type = "WebAnimation")]
+    pub fn to_web_animation(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] property: &JsValue,
+    ) -> Result<Object, JsError> {
+        let property = args::string(property, "property")?;
+        css_property(&property).map_err(err)?;
+        let (frames, timing) = self.inner.css_keyframes().map_err(err)?;
+        let mut out = Vec::with_capacity(frames.len());
+        web_keyframes(&idl_name(&property), &frames, &mut out);
+        Ok(web_animation(out, timing))
     }
 }

@@ -26,7 +26,7 @@ const NAMES = new Set([
   "duration", "keyTimes", "speed", "ease", "loop", "orient", "rotations", "channels",
   "u", "t", "s", "tau", "order", "count", "epsilon", "tolerance", "distances", "point",
   "times", "fps", "name", "keys", "mode", "q", "toSvgPath", "this",
-  "t0", "t1", "interpolation", "handles", "before", "after", "joint", "timing",
+  "t0", "t1", "interpolation", "handles", "before", "after", "joint", "timing", "property",
 ]);
 
 const KINDS = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
@@ -356,6 +356,8 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     "Track.derivativeAt": () => [time()],
     "Track.sample": () => [time(), time(), small()],
     "Track.range": () => [time(), time()],
+    "Track.toWebAnimation": () => [mostly(0.6, () => pick(["opacity", "z-index", "--x"]))],
+    "Track.toCssKeyframes": () => [mostly(0.6, () => pick(["fade", "a"])), mostly(0.6, () => pick(["opacity", "--x"]))],
     "new Curve": () => [curveSpec()],
     "new Animation": () => [animationSpec()],
     sampleEase: () => [ease(), small()],
@@ -403,7 +405,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     const n = (k) => (f64 && r.length === k ? "" : `expected ${k} numbers, got ${f64 ? r.length : typeof r}`);
     const multiple = (k) => (f64 && r.length % k === 0 ? "" : `expected a multiple of ${k} numbers`);
     // A track's slope is infinite where a handle is vertical (no time offset).
-    const vertical = (self instanceof Track && ["derivativeAt", "continuity"].includes(t.name.slice(6))) || t.name === "Animation.motionContinuity";
+    const vertical = (self instanceof Track && ["derivativeAt", "continuity"].includes(t.name.slice(6))) || t.name === "Animation.motionContinuity" || t.name.endsWith(".toWebAnimation");
     if (!vertical && !allFinite(r)) return "a number that is not finite";
     const key = t.name.replace(/^(Curve|Animation|Track)\./, "");
     switch (t.name) {
@@ -443,6 +445,8 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
         case "toBezier": return r.points instanceof Float64Array && r.points.length === 4 * (1 + self.dim) * r.exact.length ? "" : "not stretches";
         case "continuity": return Array.isArray(r) && r.every((j) => ["C2", "C1", "G1", "C0", "none"].includes(j.class)) ? "" : "not joints";
         case "dim": case "start": case "end": return finite(r) ? "" : "not a number";
+        case "toCssKeyframes": return typeof r === "string" ? "" : "not a string";
+        case "toWebAnimation": return Array.isArray(r.keyframes) && r.keyframes.every((k) => finite(k.offset) && k.offset >= 0 && k.offset <= 1) && finite(r.options.duration) && [1, Infinity].includes(r.options.iterations) ? "" : "not { keyframes, options }";
       }
     }
     if (self instanceof Animation) {
@@ -452,6 +456,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
         case "stateView": return n(state) || (r.buffer === wasmMemory.buffer ? "" : "not a view of wasm memory");
         case "sampleStates": case "statesView": case "inbetweens": return multiple(state);
         case "toCssKeyframes": case "toGltf": case "easeCss": return typeof r === "string" ? "" : "not a string";
+        case "toWebAnimation": return Array.isArray(r.keyframes) && r.keyframes.every((k) => finite(k.offset) && k.offset >= 0 && k.offset <= 1) && finite(r.options.duration) && [1, Infinity].includes(r.options.iterations) ? "" : "not { keyframes, options }";
         case "motionContinuity": return Array.isArray(r) && r.every((j) => ["C2", "C1", "G1", "C0", "none"].includes(j.class)) ? "" : "not joints";
         case "matchVelocity": return r && Array.isArray(r.timing?.keys) && r.timing.keys.every((k) => finite(k.time) && finite(k.value)) ? "" : "not a timing";
         case "distanceAt": case "speedAt": case "uAt": case "easeAt": case "duration": case "pathLength": return finite(r) ? "" : "not a number";
