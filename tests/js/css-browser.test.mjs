@@ -2,13 +2,13 @@
 // Chromium itself (Web Animations, and CSS @keyframes) read back through getComputedStyle
 // and compared with track.valueAt(t).
 //
-// Measured here (Chromium 1xx, the system's): a stretch Chromium plays exactly (linear,
-// hold, and cubic-bezier()) reads back within 6e-7 of valueAt. That is the precision of
-// the reading, not of the keyframes: Chromium keeps opacity as a float (6e-8) and
-// serializes computed numbers to 6 significant digits (5e-7 at values near 1), and its
-// cubic-bezier solve stops at |x(s) − p| < 1e-7 (a value error of 1e-7 times the slope in
-// normalized units). EXACT is that bound with a little room; an eased stretch written as
-// linear() is within CSS_TOLERANCE (0.005) of its own value change, plus EXACT.
+// Measured here (Chromium 156, the system's): the stretches Chromium plays exactly (hold,
+// linear, cubic-bezier()) read back within 5.08e-7 of valueAt, in both forms. That is the
+// precision of the reading more than of the keyframes: Chromium keeps opacity as a float
+// (6e-8) and serializes computed numbers to 6 significant digits (up to 5e-7 near 1), which
+// hides its cubic-bezier solve's own error (it iterates to |x(s) − p| < 1e-7, by its
+// source; not separated here). EXACT, 1e-6, is that bound with room; an eased stretch
+// written as linear() is within CSS_TOLERANCE (0.005) of its value change, plus EXACT.
 import { test, before, after } from "node:test";
 import assert from "node:assert/strict";
 import { open } from "./browser.mjs";
