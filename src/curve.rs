@@ -426,6 +426,20 @@ impl Curve {
         ldexp3(d1.cross(d2).cross(d1) / (s2 * s2), k)
     }
 
+    /// A curvature comb: at `count ≥ 2` even steps of `u` over `[0, 1]`, the point and
+    /// the curvature vector ([`Curve::curvature_vector`]), `2·dim` numbers each, appended
+    /// to `out`.
+    pub fn curvature_comb_into(&self, count: usize, out: &mut Vec<f64>) {
+        let dim = self.dim();
+        out.reserve(count * 2 * dim);
+        let last = count.max(2) - 1;
+        for k in 0..count {
+            let u = k as f64 / last as f64;
+            out.extend_from_slice(&self.point_at(u).to_array()[..dim]);
+            out.extend_from_slice(&self.curvature_vector(u).to_array()[..dim]);
+        }
+    }
+
     /// The signed curvature at `u`: in 2D positive where the curve turns counter-clockwise
     /// (in y-up axes), in 3D the curvature `κ ≥ 0`; 0 where the speed is.
     ///
@@ -657,5 +671,27 @@ impl Curve {
             }
         }
         best
+    }
+
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_comb_is_the_points_and_curvature_vectors_at_even_steps() {
+        let c = Curve::natural(
+            &[DVec3::ZERO, DVec3::new(100.0, 80.0, 0.0), DVec3::new(200.0, 0.0, 0.0)],
+            false,
+        );
+        let mut out = vec![7.0];
+        c.curvature_comb_into(5, &mut out);
+        assert_eq!(out.len(), 1 + 5 * 4);
+        for k in 0..5 {
+            let u = k as f64 / 4.0;
+            let (p, n) = (c.point_at(u), c.curvature_vector(u));
+            assert_eq!(out[1 + 4 * k..5 + 4 * k], [p.x, p.y, n.x, n.y]);
+        }
     }
 }

@@ -133,13 +133,8 @@ impl JsCurve {
         #[wasm_bindgen(unchecked_param_type = "number")] count: &JsValue,
     ) -> Result<Vec<f64>, JsError> {
         let n = args::count(count, "count", 2, MAX_COMB)?;
-        let dim = self.inner.dim();
-        let mut out = Vec::with_capacity(n * 2 * dim);
-        for k in 0..n {
-            let u = k as f64 / (n - 1) as f64;
-            out.extend_from_slice(&self.inner.point_at(u).to_array()[..dim]);
-            out.extend_from_slice(&self.inner.curvature_vector(u).to_array()[..dim]);
-        }
+        let mut out = Vec::new();
+        self.inner.curvature_comb_into(n, &mut out);
         Ok(out)
     }
 
