@@ -201,13 +201,9 @@ impl Animation {
 
     /// The moment `time`, at joint `joint` if one, at the timing track's key there if one.
     fn moment(&self, time: f64, joint: Option<usize>) -> MotionJoint {
-        let d = self.duration();
-        let key = self.timing().and_then(|track| {
-            track
-                .keys()
-                .iter()
-                .position(|k| (k.time - time).abs() <= 1e-12 * d)
-        });
+        let key = self
+            .timing()
+            .and_then(|track| key_at(track, time, self.duration()));
         MotionJoint {
             time,
             joint,
@@ -239,7 +235,7 @@ impl Animation {
         // path's length, or of its time for keyed speed).
         let keyed = self.timing().is_none() && self.is_keyed();
         let rates = [(before, 0), (after, 1)].map(|(t, side)| match self.timing() {
-            Some(track) => timing_rates(track, t, side),
+            Some(track) => timing_rates(track, t, side, d),
             None => {
                 let (e, tau) = (self.ease(), t / d);
                 [e.eval_dual(tau).d / d, ease_second(&e, tau) / (d * d)]
@@ -284,15 +280,19 @@ impl Animation {
     }
 }
 
-/// `[d f/dt, d²f/dt²]` of the timing track at time `t`, from the left (`side` 0) or the
-/// right (1): one-sided at one of its keys.
-fn timing_rates(track: &Track, t: f64, side: usize) -> [f64; 2] {
-    let d = track.end() - track.start();
-    match track
+/// The timing track's key at time `t`, if one is within 1e-12 of the cycle's `duration`
+/// of it (a joint time found by bisection lands that close to the key it is keyed by).
+fn key_at(track: &Track, t: f64, duration: f64) -> Option<usize> {
+    track
         .keys()
         .iter()
-        .position(|k| (k.time - t).abs() <= 1e-12 * d.max(f64::MIN_POSITIVE))
-    {
+        .position(|k| (k.time - t).abs() <= 1e-12 * duration)
+}
+
+/// `[d f/dt, d²f/dt²]` of the timing track at time `t`, from the left (`side` 0) or the
+/// right (1): one-sided at one of its keys.
+fn timing_rates(track: &Track, t: f64, side: usize, duration: f64) -> [f64; 2] {
+    match key_at(track, t, duration) {
         Some(k) => {
             let sides = track.key_sides(k);
             [sides[2 * side][0], sides[2 * side + 1][0]]
