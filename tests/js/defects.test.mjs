@@ -1477,3 +1477,91 @@ test("review 2: the Link field is emptied by the next change (it would share the
   assert.deepEqual(p.uncaught, []);
   await p.context().close();
 });
+
+// ---------------------------------------------------------------------------------------
+// Found by the third review (fresh eyes on the page again).
+
+/**
+ * An init script: while localStorage holds "test.noRecovery", writing inbetween.recovery
+ * throws as a nearly full storage does (room to replace the saved entry, none for the slot).
+ */
+function noRecoverySlot() {
+  const { getItem, setItem } = Storage.prototype;
+  Storage.prototype.setItem = function (k, v) {
+    if (k === "inbetween.recovery" && getItem.call(this, "test.noRecovery") !== null) {
+      throw new DOMException("Failed to execute 'setItem' on 'Storage': the quota has been exceeded.", "QuotaExceededError");
+    }
+    return setItem.call(this, k, v);
+  };
+}
+const slotFull = (p, full) => p.evaluate((full) => (full ? localStorage.setItem("test.noRecovery", "1") : localStorage.removeItem("test.noRecovery")), full);
+/** Resolves once #save-state says "saved" (the autosave retries every 5 s). */
+const savedAgain = (p) => p
+  .waitForFunction(() => document.getElementById("save-state")?.textContent.trim() === "saved", null, { timeout: 8000, polling: 100 })
+  .then(() => true, () => false);
+
+test("review 3, defect 1: a share link, another tab's scene or an unreadable entry is never overwritten before the recovery slot holds it", async () => {
+  const ctx = await env.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  await ctx.addInitScript(noRecoverySlot);
+  const p = prepare(await ctx.newPage());
+  await p.goto(env.url);
+  await ready(p);
+  await clickWorld(p, 900, 560);
+  const mine = await stored(p);
+  const myScene = await scene(p);
+  assert.equal(myScene.keys.length, 8);
+
+  // (a) A link opened when the slot cannot be written: the saved scene stays saved, and the status says so.
+  await slotFull(p, true);
+  await p.goto(env.url + link(NATURAL));
+  await ready(p);
+  assert.equal((await scene(p)).kind, "natural", "the link's scene is open");
+  assert.equal(await stored(p), mine, "the saved scene must not be overwritten while the recovery slot cannot keep it");
+  const st = await status(p);
+  await shot(p, "review3-link-slot-full");
+  assert.doesNotMatch(st.text, /Recover\)? brings/, `Recover is not offered, so the status must not promise it: ${JSON.stringify(st.text)}`);
+  assert.match(st.text, /not saved/i, `the status says the link's scene is not saved: ${JSON.stringify(st.text)}`);
+  assert.equal(await shown(p, "#recover"), false);
+  await p.click("#undo");
+  assert.deepEqual(await scene(p), myScene, "Undo brings back the scene the page had");
+  await p.click("#redo");
+  // Room again: the retry keeps the old scene in the slot first, then saves the link's.
+  await slotFull(p, false);
+  assert.ok(await savedAgain(p), "once storage has room the link's scene is saved");
+  assert.equal((await recovery(p))?.text, mine, "and the scene it replaced is in the recovery slot");
+  assert.equal(JSON.parse(await stored(p)).animation.path.kind, "natural");
+  await reload(p);
+  await p.click("#recover");
+  assert.deepEqual((await scene(p)).keys, myScene.keys, "Recover brings the old scene back after a reload");
+
+  // (b) Another tab saves; this tab's next edit may not overwrite that scene until the slot holds it.
+  const q = prepare(await ctx.newPage());
+  await q.goto(env.url);
+  await ready(q);
+  await clickWorld(q, 60, 560);
+  const theirs = await stored(q);
+  await q.close();
+  await slotFull(p, true);
+  await clickWorld(p, 500, 40);
+  assert.equal(await stored(p), theirs, "the other tab's scene stays saved while the slot cannot keep it");
+  assert.match((await status(p)).text, /^Not saved/);
+  await slotFull(p, false);
+  assert.ok(await savedAgain(p));
+  assert.equal((await recovery(p))?.text, theirs, "then the other tab's scene is kept for Recover");
+  assert.equal((await recovery(p))?.reason, "other tab");
+
+  // (c) An unreadable saved entry: not overwritten, and the note does not claim it is kept.
+  await p.evaluate(() => localStorage.setItem("inbetween.scene", "{ broken"));
+  await p.evaluate(() => localStorage.removeItem("inbetween.recovery"));
+  await slotFull(p, true);
+  await reload(p);
+  const note = (await status(p)).text;
+  assert.doesNotMatch(note, /Recover offers it/, `the slot is empty, so the note must not say Recover offers it: ${JSON.stringify(note)}`);
+  await clickWorld(p, 900, 560);
+  assert.equal(await stored(p), "{ broken", "an edit must not overwrite the unreadable entry while the slot cannot keep it");
+  await slotFull(p, false);
+  assert.ok(await savedAgain(p));
+  assert.equal((await recovery(p))?.text, "{ broken", "then the unreadable entry is in the slot");
+  assert.deepEqual(p.uncaught, []);
+  await ctx.close();
+});

@@ -55,10 +55,14 @@ function savedScene(validate) {
     const note = withNotes("The saved scene had values its fields cannot show (saved as shown at your next edit):", notes);
     return { scene, saved: false, note };
   } catch (e) {
-    storage.keepForRecovery(e.text, "unreadable");
-    const note = `The saved scene could not be read (${e.message}); showing the default scene. ` +
-      "Its text is kept: Recover offers it as a file.";
-    return { scene: defaultScene(), saved: false, note };
+    const problem = `The saved scene could not be read (${e.message}); showing the default scene.`;
+    if (storage.keepForRecovery(e.text, "unreadable")) {
+      return { scene: defaultScene(), saved: false, note: `${problem} Its text is kept: Recover offers it as a file.` };
+    }
+    // The slot refused it: the entry stays saved, and no save replaces it until the slot takes it.
+    const note = `${problem} Storage is full, so its text stays saved as it is, and nothing is ` +
+      "saved over it until storage has room to keep it for Recover.";
+    return { scene: defaultScene(), saved: false, note, unkept: e.text };
   }
 }
 
@@ -76,6 +80,7 @@ async function boot() {
     else if (recovered) report("Saved again.", false);
     if (saved) recovery?.saved();
   });
+  if (start.unkept) autosave.protect(start.unkept, "unreadable");
   const store = new Store(core, start.scene, { autosave });
   current = store;
   saveState.textContent = start.saved ? "saved" : "not saved yet";
@@ -159,9 +164,9 @@ async function boot() {
     }
   });
   recovery = bindRecovery(store, autosave, validate, report);
-  autosave.onRecovery = () => {
+  autosave.onRecovery = (reason) => {
     recovery.render();
-    report("The scene another tab saved is kept: Recover brings it back.", false);
+    if (reason === "other tab") report("The scene another tab saved is kept: Recover brings it back.", false);
   };
   window.addEventListener("storage", (e) => {
     if (e.key === storage.RECOVERY_KEY) recovery.render();
@@ -182,14 +187,22 @@ async function boot() {
     } catch (e) {
       return report(`The link's scene could not be read (${e.message}); the scene you had is unchanged.`);
     }
+    // The saved scene is kept for Recover before the link's is saved over it (the autosave
+    // does it, and saves nothing over it while the recovery slot refuses it).
     const before = storage.savedText();
-    const mine = JSON.stringify(store.scene);
-    if (!store.commit(scene)) return;
-    if (before !== null && JSON.stringify(scene) !== mine) {
-      storage.keepForRecovery(before, "link");
-      recovery.render();
+    const displaces = before !== null && JSON.stringify(scene) !== JSON.stringify(store.scene);
+    const guard = autosave.guard;
+    if (displaces) autosave.protect(before, "link");
+    if (!store.commit(scene)) return void (autosave.guard = guard);
+    recovery.render();
+    let message = "Opened the scene from the link. Undo brings back the scene you had.";
+    if (displaces && storage.recovery()?.text === before) {
+      message = "Opened the scene from the link. Undo (or Recover) brings back the scene you had.";
+    } else if (displaces) {
+      message = "Opened the scene from the link; it is not saved, so the scene you had stays saved " +
+        "(Undo brings it back). The link's scene is saved once storage has room to keep yours for Recover.";
     }
-    report(withNotes("Opened the scene from the link. Undo (or Recover) brings back the scene you had.", notes), notes.length > 0);
+    report(withNotes(message, notes), notes.length > 0);
   };
   openLink();
   window.addEventListener("hashchange", openLink);

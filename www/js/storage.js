@@ -123,14 +123,24 @@ export class Autosave {
   /** `known` is the saved text this page has seen (read at load, or written since). */
   constructor(onState = () => {}, { retryMs = 5000, known = savedText() } = {}) {
     this.onState = onState;
-    /** Called when a text is put in the recovery slot. */
+    /** Called with the reason when a text is put in the recovery slot. */
     this.onRecovery = () => {};
     this.retryMs = retryMs;
     this.known = known;
+    /** A saved text to keep for Recover before it is overwritten: `{ text, reason }`. */
+    this.guard = null;
     this.pending = null;
     this.timer = null;
     this.saved = true;
     this.failed = false;
+  }
+
+  /**
+   * Keep the saved entry `text` in the recovery slot (for `reason`) before any save replaces
+   * it: until the slot takes it, saves fail (and are retried) and the entry stays as it is.
+   */
+  protect(text, reason) {
+    if (this.guard?.text !== text) this.guard = { text, reason };
   }
 
   save(text) {
@@ -141,13 +151,21 @@ export class Autosave {
   /** Write the pending text; a retry (`retry`) that fails again tells no one. */
   flush(retry = false) {
     if (this.pending === null) return;
-    // Another tab's save, which this page never saw, is kept before it is overwritten.
+    // What would be lost by this write is kept first: the guarded text, or another tab's save
+    // this page never saw. While the recovery slot refuses it, nothing is overwritten.
     const current = savedText();
-    if (current !== null && current !== this.known && current !== this.pending) {
-      keepForRecovery(current, "other tab");
-      this.onRecovery();
+    let ok = true;
+    if (current !== null && current !== this.pending) {
+      const reason = current === this.guard?.text ? this.guard.reason : current !== this.known ? "other tab" : null;
+      if (reason) {
+        ok = keepForRecovery(current, reason);
+        if (ok) {
+          this.guard = null;
+          this.onRecovery(reason);
+        }
+      }
     }
-    const ok = write(STORAGE_KEY, this.pending);
+    ok &&= write(STORAGE_KEY, this.pending);
     if (ok) {
       this.known = this.pending;
       this.pending = null;
