@@ -1565,3 +1565,53 @@ test("review 3, defect 1: a share link, another tab's scene or an unreadable ent
   assert.deepEqual(p.uncaught, []);
   await ctx.close();
 });
+
+test("review 3, defect 2: Ctrl+Z or Redo during a drag is ignored: the drag (of an added key or a moved one) and the history stay intact", async () => {
+  const p = await fresh();
+  await p.click("#play"); // paused
+  const history = () => p.evaluate(() => [window.inbetween.store.history.past.length, window.inbetween.store.history.future.length]);
+  await clickWorld(p, 60, 560); // an edit before: something for Undo to go back to
+  const start = await scene(p);
+
+  // (a) A key added by the press, dragged; Ctrl+Z mid-drag.
+  await top(p);
+  const [ax, ay] = await screen(p, 480, 560);
+  await p.mouse.move(ax, ay);
+  await p.mouse.down();
+  await p.mouse.move(ax + 30, ay - 30, { steps: 4 });
+  await p.keyboard.press(`${MOD}+z`);
+  await p.mouse.move(ax + 60, ay - 60, { steps: 4 });
+  await p.mouse.up();
+  assert.deepEqual(p.uncaught, [], "no uncaught errors after Ctrl+Z mid-drag");
+  const added = await scene(p);
+  assert.equal(added.keys.length, start.keys.length + 1, "the added key stays");
+  assert.deepEqual(await history(), [2, 0], "the drag is one undoable edit, and nothing else");
+  await p.click("#undo");
+  assert.deepEqual(await scene(p), start, "one Undo takes back the whole gesture");
+  await p.click("#redo");
+  assert.deepEqual(await scene(p), added);
+
+  // (b) An existing key moved; Ctrl+Z and Ctrl+Shift+Z mid-drag.
+  const k = added.keys[2];
+  await top(p);
+  const [kx, ky] = await screen(p, k.x, k.y);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.mouse.move(kx + 40, ky + 40, { steps: 4 });
+  await p.keyboard.press(`${MOD}+z`);
+  await p.keyboard.press(`${MOD}+Shift+z`);
+  await p.mouse.move(kx + 80, ky + 60, { steps: 4 });
+  await p.mouse.up();
+  const moved = await scene(p);
+  const scale = await p.evaluate(() => window.inbetween.view.scale);
+  const [ex, ey] = [k.x + 80 / scale, k.y + 60 / scale];
+  assert.ok(Math.abs(moved.keys[2].x - ex) < 1 && Math.abs(moved.keys[2].y - ey) < 1,
+    `the key follows the pointer to the end: it is at (${moved.keys[2].x}, ${moved.keys[2].y}), the pointer at (${ex}, ${ey})`);
+  assert.deepEqual(await history(), [3, 0]);
+  await p.click("#undo");
+  assert.deepEqual(await scene(p), added, "Undo takes back the move only");
+  await p.click("#undo");
+  assert.deepEqual(await scene(p), start);
+  assert.deepEqual(p.uncaught, [], "no uncaught errors");
+  await p.context().close();
+});

@@ -103,12 +103,16 @@ export class Store {
     this.emit("change", "edit");
   }
 
+  /** Undo and Redo wait for the end of a drag: the gesture is not in the history yet, and the
+   *  pointer still holds a key, handle or mark of the scene on screen. */
   undo() {
+    if (this.dragStart !== null) return;
     const prev = this.history.undo(this.scene);
     if (prev) this.set(prev, { record: false, how: "undo" });
   }
 
   redo() {
+    if (this.dragStart !== null) return;
     const next = this.history.redo(this.scene);
     if (next) this.set(next, { record: false, how: "redo" });
   }
