@@ -1615,3 +1615,25 @@ test("review 3, defect 2: Ctrl+Z or Redo during a drag is ignored: the drag (of 
   assert.deepEqual(p.uncaught, [], "no uncaught errors");
   await p.context().close();
 });
+
+test("review 3, defect 3: a click on the canvas gives it the keyboard, without scrolling the page", async () => {
+  const p = await fresh();
+  await p.click("#play"); // paused
+  await p.click("#orient"); // the focus elsewhere first
+  await p.click("#orient");
+  const k = (await scene(p)).keys[2];
+  await top(p);
+  const [x, y] = await screen(p, k.x, k.y);
+  await p.evaluate(() => window.scrollTo(0, 5));
+  await p.mouse.click(x, y - 5);
+  assert.equal(await p.evaluate(() => document.activeElement?.id), "stage", "the clicked canvas has the focus");
+  assert.equal(await p.evaluate(() => window.scrollY), 5, "focusing it does not scroll the page");
+  assert.equal(await p.evaluate(() => window.inbetween.store.selected), 2);
+  await p.keyboard.press("ArrowRight");
+  assert.equal((await scene(p)).keys[2].x, k.x + 1 / (await p.evaluate(() => window.inbetween.view.scale)), "an arrow nudges the clicked key");
+  const n = (await scene(p)).keys.length;
+  await p.keyboard.press("Delete");
+  assert.equal((await scene(p)).keys.length, n - 1, "Delete removes it");
+  assert.deepEqual(p.uncaught, []);
+  await p.context().close();
+});

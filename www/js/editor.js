@@ -55,6 +55,8 @@ export class Editor {
 
   down(e) {
     if (e.button !== 0) return;
+    // The keys below act on what was clicked (preventDefault below stops the browser's focus).
+    this.view.canvas.focus({ preventScroll: true });
     const [sx, sy] = this.local(e);
     const [x, y] = this.view.toWorld(sx, sy);
     const { store } = this;
