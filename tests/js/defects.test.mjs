@@ -1637,3 +1637,36 @@ test("review 3, defect 3: a click on the canvas gives it the keyboard, without s
   assert.deepEqual(p.uncaught, []);
   await p.context().close();
 });
+
+test("review 3, defect 4: arrow nudges and keys added off the board stop at its edge, as a drag does", async () => {
+  const onBoard = (k) => k.x >= 0 && k.x <= BOARD.width && k.y >= 0 && k.y <= BOARD.height;
+  const p = await fresh();
+  await p.click("#play"); // paused
+  await p.evaluate(() => {
+    window.inbetween.store.selected = 1;
+    document.getElementById("stage").focus();
+  });
+  for (let i = 0; i < 40; i++) await p.keyboard.press("Shift+ArrowUp");
+  for (let i = 0; i < 120; i++) await p.keyboard.press("Shift+ArrowRight");
+  const k = (await scene(p)).keys[1];
+  assert.deepEqual([k.x, k.y], [BOARD.width, 0], `Shift+arrows stop at the board's corner; the key is at (${k.x}, ${k.y})`);
+  await p.context().close();
+
+  // On a phone the stage is taller than the board: a tap above it or below it adds a key at its edge.
+  const q = await fresh({ width: 390, height: 844 });
+  await q.click("#play");
+  await top(q);
+  const r = await q.evaluate(() => {
+    const b = document.getElementById("stage").getBoundingClientRect();
+    return { x: b.left, y: b.top, w: b.width, h: b.height };
+  });
+  await q.mouse.click(r.x + r.w / 2, r.y + 4);
+  await q.mouse.click(r.x + r.w / 3, r.y + r.h - 4);
+  const keys = (await scene(q)).keys;
+  assert.equal(keys.length, 9, "the two taps added two keys");
+  const off = keys.filter((k) => !onBoard(k));
+  assert.deepEqual(off, [], "every key is on the board");
+  assert.ok(keys.some((k) => k.y === 0) && keys.some((k) => k.y === BOARD.height), "the added keys are at the top and bottom edges");
+  assert.deepEqual(q.uncaught, []);
+  await q.context().close();
+});

@@ -29,6 +29,14 @@ export function pick(store, view, sx, sy) {
   return best;
 }
 
+/**
+ * The point (x, y) brought onto the board: a key dragged, nudged or added stops at its edge,
+ * where it can still be seen and grabbed.
+ */
+export function onBoard(x, y) {
+  return [Math.min(Math.max(x, 0), WORLD.width), Math.min(Math.max(y, 0), WORLD.height)];
+}
+
 export class Editor {
   constructor(store, view, { onSelect }) {
     this.store = store;
@@ -58,13 +66,14 @@ export class Editor {
     // The keys below act on what was clicked (preventDefault below stops the browser's focus).
     this.view.canvas.focus({ preventScroll: true });
     const [sx, sy] = this.local(e);
-    const [x, y] = this.view.toWorld(sx, sy);
+    const at = this.view.toWorld(sx, sy);
+    const [x, y] = onBoard(...at); // where a new key goes
     const { store } = this;
     store.beginDrag();
     let hit = pick(store, this.view, sx, sy);
     if (!hit) {
       // Near the curve: a new key in that segment; elsewhere: a new last key.
-      const { u, distance } = store.curve.nearest([x, y]);
+      const { u, distance } = store.curve.nearest(at);
       const m = store.curve.segmentCount;
       let next;
       if (distance * this.view.scale <= CURVE_RADIUS) {
@@ -89,10 +98,7 @@ export class Editor {
 
   move(e) {
     if (!this.active) return;
-    // A drag stops at the board's edge: what is dropped there can still be seen and grabbed.
-    const [wx, wy] = this.view.toWorld(...this.local(e));
-    const x = Math.min(Math.max(wx, 0), WORLD.width);
-    const y = Math.min(Math.max(wy, 0), WORLD.height);
+    const [x, y] = onBoard(...this.view.toWorld(...this.local(e)));
     const { store } = this;
     const a = this.active;
     const s = store.scene;
@@ -132,7 +138,7 @@ export class Editor {
       const d = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] }[e.key];
       if (!d || i < 0) return;
       const k = store.scene.keys[i];
-      store.commit(edits.moveKey(store.scene, i, k.x + d[0], k.y + d[1]));
+      store.commit(edits.moveKey(store.scene, i, ...onBoard(k.x + d[0], k.y + d[1])));
     }
     e.preventDefault();
   }
