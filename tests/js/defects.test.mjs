@@ -1670,3 +1670,27 @@ test("review 3, defect 4: arrow nudges and keys added off the board stop at its 
   assert.deepEqual(q.uncaught, []);
   await q.context().close();
 });
+
+test("review 3, defect 5: an imported α the Knots select does not offer is shown; a tension between the slider's steps is set to one, and said", async () => {
+  const p = await fresh();
+  const cr = (alpha, tension) => doc({ path: { kind: "catmull-rom", points: [[100, 100], [300, 400], [600, 150], [800, 300]], alpha, tension }, duration: 3 });
+  await p.setInputFiles("#import", file("review3-alpha.json", cr(0.3, 0.333)));
+  await p.waitForFunction(() => /^Imported review3-alpha/.test(document.getElementById("status").textContent));
+  await shot(p, "review3-alpha-tension", "#alpha");
+  const s = await scene(p);
+  assert.equal(s.alpha, 0.3, "α is kept as imported");
+  assert.equal(await p.inputValue("#alpha"), "0.3", "the Knots select shows the scene's α");
+  assert.match(await p.evaluate(() => { const e = document.getElementById("alpha"); return e.options[e.selectedIndex]?.textContent ?? ""; }), /0\.3/);
+  assert.equal(s.tension, 0.35, "the tension is set to the slider's nearest step");
+  assert.equal(await p.inputValue("#tension"), "0.35");
+  assert.equal(await text(p, "#tension-value"), "0.35");
+  const st = await status(p);
+  assert.match(st.text, /Tension.*0\.333.*0\.35/, `the status says so: ${JSON.stringify(st.text)}`);
+  // A standard α again, then back to the imported one from the select (as custom eases are).
+  await p.selectOption("#alpha", "0.5");
+  assert.equal((await scene(p)).alpha, 0.5);
+  await p.selectOption("#alpha", "0.3");
+  assert.equal((await scene(p)).alpha, 0.3);
+  assert.deepEqual(p.uncaught, []);
+  await p.context().close();
+});

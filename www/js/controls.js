@@ -6,6 +6,8 @@ import { withDuration, setAngle, setScale } from "./edits.js";
 const DURATION = { min: 0.1, max: 3600 };
 const SCALE = { min: 0.1, max: 10 };
 const ANGLE = { min: -36000, max: 36000 };
+/** The Tension slider's range and step (its min, max and step). */
+const TENSION = { min: -1, max: 1, perStep: 20 };
 
 /** A number as a note shows it: 1e8 and 1e-5 rather than 100000000 and 0.00001. */
 const shown = (v) => (v !== 0 && (Math.abs(v) >= 1e6 || Math.abs(v) < 1e-3) ? v.toExponential().replace("e+", "e") : String(v));
@@ -20,6 +22,11 @@ const clamp = (v, { min, max }) => Math.min(Math.max(v, min), max);
 export function fitFields(scene) {
   const notes = [];
   let s = scene;
+  const t = clamp(Math.round(s.tension * TENSION.perStep) / TENSION.perStep, TENSION);
+  if (t !== s.tension) {
+    notes.push(`Tension: ${shown(s.tension)} is not one of the Tension slider's steps of ${1 / TENSION.perStep} from ${TENSION.min} to ${TENSION.max}; set to ${t}`);
+    s = { ...s, tension: t };
+  }
   const d = clamp(s.duration, DURATION);
   if (d !== s.duration) {
     notes.push(`duration: ${shown(s.duration)} s is outside the Duration field's ${DURATION.min}–${DURATION.max} s; set to ${d} s`);
@@ -160,7 +167,7 @@ export class Controls {
     const s = store.scene;
     $("kind").value = s.kind;
     $("closed").checked = s.closed;
-    $("alpha").value = String(s.alpha);
+    choose($("alpha"), String(s.alpha), `custom (${s.alpha})`);
     $("tension").value = String(s.tension);
     $("tension-value").textContent = s.tension.toFixed(2);
     $("clamped").checked = s.clamped;
@@ -168,13 +175,7 @@ export class Controls {
     $("duration").value = String(s.duration);
     $("speed").value = s.speed;
     const ease = JSON.stringify(s.ease);
-    if (![...$("ease").options].some((o) => o.value === ease)) {
-      const o = document.createElement("option");
-      o.value = ease;
-      o.textContent = `custom ${ease}`;
-      $("ease").append(o);
-    }
-    $("ease").value = ease;
+    choose($("ease"), ease, `custom ${ease}`);
     for (const b of $("ease-gallery").children) b.setAttribute("aria-pressed", String(b.dataset.ease === ease));
     const color = getComputedStyle(document.documentElement).getPropertyValue("--curve").trim();
     drawEase($("ease-preview"), store.core, s.ease, color);
@@ -191,4 +192,15 @@ export class Controls {
     $("redo").disabled = !store.history.future.length;
     $("title").textContent = s.title; // text, never markup
   }
+}
+
+/** Show `value` in a select: a value it does not offer is added as an option, `label`. */
+function choose(select, value, label) {
+  if (![...select.options].some((o) => o.value === value)) {
+    const o = document.createElement("option");
+    o.value = value;
+    o.textContent = label;
+    select.append(o);
+  }
+  select.value = value;
 }
