@@ -1477,3 +1477,220 @@ test("review 2: the Link field is emptied by the next change (it would share the
   assert.deepEqual(p.uncaught, []);
   await p.context().close();
 });
+
+// ---------------------------------------------------------------------------------------
+// Found by the third review (fresh eyes on the page again).
+
+/**
+ * An init script: while localStorage holds "test.noRecovery", writing inbetween.recovery
+ * throws as a nearly full storage does (room to replace the saved entry, none for the slot).
+ */
+function noRecoverySlot() {
+  const { getItem, setItem } = Storage.prototype;
+  Storage.prototype.setItem = function (k, v) {
+    if (k === "inbetween.recovery" && getItem.call(this, "test.noRecovery") !== null) {
+      throw new DOMException("Failed to execute 'setItem' on 'Storage': the quota has been exceeded.", "QuotaExceededError");
+    }
+    return setItem.call(this, k, v);
+  };
+}
+const slotFull = (p, full) => p.evaluate((full) => (full ? localStorage.setItem("test.noRecovery", "1") : localStorage.removeItem("test.noRecovery")), full);
+/** Resolves once #save-state says "saved" (the autosave retries every 5 s). */
+const savedAgain = (p) => p
+  .waitForFunction(() => document.getElementById("save-state")?.textContent.trim() === "saved", null, { timeout: 8000, polling: 100 })
+  .then(() => true, () => false);
+
+test("review 3, defect 1: a share link, another tab's scene or an unreadable entry is never overwritten before the recovery slot holds it", async () => {
+  const ctx = await env.browser.newContext({ viewport: { width: 1280, height: 800 } });
+  await ctx.addInitScript(noRecoverySlot);
+  const p = prepare(await ctx.newPage());
+  await p.goto(env.url);
+  await ready(p);
+  await clickWorld(p, 900, 560);
+  const mine = await stored(p);
+  const myScene = await scene(p);
+  assert.equal(myScene.keys.length, 8);
+
+  // (a) A link opened when the slot cannot be written: the saved scene stays saved, and the status says so.
+  await slotFull(p, true);
+  await p.goto(env.url + link(NATURAL));
+  await ready(p);
+  assert.equal((await scene(p)).kind, "natural", "the link's scene is open");
+  assert.equal(await stored(p), mine, "the saved scene must not be overwritten while the recovery slot cannot keep it");
+  const st = await status(p);
+  await shot(p, "review3-link-slot-full");
+  assert.doesNotMatch(st.text, /Recover\)? brings/, `Recover is not offered, so the status must not promise it: ${JSON.stringify(st.text)}`);
+  assert.match(st.text, /not saved/i, `the status says the link's scene is not saved: ${JSON.stringify(st.text)}`);
+  assert.equal(await shown(p, "#recover"), false);
+  await p.click("#undo");
+  assert.deepEqual(await scene(p), myScene, "Undo brings back the scene the page had");
+  await p.click("#redo");
+  // Room again: the retry keeps the old scene in the slot first, then saves the link's.
+  await slotFull(p, false);
+  assert.ok(await savedAgain(p), "once storage has room the link's scene is saved");
+  assert.equal((await recovery(p))?.text, mine, "and the scene it replaced is in the recovery slot");
+  assert.equal(JSON.parse(await stored(p)).animation.path.kind, "natural");
+  await reload(p);
+  await p.click("#recover");
+  assert.deepEqual((await scene(p)).keys, myScene.keys, "Recover brings the old scene back after a reload");
+
+  // (b) Another tab saves; this tab's next edit may not overwrite that scene until the slot holds it.
+  const q = prepare(await ctx.newPage());
+  await q.goto(env.url);
+  await ready(q);
+  await clickWorld(q, 60, 560);
+  const theirs = await stored(q);
+  await q.close();
+  await slotFull(p, true);
+  await clickWorld(p, 500, 40);
+  assert.equal(await stored(p), theirs, "the other tab's scene stays saved while the slot cannot keep it");
+  assert.match((await status(p)).text, /^Not saved/);
+  await slotFull(p, false);
+  assert.ok(await savedAgain(p));
+  assert.equal((await recovery(p))?.text, theirs, "then the other tab's scene is kept for Recover");
+  assert.equal((await recovery(p))?.reason, "other tab");
+
+  // (c) An unreadable saved entry: not overwritten, and the note does not claim it is kept.
+  await p.evaluate(() => localStorage.setItem("inbetween.scene", "{ broken"));
+  await p.evaluate(() => localStorage.removeItem("inbetween.recovery"));
+  await slotFull(p, true);
+  await reload(p);
+  const note = (await status(p)).text;
+  assert.doesNotMatch(note, /Recover offers it/, `the slot is empty, so the note must not say Recover offers it: ${JSON.stringify(note)}`);
+  await clickWorld(p, 900, 560);
+  assert.equal(await stored(p), "{ broken", "an edit must not overwrite the unreadable entry while the slot cannot keep it");
+  await slotFull(p, false);
+  assert.ok(await savedAgain(p));
+  assert.equal((await recovery(p))?.text, "{ broken", "then the unreadable entry is in the slot");
+  assert.deepEqual(p.uncaught, []);
+  await ctx.close();
+});
+
+test("review 3, defect 2: Ctrl+Z or Redo during a drag is ignored: the drag (of an added key or a moved one) and the history stay intact", async () => {
+  const p = await fresh();
+  await p.click("#play"); // paused
+  const history = () => p.evaluate(() => [window.inbetween.store.history.past.length, window.inbetween.store.history.future.length]);
+  await clickWorld(p, 60, 560); // an edit before: something for Undo to go back to
+  const start = await scene(p);
+
+  // (a) A key added by the press, dragged; Ctrl+Z mid-drag.
+  await top(p);
+  const [ax, ay] = await screen(p, 480, 560);
+  await p.mouse.move(ax, ay);
+  await p.mouse.down();
+  await p.mouse.move(ax + 30, ay - 30, { steps: 4 });
+  await p.keyboard.press(`${MOD}+z`);
+  await p.mouse.move(ax + 60, ay - 60, { steps: 4 });
+  await p.mouse.up();
+  assert.deepEqual(p.uncaught, [], "no uncaught errors after Ctrl+Z mid-drag");
+  const added = await scene(p);
+  assert.equal(added.keys.length, start.keys.length + 1, "the added key stays");
+  assert.deepEqual(await history(), [2, 0], "the drag is one undoable edit, and nothing else");
+  await p.click("#undo");
+  assert.deepEqual(await scene(p), start, "one Undo takes back the whole gesture");
+  await p.click("#redo");
+  assert.deepEqual(await scene(p), added);
+
+  // (b) An existing key moved; Ctrl+Z and Ctrl+Shift+Z mid-drag.
+  const k = added.keys[2];
+  await top(p);
+  const [kx, ky] = await screen(p, k.x, k.y);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.mouse.move(kx + 40, ky + 40, { steps: 4 });
+  await p.keyboard.press(`${MOD}+z`);
+  await p.keyboard.press(`${MOD}+Shift+z`);
+  await p.mouse.move(kx + 80, ky + 60, { steps: 4 });
+  await p.mouse.up();
+  const moved = await scene(p);
+  const scale = await p.evaluate(() => window.inbetween.view.scale);
+  const [ex, ey] = [k.x + 80 / scale, k.y + 60 / scale];
+  assert.ok(Math.abs(moved.keys[2].x - ex) < 1 && Math.abs(moved.keys[2].y - ey) < 1,
+    `the key follows the pointer to the end: it is at (${moved.keys[2].x}, ${moved.keys[2].y}), the pointer at (${ex}, ${ey})`);
+  assert.deepEqual(await history(), [3, 0]);
+  await p.click("#undo");
+  assert.deepEqual(await scene(p), added, "Undo takes back the move only");
+  await p.click("#undo");
+  assert.deepEqual(await scene(p), start);
+  assert.deepEqual(p.uncaught, [], "no uncaught errors");
+  await p.context().close();
+});
+
+test("review 3, defect 3: a click on the canvas gives it the keyboard, without scrolling the page", async () => {
+  const p = await fresh();
+  await p.click("#play"); // paused
+  await p.click("#orient"); // the focus elsewhere first
+  await p.click("#orient");
+  const k = (await scene(p)).keys[2];
+  await top(p);
+  const [x, y] = await screen(p, k.x, k.y);
+  await p.evaluate(() => window.scrollTo(0, 5));
+  await p.mouse.click(x, y - 5);
+  assert.equal(await p.evaluate(() => document.activeElement?.id), "stage", "the clicked canvas has the focus");
+  assert.equal(await p.evaluate(() => window.scrollY), 5, "focusing it does not scroll the page");
+  assert.equal(await p.evaluate(() => window.inbetween.store.selected), 2);
+  await p.keyboard.press("ArrowRight");
+  assert.equal((await scene(p)).keys[2].x, k.x + 1 / (await p.evaluate(() => window.inbetween.view.scale)), "an arrow nudges the clicked key");
+  const n = (await scene(p)).keys.length;
+  await p.keyboard.press("Delete");
+  assert.equal((await scene(p)).keys.length, n - 1, "Delete removes it");
+  assert.deepEqual(p.uncaught, []);
+  await p.context().close();
+});
+
+test("review 3, defect 4: arrow nudges and keys added off the board stop at its edge, as a drag does", async () => {
+  const onBoard = (k) => k.x >= 0 && k.x <= BOARD.width && k.y >= 0 && k.y <= BOARD.height;
+  const p = await fresh();
+  await p.click("#play"); // paused
+  await p.evaluate(() => {
+    window.inbetween.store.selected = 1;
+    document.getElementById("stage").focus();
+  });
+  for (let i = 0; i < 40; i++) await p.keyboard.press("Shift+ArrowUp");
+  for (let i = 0; i < 120; i++) await p.keyboard.press("Shift+ArrowRight");
+  const k = (await scene(p)).keys[1];
+  assert.deepEqual([k.x, k.y], [BOARD.width, 0], `Shift+arrows stop at the board's corner; the key is at (${k.x}, ${k.y})`);
+  await p.context().close();
+
+  // On a phone the stage is taller than the board: a tap above it or below it adds a key at its edge.
+  const q = await fresh({ width: 390, height: 844 });
+  await q.click("#play");
+  await top(q);
+  const r = await q.evaluate(() => {
+    const b = document.getElementById("stage").getBoundingClientRect();
+    return { x: b.left, y: b.top, w: b.width, h: b.height };
+  });
+  await q.mouse.click(r.x + r.w / 2, r.y + 4);
+  await q.mouse.click(r.x + r.w / 3, r.y + r.h - 4);
+  const keys = (await scene(q)).keys;
+  assert.equal(keys.length, 9, "the two taps added two keys");
+  const off = keys.filter((k) => !onBoard(k));
+  assert.deepEqual(off, [], "every key is on the board");
+  assert.ok(keys.some((k) => k.y === 0) && keys.some((k) => k.y === BOARD.height), "the added keys are at the top and bottom edges");
+  assert.deepEqual(q.uncaught, []);
+  await q.context().close();
+});
+
+test("review 3, defect 5: an imported α the Knots select does not offer is shown; a tension between the slider's steps is set to one, and said", async () => {
+  const p = await fresh();
+  const cr = (alpha, tension) => doc({ path: { kind: "catmull-rom", points: [[100, 100], [300, 400], [600, 150], [800, 300]], alpha, tension }, duration: 3 });
+  await p.setInputFiles("#import", file("review3-alpha.json", cr(0.3, 0.333)));
+  await p.waitForFunction(() => /^Imported review3-alpha/.test(document.getElementById("status").textContent));
+  await shot(p, "review3-alpha-tension", "#alpha");
+  const s = await scene(p);
+  assert.equal(s.alpha, 0.3, "α is kept as imported");
+  assert.equal(await p.inputValue("#alpha"), "0.3", "the Knots select shows the scene's α");
+  assert.match(await p.evaluate(() => { const e = document.getElementById("alpha"); return e.options[e.selectedIndex]?.textContent ?? ""; }), /0\.3/);
+  assert.equal(s.tension, 0.35, "the tension is set to the slider's nearest step");
+  assert.equal(await p.inputValue("#tension"), "0.35");
+  assert.equal(await text(p, "#tension-value"), "0.35");
+  const st = await status(p);
+  assert.match(st.text, /Tension.*0\.333.*0\.35/, `the status says so: ${JSON.stringify(st.text)}`);
+  // A standard α again, then back to the imported one from the select (as custom eases are).
+  await p.selectOption("#alpha", "0.5");
+  assert.equal((await scene(p)).alpha, 0.5);
+  await p.selectOption("#alpha", "0.3");
+  assert.equal((await scene(p)).alpha, 0.3);
+  assert.deepEqual(p.uncaught, []);
+  await p.context().close();
+});
