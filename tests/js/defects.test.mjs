@@ -1694,3 +1694,22 @@ test("review 3, defect 5: an imported α the Knots select does not offer is show
   assert.deepEqual(p.uncaught, []);
   await p.context().close();
 });
+
+test("review 3: a scene opened with keys beyond the board says so, and keeps them", async () => {
+  const p = await fresh();
+  const far = doc({ path: { kind: "natural", points: [[1e10, 1e10], [1e10 + 300, 1e10 + 200], [1e10 + 600, 1e10]] }, duration: 3 });
+  await clearStatus(p);
+  await p.setInputFiles("#import", file("review3-far.json", far));
+  await p.waitForFunction(() => /^Imported review3-far/.test(document.getElementById("status").textContent));
+  const st = (await status(p)).text;
+  assert.match(st, /Keys: none of the 3 keys is on the board \(0–960 × 0–600\)/, st);
+  assert.match(st, /one is at 1e10, 1e10/, st);
+  assert.equal((await scene(p)).keys[0].x, 1e10, "the keys are kept where they are");
+  await shot(p, "review3-far-keys");
+  // Some off, some on: counted.
+  const some = doc({ path: { kind: "natural", points: [[100, 100], [300, 400], [2000, 150]] }, duration: 3 });
+  await p.setInputFiles("#import", file("review3-some.json", some));
+  await p.waitForFunction(() => /^Imported review3-some/.test(document.getElementById("status").textContent));
+  assert.match((await status(p)).text, /Keys: 1 of 3 keys are not on the board/);
+  await p.close();
+});

@@ -1,6 +1,7 @@
 // The panel: form controls bound to the scene. Each change is one undoable edit.
 import { withKind, withClosed } from "./scene.js";
 import { withDuration, setAngle, setScale } from "./edits.js";
+import { WORLD } from "./view.js";
 
 /** The ranges of the number fields (as the fields' min and max state them). */
 const DURATION = { min: 0.1, max: 3600 };
@@ -39,6 +40,14 @@ export function fitFields(scene) {
     notes.push(`${label}: ${bad} key${bad === 1 ? "" : "s"} outside the ${label} field's ${span}${unit}; set to the nearer end`);
     s = { ...s, keys: s.keys.map((k) => set(k, clamp(value(k), range))) };
   };
+  // Keys beyond the board are kept (moving them would change the scene), but said: the
+  // stage shows the board, and a scene far from it opens to an empty one.
+  const off = s.keys.filter((k) => !(k.x >= 0 && k.x <= WORLD.width && k.y >= 0 && k.y <= WORLD.height));
+  if (off.length) {
+    const [x, y] = [off[0].x, off[0].y].map(shown);
+    const all = off.length === s.keys.length ? `none of the ${s.keys.length} keys is` : `${off.length} of ${s.keys.length} keys are not`;
+    notes.push(`Keys: ${all} on the board (0–${WORLD.width} × 0–${WORLD.height}), which is what the stage shows (one is at ${x}, ${y}); they are kept as they are`);
+  }
   fit("Scale", SCALE, "", (k) => k.scale, (k, v) => ({ ...k, scale: v }));
   const deg = (k) => (k.angle * 180) / Math.PI;
   fit("Angle", ANGLE, "°", deg, (k, v) => (v === deg(k) ? k : { ...k, angle: (v * Math.PI) / 180 }));
