@@ -354,6 +354,20 @@ fn timing_track(t: &TrackSpec) -> Result<Track, SpecError> {
     Ok(t.track.clone())
 }
 
+/// `q` when it is a unit quaternion (within [`UNIT_TOLERANCE`]), else the error at the
+/// field `field()` names (named only on failure).
+fn unit(q: DQuat, field: impl Fn() -> String) -> Result<DQuat, SpecError> {
+    if is_unit(q) {
+        return Ok(q);
+    }
+    let rule = format!(
+        "must be a unit quaternion (|q| = 1 ± {}), got |q| = {}",
+        Num(UNIT_TOLERANCE),
+        Num(q.length())
+    );
+    Err(SpecError::new(field(), rule))
+}
+
 /// A rotation track: angles (2D) or unit quaternions `[x, y, z, w]` (3D), checked.
 fn rotation_track(anim: Animation, t: &TrackSpec) -> Result<Animation, SpecError> {
     let track = &t.track;
@@ -375,15 +389,7 @@ fn rotation_track(anim: Animation, t: &TrackSpec) -> Result<Animation, SpecError
         }
     }
     for (i, k) in track.keys().iter().enumerate() {
-        let q = DQuat::from_array(k.value);
-        if !is_unit(q) {
-            let rule = format!(
-                "must be a unit quaternion (|q| = 1 ± {}), got |q| = {}",
-                Num(UNIT_TOLERANCE),
-                Num(q.length())
-            );
-            return Err(SpecError::new(format!("rotations.keys[{i}].value"), rule));
-        }
+        unit(DQuat::from_array(k.value), || format!("rotations.keys[{i}].value"))?;
     }
     Ok(anim.with_quaternion_track(track))
 }
@@ -441,16 +447,7 @@ fn rotations(spec: &AnimationSpec, keys: &[Value], path: &Curve) -> Result<Rotat
         if let Some(j) = v.iter().position(|x| !x.is_finite()) {
             finite(&format!("{}[{j}]", field()), v[j])?;
         }
-        let q = DQuat::from_xyzw(v[0], v[1], v[2], v[3]);
-        if !is_unit(q) {
-            let rule = format!(
-                "must be a unit quaternion (|q| = 1 ± {}), got |q| = {}",
-                Num(UNIT_TOLERANCE),
-                Num(q.length())
-            );
-            return Err(SpecError::new(field(), rule));
-        }
-        quats.push(q.normalize());
+        quats.push(unit(DQuat::from_xyzw(v[0], v[1], v[2], v[3]), field)?.normalize());
     }
     Ok(Rotations::Quats(quats))
 }

@@ -43,6 +43,16 @@ impl JsTrack {
     }
 }
 
+/// Of an interval's two ends, the one farther from 0, with its argument's name: where an
+/// extrapolated value leaves the numbers first.
+fn farther(t0: f64, t1: f64) -> (&'static str, f64) {
+    if t0.abs() > t1.abs() {
+        ("t0", t0)
+    } else {
+        ("t1", t1)
+    }
+}
+
 /// `Ok` when every value is finite, else the error at argument `name` (time `t`).
 fn finite_at(values: &[f64], t: f64, name: &str) -> Result<(), JsError> {
     if values.iter().all(|v| v.is_finite()) {
@@ -201,11 +211,7 @@ impl JsTrack {
         let n = args::count(count, "count", 1, MAX_SAMPLES)?;
         let mut out = Vec::new();
         self.inner.sample_into(t0, t1, n, &mut out);
-        let far = if t0.abs() > t1.abs() {
-            ("t0", t0)
-        } else {
-            ("t1", t1)
-        };
+        let far = farther(t0, t1);
         finite_at(&out, far.1, far.0)?;
         Ok(out)
     }
@@ -263,11 +269,7 @@ impl JsTrack {
     ) -> Result<Object, JsError> {
         let (t0, t1) = (args::number(t0, "t0")?, args::number(t1, "t1")?);
         let r = self.inner.range(t0, t1);
-        let far = if t0.abs() > t1.abs() {
-            ("t0", t0)
-        } else {
-            ("t1", t1)
-        };
+        let far = farther(t0, t1);
         let o = Object::new();
         set(&o, "min", self.value_at_time(r.min, far.1, far.0)?);
         set(&o, "max", self.value_at_time(r.max, far.1, far.0)?);
