@@ -1710,6 +1710,38 @@ test("review 3: a scene opened with keys beyond the board says so, and keeps the
   const some = doc({ path: { kind: "natural", points: [[100, 100], [300, 400], [2000, 150]] }, duration: 3 });
   await p.setInputFiles("#import", file("review3-some.json", some));
   await p.waitForFunction(() => /^Imported review3-some/.test(document.getElementById("status").textContent));
-  assert.match((await status(p)).text, /Keys: 1 of 3 keys are not on the board/);
+  assert.match((await status(p)).text, /Keys: 1 of 3 keys is not on the board/);
   await p.close();
+});
+
+test("review 4: Enter adds a key on the board; a key opened beyond it moves by the step; tension is noted only where it is used", async () => {
+  const p = await fresh();
+  await p.click("#play"); // paused
+  // Key 3 at the top-right corner, key 4 at the bottom-right one: the curve between them bulges past the edge.
+  await p.evaluate(() => document.getElementById("stage").focus());
+  for (const [i, keys] of [[3, ["Shift+ArrowUp", "Shift+ArrowRight"]], [4, ["Shift+ArrowDown", "Shift+ArrowRight"]]]) {
+    await p.evaluate((i) => { window.inbetween.store.selected = i; }, i);
+    for (let n = 0; n < 40; n++) for (const k of keys) await p.keyboard.press(k);
+  }
+  await p.evaluate(() => { window.inbetween.store.selected = 3; });
+  await p.keyboard.press("Enter");
+  const keys = (await scene(p)).keys;
+  assert.equal(keys.length, 8, "Enter added a key");
+  const bad = keys.filter((k) => !(k.x >= 0 && k.x <= BOARD.width && k.y >= 0 && k.y <= BOARD.height));
+  assert.deepEqual(bad, [], "every key is on the board");
+  // A scene far beyond the board: a nudge moves its key by the step, not onto the board.
+  const far = doc({ path: { kind: "natural", points: [[1e10, 1e10], [1e10 + 300, 1e10 + 200], [1e10 + 600, 1e10]] }, duration: 3 });
+  await p.setInputFiles("#import", file("review4-far.json", far));
+  await p.waitForFunction(() => /^Imported review4-far/.test(document.getElementById("status").textContent));
+  await p.evaluate(() => { window.inbetween.store.selected = 0; document.getElementById("stage").focus(); });
+  await p.keyboard.press("ArrowLeft");
+  const k = (await scene(p)).keys[0];
+  assert.ok(k.x < 1e10 && k.x > 1e10 - 100 && k.y === 1e10, `the far key moved by the step, to (${k.x}, ${k.y})`);
+  // A Bézier scene carrying an unused tension gets no note about it.
+  const bez = doc({ path: { kind: "bezier", points: [[100, 100], [200, 50], [300, 50], [400, 100]], alpha: 0.3, tension: 0.333 }, duration: 3 });
+  await p.setInputFiles("#import", file("review4-bezier.json", bez));
+  await p.waitForFunction(() => /^Imported review4-bezier/.test(document.getElementById("status").textContent));
+  assert.doesNotMatch((await status(p)).text, /Tension/);
+  assert.deepEqual(p.uncaught, []);
+  await p.context().close();
 });

@@ -23,8 +23,9 @@ const clamp = (v, { min, max }) => Math.min(Math.max(v, min), max);
 export function fitFields(scene) {
   const notes = [];
   let s = scene;
+  // Only Catmull-Rom has a Tension slider (other kinds keep the value unused).
   const t = clamp(Math.round(s.tension * TENSION.perStep) / TENSION.perStep, TENSION);
-  if (t !== s.tension) {
+  if (t !== s.tension && s.kind === "catmull-rom") {
     notes.push(`Tension: ${shown(s.tension)} is not one of the Tension slider's steps of ${1 / TENSION.perStep} from ${TENSION.min} to ${TENSION.max}; set to ${t}`);
     s = { ...s, tension: t };
   }
@@ -45,7 +46,9 @@ export function fitFields(scene) {
   const off = s.keys.filter((k) => !(k.x >= 0 && k.x <= WORLD.width && k.y >= 0 && k.y <= WORLD.height));
   if (off.length) {
     const [x, y] = [off[0].x, off[0].y].map(shown);
-    const all = off.length === s.keys.length ? `none of the ${s.keys.length} keys is` : `${off.length} of ${s.keys.length} keys are not`;
+    const all = off.length === s.keys.length
+      ? `none of the ${s.keys.length} keys is`
+      : `${off.length} of ${s.keys.length} keys ${off.length === 1 ? "is" : "are"} not`;
     notes.push(`Keys: ${all} on the board (0–${WORLD.width} × 0–${WORLD.height}), which is what the stage shows (one is at ${x}, ${y}); they are kept as they are`);
   }
   fit("Scale", SCALE, "", (k) => k.scale, (k, v) => ({ ...k, scale: v }));

@@ -138,13 +138,16 @@ export class Editor {
       const d = { ArrowLeft: [-step, 0], ArrowRight: [step, 0], ArrowUp: [0, -step], ArrowDown: [0, step] }[e.key];
       if (!d || i < 0) return;
       const k = store.scene.keys[i];
-      store.commit(edits.moveKey(store.scene, i, ...onBoard(k.x + d[0], k.y + d[1])));
+      // A key on the board stays on it; one opened beyond it moves by the step, not onto it.
+      const [bx, by] = onBoard(k.x, k.y);
+      const to = [k.x + d[0], k.y + d[1]];
+      store.commit(edits.moveKey(store.scene, i, ...(bx === k.x && by === k.y ? onBoard(...to) : to)));
     }
     e.preventDefault();
   }
 
   /** A key from the keyboard: on the curve after the selected key (mid-segment), or, with
-   *  none selected, appended at the middle of the board. */
+   *  none selected, appended at the middle of the board; on the board either way. */
   addKey() {
     const { store } = this;
     const scene = store.scene;
@@ -153,7 +156,7 @@ export class Editor {
     let next;
     if (i >= 0) {
       const seg = Math.min(i, m - 1);
-      const [x, y] = store.curve.pointAt((seg + 0.5) / m);
+      const [x, y] = onBoard(...store.curve.pointAt((seg + 0.5) / m));
       next = edits.insertKey(scene, seg, 0.5, x, y, store.core);
     } else {
       next = edits.appendKey(scene, WORLD.width / 2, WORLD.height / 2, store.core);
