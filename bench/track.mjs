@@ -5,12 +5,16 @@
 // them: monotone (PCHIP) handles — cubics in time, no solve — and free Bézier handles of
 // random lengths — a time cubic to solve per value. Each is evaluated by
 // * ours: `new Track(spec)` once, then `valueAt` at 10,000 random times (one call each) and
-//   `sample` of 100,000 evenly spaced times (one call);
+//   `sample` of 100,000 evenly spaced times (one call, a new array each time), and
+//   `sampleView` of the same (no new array: a view of wasm memory, read at once);
 // * JS, straightforward: the same rules in plain JS, a binary search for the stretch and
 //   then the stretch's cubic; Bézier stretches solved as Blender's `fcurve_eval_keyframes`
 //   does (`BKE_fcurve_bezt_binarysearch_index`, then the time cubic's root by Cardano's
 //   formula, `solve_cubic` in `fcurve.cc`), every value on its own;
 // and the answers of both are compared (they must agree to 1e-9 of the values' range).
+// `sample` is timed against the JS loop filling a new Float64Array, `sampleView` against it
+// filling one reused array: each pair allocates alike. The median of 31 runs after 10
+// (V8 moves a hot wasm function to its optimising tier after a few calls).
 import { writeFileSync } from "node:fs";
 import { core, median } from "./util.mjs";
 
@@ -145,8 +149,9 @@ function cardano(c0, c1, c2, c3) {
 
 const random = rng(0x9e3779b9);
 const rows = [];
-console.log("| keys | handles | valueAt: ours | JS | ratio | sample 100,000: ours | JS loop | ratio | max difference |");
-console.log("| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
+const reused = new Float64Array(100000);
+console.log("| keys | handles | valueAt: ours | JS | ratio | sample 100,000: ours | JS loop | ratio | sampleView | JS, reused array | ratio | max difference |");
+console.log("| ---: | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |");
 for (const n of [10, 100, 1000, 10000, 100000]) {
   for (const bezier of [false, true]) {
     const s = spec(n, bezier, random);
@@ -163,6 +168,8 @@ for (const n of [10, 100, 1000, 10000, 100000]) {
       diff = Math.max(diff, Math.abs(x - ours[i]));
       scale = Math.max(scale, Math.abs(x));
     }
+    const view = track.sampleView(a, b, count);
+    for (let i = 0; i < count; i++) if (view[i] !== ours[i]) throw new Error(`sampleView differs from sample at ${i}`);
     if (!(diff <= 1e-9 * scale)) throw new Error(`${n} keys, ${bezier ? "bezier" : "monotone"}: JS and ours differ by ${diff}`);
     let sink = 0;
     const row = {
@@ -173,12 +180,19 @@ for (const n of [10, 100, 1000, 10000, 100000]) {
         js: median(() => { for (const x of times) sink += js(x); }) / times.length * 1e6,
       },
       sample: {
-        ours: median(() => { sink += track.sample(a, b, count)[7]; }) / count * 1e6,
+        ours: median(() => { sink += track.sample(a, b, count)[7]; }, 31, 10) / count * 1e6,
         js: median(() => {
           const out = new Float64Array(count);
           for (let i = 0; i < count; i++) out[i] = js(a + ((b - a) * i) / (count - 1));
           sink += out[7];
-        }) / count * 1e6,
+        }, 31, 10) / count * 1e6,
+      },
+      view: {
+        ours: median(() => { sink += track.sampleView(a, b, count)[7]; }, 31, 10) / count * 1e6,
+        js: median(() => {
+          for (let i = 0; i < count; i++) reused[i] = js(a + ((b - a) * i) / (count - 1));
+          sink += reused[7];
+        }, 31, 10) / count * 1e6,
       },
       difference: diff / scale,
     };
@@ -186,7 +200,7 @@ for (const n of [10, 100, 1000, 10000, 100000]) {
     if (!Number.isFinite(sink)) throw new Error("unreachable");
     rows.push(row);
     const f = (x) => x.toFixed(1);
-    console.log(`| ${n} | ${row.handles} | ${f(row.valueAt.ours)} ns | ${f(row.valueAt.js)} ns | ${(row.valueAt.js / row.valueAt.ours).toFixed(2)}× | ${f(row.sample.ours)} ns | ${f(row.sample.js)} ns | ${(row.sample.js / row.sample.ours).toFixed(2)}× | ${row.difference.toExponential(1)} |`);
+    console.log(`| ${n} | ${row.handles} | ${f(row.valueAt.ours)} ns | ${f(row.valueAt.js)} ns | ${(row.valueAt.js / row.valueAt.ours).toFixed(2)}× | ${f(row.sample.ours)} ns | ${f(row.sample.js)} ns | ${(row.sample.js / row.sample.ours).toFixed(2)}× | ${f(row.view.ours)} ns | ${f(row.view.js)} ns | ${(row.view.js / row.view.ours).toFixed(2)}× | ${row.difference.toExponential(1)} |`);
   }
 }
 writeFileSync(new URL("track.json", import.meta.url), JSON.stringify(rows, null, 1) + "\n");

@@ -3,7 +3,7 @@
 //! For 10 to 100,000 keys at uneven times, with monotone (PCHIP) handles — stretches that are
 //! cubics in time, no solve — and with free Bézier handles of random lengths — a Newton
 //! solve of the time cubic per value: `value_at` at 100,000 random times, and
-//! `sample_into` of 10,000 evenly spaced times over the whole track. Prints the median of
+//! `sample_into` of 100,000 evenly spaced times over the whole track. Prints the median of
 //! several runs, in ns per value.
 
 mod common;
@@ -45,7 +45,7 @@ fn track(n: usize, bezier: bool, rng: &mut Rng) -> Track {
 }
 
 fn main() {
-    println!("| keys | handles | value_at, random times | sample_into, 10,000 values |");
+    println!("| keys | handles | value_at, random times | sample_into, 100,000 values |");
     println!("| ---: | --- | ---: | ---: |");
     let mut rng = Rng(0x9e37_79b9_7f4a_7c15);
     for n in [10, 100, 1_000, 10_000, 100_000] {
@@ -60,17 +60,17 @@ fn main() {
                 }
                 black_box(s);
             });
-            let mut out = Vec::with_capacity(10_000);
+            let mut out = Vec::with_capacity(100_000);
             let sample = median(31, || {
                 out.clear();
-                tr.sample_into(black_box(a), b, 10_000, &mut out);
+                tr.sample_into(black_box(a), b, 100_000, &mut out);
                 black_box(&out);
             });
             println!(
                 "| {n} | {} | {:.1} ns | {:.1} ns |",
                 if bezier { "free bezier" } else { "monotone" },
                 random * 1e9 / times.len() as f64,
-                sample * 1e9 / 1e4
+                sample * 1e9 / 1e5
             );
         }
     }

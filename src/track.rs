@@ -102,7 +102,7 @@ use crate::spring::Spring;
 use glam::DVec4;
 use handles::Found;
 use std::fmt;
-use stretch::{Shape, Stretch};
+use stretch::{Lane, Shape, Stretch};
 
 /// A handle: the offset of its control point from its key in time (`dt`: ≤ 0 for an in
 /// handle, ≥ 0 for an out handle) and in value (`dv`, per component).
@@ -502,6 +502,8 @@ pub struct Track {
     /// `[in, out]` per key, as found and corrected.
     handles: Vec<[Found; 2]>,
     stretches: Vec<Stretch>,
+    /// The stretches packed for sampling, for a scalar track (else empty).
+    lanes: Vec<Lane>,
     /// `v_last − v_first`, the shift of each cycle with offset.
     cycle_change: DVec4,
     /// The track's slope at its first and last key, from inside (0 where infinite).
@@ -628,6 +630,11 @@ impl Track {
             (Some(a), Some(b)) => [finite(a.jet(0.0).d), finite(b.jet(1.0).d)],
             _ => [DVec4::ZERO; 2],
         };
+        let lanes = if dim == 1 {
+            stretches.iter().map(Lane::new).collect()
+        } else {
+            Vec::new()
+        };
         let mut track = Track {
             dim,
             before,
@@ -636,6 +643,7 @@ impl Track {
             times,
             handles,
             stretches,
+            lanes,
             cycle_change,
             end_slopes,
             scale: 1.0,
@@ -1033,11 +1041,22 @@ impl Track {
     }
 
     /// `count` values at evenly spaced times from `t0` to `t1` (both included; `t1` exactly;
-    /// one value, at `t0`, for `count = 1`), `dim` numbers each, appended to `out`. The
-    /// stretches are walked in order, each time solve starting from the last one's answer,
-    /// so a sample costs no search.
+    /// one value, at `t0`, for `count = 1`), `dim` numbers each, appended to `out`
+    /// ([`Track::fill_samples`]).
     pub fn sample_into(&self, t0: f64, t1: f64, count: usize, out: &mut Vec<f64>) {
+        let base = out.len();
+        out.resize(base + count * self.dim, 0.0);
+        self.fill_samples(t0, t1, &mut out[base..]);
+    }
+
+    /// [`Track::sample_into`] into a slice: `out.len() / dim` values (a remainder is left
+    /// as it is). The stretches are walked in order, so a value costs no search; within a
+    /// stretch the time solves of a Bézier stretch start from the answers before them (see
+    /// the sampling of a scalar track's lanes), and a scalar track reads its stretches
+    /// packed into one cache line each.
+    pub fn fill_samples(&self, t0: f64, t1: f64, out: &mut [f64]) {
         let dim = self.dim;
+        let count = out.len() / dim;
         let span = t1 - t0;
         let step = if count > 1 {
             span / (count - 1) as f64
@@ -1055,10 +1074,7 @@ impl Track {
                 t0 * (1.0 - s) + t1 * s
             }
         };
-        // Written in place (no capacity check or copy call per value).
-        let base = out.len();
-        out.resize(base + count * dim, 0.0);
-        let buf = &mut out[base..];
+        let buf = out;
         let put = |buf: &mut [f64], k: usize, v: DVec4| {
             let v = v.to_array();
             for j in 0..dim {
@@ -1066,63 +1082,80 @@ impl Track {
             }
         };
         let mut cur = Self::new_cursor();
+        if !self.lanes.is_empty() && step > 0.0 {
+            return self.fill_lanes(time, buf, &mut cur);
+        }
         let (first, last) = (self.start(), self.end());
         let mut k = 0;
         while k < count {
             let t = time(k);
             // Times increasing inside the keys: the run of them in one stretch, with no
-            // extrapolation test or search per value, and a polynomial's cubic inline.
+            // extrapolation test or search per value.
             if step > 0.0 && t >= first && t < last {
                 let i = self.locate_from(cur.stretch, t);
-                let st = &self.stretches[i];
                 let end = self.times[i + 1];
-                if let Shape::Poly = st.shape {
-                    // The run's last value: the first at or after `end`, or the end.
-                    let mut stop = k + 1;
-                    while stop < count && time(stop) < end {
-                        stop += 1;
-                    }
-                    // τ ∈ [0, 1): t ≥ tᵢ, and comparisons rather than a clamp call.
-                    let (t0, inv_dt) = (st.t0, st.inv_dt);
-                    let tau = |k: usize| {
-                        let tau = (time(k) - t0) * inv_dt;
-                        if tau < 1.0 {
-                            tau
-                        } else {
-                            1.0
-                        }
-                    };
-                    let [c0, c1, c2, c3] = st.c;
-                    if dim == 1 {
-                        let [c0, c1, c2, c3] = [c0.x, c1.x, c2.x, c3.x];
-                        for (k, slot) in (k..stop).zip(&mut buf[k..stop]) {
-                            let s = tau(k);
-                            *slot = c0 + ((c3 * s + c2) * s + c1) * s;
-                        }
-                    } else {
-                        for k in k..stop {
-                            let s = tau(k);
-                            put(buf, k, c0 + ((c3 * s + c2) * s + c1) * s);
-                        }
-                    }
-                    k = stop;
-                    cur.stretch = i;
-                    cur.tau = f64::NAN;
+                // The run ends at the first time at or after `end`: estimated, then
+                // corrected for the rounding of the times.
+                let guess = ((end - t0) / step).ceil();
+                let mut stop = if guess < count as f64 {
+                    (guess as usize).max(k + 1)
                 } else {
-                    let mut t = t;
-                    while t < end {
-                        put(buf, k, self.value_local(t, &mut cur));
-                        k += 1;
-                        if k == count {
-                            break;
-                        }
-                        t = time(k);
+                    count
+                };
+                while stop > k + 1 && time(stop - 1) >= end {
+                    stop -= 1;
+                }
+                while stop < count && time(stop) < end {
+                    stop += 1;
+                }
+                let st = &self.stretches[i];
+                if let Shape::Poly = st.shape {
+                    let [c0, c1, c2, c3] = st.c;
+                    for k in k..stop {
+                        // τ ∈ [0, 1): a comparison, not a clamp call (t ≥ tᵢ is given).
+                        let s = (time(k) - st.t0) * st.inv_dt;
+                        let s = if s < 1.0 { s } else { 1.0 };
+                        put(buf, k, c0 + ((c3 * s + c2) * s + c1) * s);
+                    }
+                } else {
+                    for k in k..stop {
+                        put(buf, k, self.value_local(time(k), &mut cur));
                     }
                 }
+                k = stop;
+                cur.stretch = i;
+                cur.tau = f64::NAN;
                 continue;
             }
             put(buf, k, self.value_cursor(t, &mut cur));
             k += 1;
+        }
+    }
+
+
+    /// [`Track::fill_samples`] of a scalar track at increasing times, from its lanes: the
+    /// run of times in each stretch at once ([`stretch::Lane::run`]), the next stretch found
+    /// by one comparison, usually.
+    fn fill_lanes(&self, time: impl Fn(usize) -> f64 + Copy, out: &mut [f64], cur: &mut Cursor) {
+        let (first, last) = (self.start(), self.end());
+        let times = &self.times[..];
+        let (mut i, mut k) = (0, 0);
+        while k < out.len() {
+            let t = time(k);
+            if !(t >= first && t < last) {
+                out[k] = self.value_cursor(t, cur).x;
+                k += 1;
+                continue;
+            }
+            // tᵢ ≤ t < tᵢ₊₁: usually the same stretch or the next.
+            if times[i + 1] <= t {
+                i += 1;
+                if times[i + 1] <= t {
+                    i = self.locate_from(i, t);
+                }
+            }
+            let span = (times[i], times[i + 1]);
+            k = self.lanes[i].run(&self.stretches[i], span, time, k, out);
         }
     }
 
@@ -1984,6 +2017,58 @@ mod tests {
             assert!(j.class >= Continuity::C1, "{j:?}");
         }
         assert!((v(&t, 4.0) - (v(&t, 1.0) + 2.0)).abs() < 1e-14);
+    }
+
+    #[test]
+    fn sampling_at_every_density_matches_value_at() {
+        // Free Bézier handles of random lengths (the time solve's every start: cold, from
+        // the last sample, from four back), between monotone and eased stretches, sampled
+        // from much sparser than the keys to much denser, forwards and backwards.
+        let mut r = 0x2545_f491_4f6c_dd1d_u64;
+        let mut next = move || {
+            r ^= r << 13;
+            r ^= r >> 7;
+            r ^= r << 17;
+            (r >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let mut time = 0.0;
+        let keys: Vec<Key> = (0..60)
+            .map(|i| {
+                time += 0.1 + next();
+                let key = Key::scalar(time, 200.0 * next() - 100.0);
+                match i % 6 {
+                    5 => key.with_interpolation(Interpolation::Ease(Ease::Penner(
+                        Family::Sine,
+                        Mode::InOut,
+                    ))),
+                    4 => key.with_handles(HandleMode::Monotone),
+                    _ => key.with_handles(HandleMode::Free {
+                        in_handle: Handle::scalar(-next(), 100.0 * next() - 50.0),
+                        out_handle: Handle::scalar(next(), 100.0 * next() - 50.0),
+                    }),
+                }
+            })
+            .collect();
+        let t = scalar_track(keys, Extrapolation::Linear, Extrapolation::Cycle);
+        let (a, b) = (t.start() - 3.0, t.end() + 5.0);
+        for n in [2, 7, 59, 60, 61, 600, 6001, 100_000] {
+            for (t0, t1) in [(a, b), (b, a), (t.start(), t.end())] {
+                let out = t.sample(t0, t1, n);
+                for (k, got) in out.iter().enumerate() {
+                    let time = if k + 1 == n {
+                        t1
+                    } else {
+                        t0 + (t1 - t0) / (n - 1) as f64 * k as f64
+                    };
+                    let want = v(&t, time);
+                    // Both solves end within TIME_ACCURACY of τ: the values then differ by
+                    // at most twice that times the slope and the stretch's length.
+                    let slope = d(&t, time).abs().min(1e6);
+                    let bound = 1e-13 * t.value_scale() + 2.0 * TIME_ACCURACY * 2.1 * slope;
+                    assert!((got - want).abs() <= bound, "{n} at {time}: {got} vs {want}");
+                }
+            }
+        }
     }
 
     #[test]

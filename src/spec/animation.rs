@@ -77,16 +77,16 @@ pub enum ChannelSpec {
     /// One value per point.
     PerPoint(Vec<Value>),
     /// A track.
-    Track(TrackSpec),
+    Track(Box<TrackSpec>),
 }
 
 impl ChannelSpec {
     /// A track spec (an object) or per-point values (an array); `None` for null.
     fn read(field: &str, d: Data) -> Result<Option<ChannelSpec>, SpecError> {
         match d {
-            Data::Object(_) => Ok(Some(ChannelSpec::Track(
+            Data::Object(_) => Ok(Some(ChannelSpec::Track(Box::new(
                 TrackSpec::read(d).map_err(|e| e.within(field))?,
-            ))),
+            )))),
             d => Ok(Value::read_all(field, d)?.map(ChannelSpec::PerPoint)),
         }
     }

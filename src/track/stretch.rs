@@ -127,6 +127,186 @@ pub(crate) fn solve_counted(x: &[f64; 3], tau: f64, guess: f64) -> (f64, u32) {
     )
 }
 
+/// [`solve`] from a guess close to the answer: Newton steps, each taken as the answer when
+/// its own error bound `max|τ″| f² / (2τ′²)` is within [`TIME_ACCURACY`] (the test
+/// [`solve`] applies); after three, or a step that would leave `[0, 1]` or meets a slope
+/// that is not positive, [`solve`] itself from there. Returns `s` and `1/τ′` at the last
+/// point the slope was taken, for the next guess's predictor.
+#[inline]
+pub(crate) fn solve_near(x: &[f64; 3], tau: f64, guess: f64) -> (f64, f64) {
+    let [a, b, c] = *x;
+    let mut s = guess;
+    let mut r = 0.0;
+    for _ in 0..3 {
+        let f = ((a * s + b) * s + c) * s - tau;
+        let d = (3.0 * a * s + 2.0 * b) * s + c;
+        if d.is_nan() || d <= 0.0 {
+            break;
+        }
+        r = 1.0 / d;
+        let next = s - f * r;
+        if !(0.0..=1.0).contains(&next) {
+            break;
+        }
+        let (m0, m1) = ((6.0 * a * s + 2.0 * b).abs(), (6.0 * a * next + 2.0 * b).abs());
+        let m = if m0 > m1 { m0 } else { m1 };
+        s = next;
+        if m * f * f <= 2.0 * TIME_ACCURACY * d * d {
+            return (s, r);
+        }
+    }
+    (solve(x, tau, s), r)
+}
+
+/// A first guess at the `s` with `τ(s) = τ` for the time cubic `((a s + b) s + c) s`: the
+/// inverse of its control polygon `(0, 0), (⅓, x₁), (⅔, x₂), (1, 1)` (`x₁ = c/3`,
+/// `x₂ = (b + 2c)/3`), which the cubic stays near.
+#[inline]
+fn polygon_inverse(b: f64, c: f64, tau: f64) -> f64 {
+    let (x1, x2) = (c / 3.0, (b + 2.0 * c) / 3.0);
+    let (lo, hi, s0) = if tau < x1 {
+        (0.0, x1, 0.0)
+    } else if tau < x2 {
+        (x1, x2, 1.0 / 3.0)
+    } else {
+        (x2, 1.0, 2.0 / 3.0)
+    };
+    let w = hi - lo;
+    if w > 0.0 {
+        s0 + (tau - lo) / w * (1.0 / 3.0)
+    } else {
+        s0
+    }
+}
+
+/// How a [`Lane`] gives its value.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub(crate) enum LaneKind {
+    /// The value cubic at `s = τ`.
+    Poly,
+    /// The value cubic at the `s` of the time cubic.
+    Bezier,
+    /// An ease: the [`Stretch`] itself is evaluated.
+    Other,
+}
+
+/// A scalar stretch as sampling reads it, in one cache line: what evaluating needs and
+/// nothing else (a [`Stretch`] holds four components and the end rules, five lines), so that
+/// a walk through 10⁵ stretches reads a fifth of the memory. The start time is the track's
+/// key time.
+#[derive(Clone, Copy, Debug, PartialEq)]
+#[repr(C, align(64))]
+pub(crate) struct Lane {
+    inv_dt: f64,
+    c: [f64; 4],
+    /// The time cubic's `b, c` (its `a = 1 − b − c`, as [`time_cubic`] makes it).
+    xb: f64,
+    xc: f64,
+    kind: LaneKind,
+}
+
+impl Lane {
+    /// The first component of `st`.
+    pub fn new(st: &Stretch) -> Lane {
+        Lane {
+            inv_dt: st.inv_dt,
+            c: [st.c[0].x, st.c[1].x, st.c[2].x, st.c[3].x],
+            xb: st.x[1],
+            xc: st.x[2],
+            kind: match st.shape {
+                Shape::Poly => LaneKind::Poly,
+                Shape::Bezier => LaneKind::Bezier,
+                Shape::Ease(_) => LaneKind::Other,
+            },
+        }
+    }
+
+    /// The values at the times `time(k)`, `k` from `k0` on, while the times stay before the
+    /// stretch's end `t_end` (they increase, and the first is in the stretch, which starts
+    /// at `t_start`), into `out[k]`; returns the first `k` not written. `st` is the stretch
+    /// itself, for an ease.
+    ///
+    /// A Bézier lane's time solve starts from an earlier solve `(τ, s, 1/τ′)`, stepped on to
+    /// `τ` by the inverse function's Taylor series `Δs = Δτ/τ′ − τ″Δτ²/(2τ′³)`, which is off
+    /// by `O(Δτ³)`, so that for close samples one Newton step ([`solve_near`]) ends it:
+    /// while the samples are close (four of them within [`DENSE`]) from the one four back, so
+    /// that four solves are under way at once rather than each waiting for the one before;
+    /// else from the last one; the first from `τ` itself.
+    #[inline]
+    pub fn run(
+        &self,
+        st: &Stretch,
+        (t_start, t_end): (f64, f64),
+        time: impl Fn(usize) -> f64,
+        k0: usize,
+        out: &mut [f64],
+    ) -> usize {
+        let [c0, c1, c2, c3] = self.c;
+        let inv_dt = self.inv_dt;
+        let n = out.len();
+        let mut k = k0;
+        let mut t = time(k);
+        // τ ∈ [0, 1), by comparison rather than a clamp call.
+        let tau = |t: f64| {
+            let tau = (t - t_start) * inv_dt;
+            if tau < 1.0 {
+                tau
+            } else {
+                1.0
+            }
+        };
+        macro_rules! each {
+            (|$tau:ident| $value:expr) => {
+                loop {
+                    let $tau = tau(t);
+                    out[k] = $value;
+                    k += 1;
+                    if k == n {
+                        break;
+                    }
+                    t = time(k);
+                    if t >= t_end || t.is_nan() {
+                        break;
+                    }
+                }
+            };
+        }
+        match self.kind {
+            LaneKind::Poly => each!(|s| c0 + ((c3 * s + c2) * s + c1) * s),
+            LaneKind::Bezier => {
+                let (b, c) = (self.xb, self.xc);
+                let x = [1.0 - b - c, b, c];
+                let a = x[0];
+                // (τ, s, 1/τ′) of the last four solves, the first a cold start.
+                let mut past = [(f64::NAN, 0.0, 0.0); 4];
+                let mut j = 0;
+                each!(|t| {
+                    let (four, one) = (past[j & 3], past[(j + 3) & 3]);
+                    let from = if j >= 4 && t - four.0 <= DENSE { four } else { one };
+                    let guess = if j == 0 {
+                        polygon_inverse(b, c, t)
+                    } else {
+                        let (last, s, r) = from;
+                        let step = (t - last) * r;
+                        s + step - 0.5 * (6.0 * a * s + 2.0 * b) * step * step * r
+                    };
+                    let (s, r) = solve_near(&x, t, guess);
+                    past[j & 3] = (t, s, r);
+                    j += 1;
+                    c0 + ((c3 * s + c2) * s + c1) * s
+                })
+            }
+            LaneKind::Other => each!(|t| st.value(t, t).x),
+        }
+        k
+    }
+}
+
+/// Samples this close in `τ`, four apart, let a Bézier lane's solve start from four back
+/// ([`Lane::run`]): its start is then off by about `τ‴/6 · Δτ³` (1e-8 for `τ‴` up to 50),
+/// and one Newton step squares that.
+const DENSE: f64 = 0.2;
+
 /// `dv/dτ` and `d²v/dτ²` of the parametric cubic `(τ(s), v(s))` from the derivatives of
 /// both in `s` — `xd = [τ′, τ″, τ‴]`, `yd = [v′, v″, v‴]` — for one component:
 /// `v′/τ′` and `(v″τ′ − v′τ″) / τ′³` where `τ′ > 0`. Where `τ′ = 0` (only at an end

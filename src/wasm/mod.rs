@@ -191,6 +191,8 @@ pub const MAX_TIMES: usize = 1 << 21;
 /// `statesView`: at most 2^16 times, so the view arena never holds more than 7·2^16 numbers
 /// (3.5 MiB), and its outgrown buffers together less than that again.
 pub const MAX_VIEW_TIMES: usize = 1 << 16;
+/// Any view: at most as many numbers as `statesView`'s largest (7·2^16).
+pub const MAX_VIEW_NUMBERS: usize = 7 * MAX_VIEW_TIMES;
 /// `interpolateQuaternions`: at most 2^16 keys (the spline over them is built on each call:
 /// 8 MiB and a few milliseconds at the limit).
 pub const MAX_QUATERNION_KEYS: usize = 1 << 16;

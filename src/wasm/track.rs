@@ -2,7 +2,7 @@
 //! in the form of the spec's values: a number for number values, a `Float64Array` for
 //! arrays.
 
-use super::{args, err, set, MAX_SAMPLES};
+use super::{args, err, set, view, MAX_SAMPLES, MAX_VIEW_NUMBERS};
 use crate::ease::Ease;
 use crate::export::css::{css_property, idl_name, CssKeyframe, CssTiming};
 use crate::export::number::Num;
@@ -38,6 +38,35 @@ impl JsTrack {
         Ok(self.value(v))
     }
 
+    /// `sample`'s arguments: `t0`, `t1` and a count of 1 to `max`.
+    fn sampling(
+        &self,
+        t0: &JsValue,
+        t1: &JsValue,
+        count: &JsValue,
+        max: usize,
+    ) -> Result<(f64, f64, usize), JsError> {
+        let (t0, t1) = (args::number(t0, "t0")?, args::number(t1, "t1")?);
+        Ok((t0, t1, args::count(count, "count", 1, max)?))
+    }
+
+    /// Whether the samples from `t0` to `t1` are all finite: certainly so when both are
+    /// within the keys (every stretch is bounded by its finite control values), else looked
+    /// at, as linear and offset extrapolation can pass the largest double.
+    fn finite(&self, t0: f64, t1: f64, values: &[f64]) -> bool {
+        let keys = self.inner.start()..=self.inner.end();
+        (keys.contains(&t0) && keys.contains(&t1)) || values.iter().all(|v| v.is_finite())
+    }
+
+    /// The error of samples that are not all finite, at the farther end of `t0`..`t1`.
+    fn finite_or_error(&self, finite: bool, t0: f64, t1: f64) -> Result<(), JsError> {
+        if finite {
+            return Ok(());
+        }
+        let (name, t) = farther(t0, t1);
+        Err(beyond(t, name))
+    }
+
     fn handle(&self, h: Handle) -> Array {
         Array::of2(&JsValue::from_f64(h.dt), &self.value(h.dv))
     }
@@ -58,11 +87,16 @@ fn finite_at(values: &[f64], t: f64, name: &str) -> Result<(), JsError> {
     if values.iter().all(|v| v.is_finite()) {
         return Ok(());
     }
+    Err(beyond(t, name))
+}
+
+/// The error of a value at time `t` (argument `name`) beyond the doubles.
+fn beyond(t: f64, name: &str) -> JsError {
     let rule = format!(
         "the track's value at {} is beyond the range of numbers (extrapolated too far)",
         Num(t)
     );
-    Err(err(SpecError::new(name, rule)))
+    err(SpecError::new(name, rule))
 }
 
 /// An interpolation as a spec writes it: `"hold"`, `"linear"`, `"bezier"`, an ease's name
@@ -206,13 +240,34 @@ impl JsTrack {
         #[wasm_bindgen(unchecked_param_type = "number")] t0: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] t1: &JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] count: &JsValue,
-    ) -> Result<Vec<f64>, JsError> {
-        let (t0, t1) = (args::number(t0, "t0")?, args::number(t1, "t1")?);
-        let n = args::count(count, "count", 1, MAX_SAMPLES)?;
-        let mut out = Vec::new();
-        self.inner.sample_into(t0, t1, n, &mut out);
-        let far = farther(t0, t1);
-        finite_at(&out, far.1, far.0)?;
+    ) -> Result<Float64Array, JsError> {
+        let (t0, t1, n) = self.sampling(t0, t1, count, MAX_SAMPLES)?;
+        let mut finite = true;
+        let out = view::copied(|out| {
+            self.inner.sample_into(t0, t1, n, out);
+            finite = self.finite(t0, t1, out);
+        });
+        self.finite_or_error(finite, t0, t1)?;
+        Ok(out)
+    }
+
+    /// `sample(t0, t1, count)` without copying: a `Float64Array` view of wasm memory under
+    /// `stateView`'s contract (the same buffer; valid until the next call into inbetween);
+    /// at most 7·2^16 numbers (`count · dim`).
+    #[wasm_bindgen(js_name = sampleView)]
+    pub fn sample_view(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] t0: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] t1: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] count: &JsValue,
+    ) -> Result<Float64Array, JsError> {
+        let (t0, t1, n) = self.sampling(t0, t1, count, MAX_VIEW_NUMBERS / self.inner.dim())?;
+        let mut finite = true;
+        let out = view::view(n * self.inner.dim(), |out| {
+            self.inner.fill_samples(t0, t1, out);
+            finite = self.finite(t0, t1, out);
+        });
+        self.finite_or_error(finite, t0, t1)?;
         Ok(out)
     }
 

@@ -42,3 +42,34 @@ pub fn view(len: usize, fill: impl FnOnce(&mut [f64])) -> Float64Array {
     // anything but views; nothing allocates between here and the return to JS.
     unsafe { Float64Array::view(out) }
 }
+
+/// The scratch buffer of [`copied`]: reused by every call, so a result is written into
+/// memory that is already there rather than a new allocation, zeroed, then freed.
+struct Scratch(UnsafeCell<Vec<f64>>);
+
+// SAFETY: as for the arena, one thread.
+unsafe impl Sync for Scratch {}
+
+static SCRATCH: Scratch = Scratch(UnsafeCell::new(Vec::new()));
+
+/// The largest result kept in the scratch buffer (1 MB); a larger one gets its own, freed
+/// after the call, so that one big call does not hold its memory for good.
+const SCRATCH_MAX: usize = 1 << 17;
+
+/// `fill` appends a result to an empty vector; returns a copy of it in a new
+/// `Float64Array`, which JS owns. No view escapes, so unlike [`view`]'s, the result is the
+/// caller's to keep.
+///
+/// `fill` must not call into JS (nothing may re-enter the scratch buffer while it is
+/// borrowed here).
+pub fn copied(fill: impl FnOnce(&mut Vec<f64>)) -> Float64Array {
+    // SAFETY: one thread, and no re-entry (above): this is the only reference.
+    let scratch = unsafe { &mut *SCRATCH.0.get() };
+    scratch.clear();
+    fill(scratch);
+    let out = Float64Array::from(&scratch[..]);
+    if scratch.capacity() > SCRATCH_MAX {
+        *scratch = Vec::new();
+    }
+    out
+}

@@ -355,6 +355,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     "Track.valueAt": () => [time()],
     "Track.derivativeAt": () => [time()],
     "Track.sample": () => [time(), time(), small()],
+    "Track.sampleView": () => [time(), time(), small()],
     "Track.range": () => [time(), time()],
     "Track.toWebAnimation": () => [mostly(0.6, () => pick(["opacity", "z-index", "--x"]))],
     "Track.toCssKeyframes": () => [mostly(0.6, () => pick(["fade", "a"])), mostly(0.6, () => pick(["opacity", "--x"]))],
@@ -439,6 +440,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
       switch (key) {
         case "valueAt": case "derivativeAt": return value(r);
         case "sample": return n(args[2] * self.dim);
+        case "sampleView": return n(args[2] * self.dim) || (r.buffer === wasmMemory.buffer ? "" : "not a view of wasm memory");
         case "range": return value(r.min) || value(r.max) || (r.min <= r.max || r.min.every?.((x, j) => x <= r.max[j]) ? "" : "min above max");
         case "overshoot": return Array.isArray(r) && r.every((o) => !value(o.above) && !value(o.below)) ? "" : "not overshoots";
         case "resolvedKeys": return Array.isArray(r) && r.every((k) => !value(k.value) && HANDLES.includes(k.handles)) ? "" : "not keys";

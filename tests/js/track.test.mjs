@@ -465,3 +465,42 @@ test("review: the defects a fresh user found stay fixed", () => {
   assert.ok(hold.motionContinuity().some((x) => x.class === "none" && x.position > 50));
   hold.free();
 });
+
+test("sample and sampleView give valueAt's values at every density, scalar and vector", () => {
+  const random = mulberry32(16);
+  for (const dim of [1, 3]) {
+    let time = 0;
+    const value = () => (dim === 1 ? 200 * random() - 100 : Array.from({ length: dim }, () => 200 * random() - 100));
+    const keys = Array.from({ length: 40 }, (_, i) => {
+      time += 0.1 + random();
+      const k = { time, value: value() };
+      if (i % 3 === 0) return { ...k, interpolation: "sine-in-out" };
+      return { ...k, handles: "free", in: [-random(), value()], out: [random(), value()] };
+    });
+    withTrack({ keys, before: "linear", after: "mirror" }, (t) => {
+      const scale = 1e-12 * 400;
+      for (const count of [1, 2, 39, 41, 400, 20000]) {
+        for (const [t0, t1] of [[t.start - 2, t.end + 3], [t.end, t.start]]) {
+          const all = t.sample(t0, t1, count);
+          const view = t.sampleView(t0, t1, count);
+          assert.equal(view.buffer instanceof ArrayBuffer && all.length, count * dim);
+          assert.deepEqual([...view], [...all], `${dim}D, ${count}: sampleView is sample`);
+          for (let k = 0; k < count; k += Math.ceil(count / 97)) {
+            const at = k + 1 === count && count > 1 ? t1 : t0 + ((t1 - t0) / Math.max(count - 1, 1)) * k;
+            const want = t.valueAt(at);
+            for (let j = 0; j < dim; j++) near(all[k * dim + j], dim === 1 ? want : want[j], scale, `${dim}D, ${count} samples, at ${at}`);
+          }
+        }
+      }
+      // The view's limit: 7·2^16 numbers in all.
+      const most = Math.floor((7 * 2 ** 16) / dim);
+      assert.equal(t.sampleView(0, 1, most).length, most * dim);
+      assert.throws(() => t.sampleView(0, 1, most + 1), new RegExp(`^Error: count: must be an integer in \\[1, ${most}\\]`));
+    });
+  }
+  // Beyond the numbers, from either form.
+  withTrack({ keys: [{ time: 0, value: 0 }, { time: 1e-200, value: 1e100 }], interpolation: "linear", after: "linear" }, (t) => {
+    assert.throws(() => t.sample(0, 1e10, 3), /^Error: t1: the track's value at 10000000000 is beyond the range of numbers/);
+    assert.throws(() => t.sampleView(0, 1e10, 3), /^Error: t1: the track's value at 10000000000 is beyond the range of numbers/);
+  });
+});
