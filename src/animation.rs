@@ -20,6 +20,9 @@ use crate::rotation::{rotation_minimizing_frames, unwrap_angles, wrap_angle, Qua
 use crate::track::{Interpolation, Key, Track};
 use glam::{DQuat, DVec3};
 
+mod tracks;
+pub use tracks::{ToTracksError, TO_TRACKS_TOLERANCE};
+
 /// How the object's progress maps onto the path.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq)]
 pub enum Speed {
@@ -564,6 +567,12 @@ impl Animation {
     /// Where the object is at time `t`.
     pub fn place(&self, t: f64) -> Place {
         let (tau, direction, moving) = self.cycle(t);
+        self.place_in_cycle(tau, direction, moving)
+    }
+
+    /// Where the object is at normalized time `τ` of a cycle run in `direction`, moving or
+    /// held (see [`Animation::cycle`]).
+    fn place_in_cycle(&self, tau: f64, direction: f64, moving: bool) -> Place {
         let time = tau * self.duration;
         // A timing track that goes back turns the object around.
         let mut reverse = false;

@@ -119,8 +119,8 @@ mod export;
 pub mod wasm;
 
 pub use animation::{
-    Animation, LoopMode, Orient, Place, Speed, Timing, JOINT_GRID, JOINT_TIME_ACCURACY,
-    MAX_DURATION, MAX_FRAMES, MIN_DURATION, MIN_KEY_GAP,
+    Animation, LoopMode, Orient, Place, Speed, Timing, ToTracksError, JOINT_GRID,
+    JOINT_TIME_ACCURACY, MAX_DURATION, MAX_FRAMES, MIN_DURATION, MIN_KEY_GAP, TO_TRACKS_TOLERANCE,
 };
 pub use arclen::{ArcTable, ARC_ACCURACY};
 pub use curve::{
@@ -142,7 +142,7 @@ pub use rotation::UNIT_TOLERANCE;
 pub use rotation::{wrap_angle, QuatMode, QuatSpline};
 pub use spec::data::Data;
 pub use spec::error::SpecError;
-pub use spec::track::{TrackSpec, MAX_KEYS as MAX_TRACK_KEYS};
+pub use spec::track::TrackSpec;
 pub use spec::{AnimationSpec, ChannelSpec, CurveSpec, Value, MAX_POINTS};
 pub use spring::Spring;
 pub use subdivision::{
@@ -150,7 +150,8 @@ pub use subdivision::{
 };
 pub use track::{
     Extrapolation, Handle, HandleMode, Interpolation, Key, Overshoot, Track, TrackError,
-    TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE, EASE_EXTREMA_SAMPLES, TIME_ACCURACY,
+    TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE, EASE_EXTREMA_SAMPLES,
+    MAX_KEYS as MAX_TRACK_KEYS, TIME_ACCURACY,
 };
 
 /// The types are `Send + Sync`: a curve's arc table is built once, on first use, behind a

@@ -489,6 +489,12 @@ fn ease_cubic(e: &Ease) -> Option<[f64; 4]> {
     }
 }
 
+/// The most keys a track spec may have, and a track made by
+/// [`Animation::to_tracks`](crate::animation::Animation::to_tracks): 2¹⁷ (a spec crosses from
+/// JS as one text of its names, at most 2²³ characters, and a key with given handles writes
+/// about 40).
+pub const MAX_KEYS: usize = 1 << 17;
+
 /// A track: keys, the stretches between them with every handle resolved, and the
 /// extrapolation on either side. Built once ([`Track::new`], [`Track::try_new`]); after
 /// that it cannot fail. `Send + Sync`, plain data.

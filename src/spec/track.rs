@@ -27,9 +27,7 @@ use super::at_most;
 use super::error::SpecError;
 use crate::track::{Extrapolation, Handle, HandleMode, Interpolation, Key, Track};
 
-/// The most keys a track spec may have: 2¹⁷ (the spec crosses from JS as one text of its
-/// names, at most 2²³ characters, and a key with given handles writes about 40).
-pub const MAX_KEYS: usize = 1 << 17;
+pub use crate::track::MAX_KEYS;
 
 /// The least gap between two keys' times, relative to their size: so that `1/Δt` and the
 /// slopes stay finite and each stretch has room for its time solve.

@@ -51,6 +51,18 @@ impl JsAnimation {
         })
     }
 
+    /// The same animation with its per-point channels and 2D key angles as tracks of their
+    /// own, keyed at the moments the object passes the joints: equal to rounding where the
+    /// speed is keyed with the linear ease, else within 1e-6 of the largest of 1 and the
+    /// channel's values (the angles up to whole turns). A new Animation; this one is kept.
+    #[wasm_bindgen(js_name = toTracks)]
+    pub fn to_tracks(&self) -> Result<JsAnimation, JsError> {
+        match self.inner.to_tracks() {
+            Ok(inner) => Ok(JsAnimation { inner }),
+            Err(e) => Err(err(SpecError::new("animation", e.to_string()))),
+        }
+    }
+
     /// One cycle, in seconds.
     #[wasm_bindgen(getter)]
     pub fn duration(&self) -> f64 {

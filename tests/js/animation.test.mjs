@@ -6,6 +6,11 @@ import core, { wasm } from "./core.mjs";
 const { Curve, Animation, sampleEase, easeNames } = core;
 const PATH = { kind: "catmull-rom", points: [[0, 0], [100, 60], [220, 40], [300, 160], [180, 260]] };
 
+/** |a − b| ≤ tol, with a message. */
+function near(a, b, tol, what) {
+  assert.ok(Math.abs(a - b) <= tol, `${what}: ${a} vs ${b} (off ${Math.abs(a - b)}, allowed ${tol})`);
+}
+
 test("arc length: a polyline's length and its inverse", () => {
   const c = new Curve({ kind: "linear", points: [[0, 0], [30, 40], [30, 100]] });
   assert.ok(Math.abs(c.length() - 110) < 1e-12);
@@ -151,4 +156,53 @@ test("a path-oriented 3D animation of 700,000 points builds (its frames are capp
   assert.equal(s.length, 7);
   assert.ok([...s].every(Number.isFinite));
   a.free();
+});
+
+test("toTracks: the playground's per-key angles and scales as tracks, the same motion", async () => {
+  const { readFileSync } = await import("node:fs");
+  const scenes = ["loop.json", "wave.json"].map((f) => JSON.parse(readFileSync(new URL(`../../www/scenes/${f}`, import.meta.url))).animation);
+  const kinds = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
+  const base = { path: { kind: "catmull-rom", points: [[170, 300], [330, 120], [560, 170], [800, 110], [780, 440], [480, 480], [300, 420]], closed: true, alpha: 0.5 }, duration: 6, loop: "repeat", orient: "path" };
+  const n = 7;
+  const angles = Array.from({ length: n }, (_, i) => 2.5 * Math.sin(1.7 * i));
+  const scales = Array.from({ length: n }, (_, i) => 1 + 0.4 * Math.cos(i));
+  const specs = [...scenes];
+  for (const speed of ["keyed", "constant"]) {
+    for (const ease of ["linear", "sine-in-out", "back-in-out", "bounce-out", { steps: 6 }]) {
+      for (const closed of [true, false]) {
+        specs.push({ ...base, path: { ...base.path, closed }, speed, ease, rotations: angles, channels: { scale: scales, tint: angles.map((a) => [a, 2 * a, 0.5]) } });
+      }
+    }
+  }
+  for (const kind of kinds.filter((k) => k !== "bezier" && k !== "hermite")) {
+    specs.push({ ...base, path: { kind, points: base.path.points, closed: false }, rotations: angles, channels: { scale: scales } });
+  }
+  const turn = 2 * Math.PI;
+  for (const spec of specs) {
+    const a = new Animation(spec);
+    const b = a.toTracks();
+    try {
+      const exact = (spec.speed ?? "keyed") === "keyed" && (spec.ease ?? "linear") === "linear";
+      const largest = Math.max(1, ...(spec.rotations ?? []).map(Math.abs), ...Object.values(spec.channels ?? {}).flat(2).map(Math.abs));
+      const bound = exact ? 1e-12 * largest : 1e-6 * largest;
+      const what = `${spec.path.kind} ${spec.path.closed ? "closed" : "open"}, ${spec.speed ?? "keyed"}, ${JSON.stringify(spec.ease ?? "linear")}`;
+      for (let k = 0; k <= 3000; k++) {
+        const t = (2 * spec.duration * k) / 3000 + 1e-7 * (k % 3);
+        const [x, y] = [a.stateAt(t), b.stateAt(t)];
+        near(x[0], y[0], 1e-9, `${what}: x at ${t}`);
+        near(x[1], y[1], 1e-9, `${what}: y at ${t}`);
+        const da = x[2] - y[2];
+        near(da - Math.round(da / turn) * turn, 0, bound, `${what}: the angle at ${t} (up to whole turns)`);
+        const [ca, cb] = [a.channelsAt(t), b.channelsAt(t)];
+        assert.deepEqual(Object.keys(cb), Object.keys(ca));
+        for (const name of Object.keys(ca)) {
+          const [p, q] = [ca[name], cb[name]].map((v) => (typeof v === "number" ? [v] : [...v]));
+          p.forEach((v, j) => near(v, q[j], bound, `${what}: ${name}[${j}] at ${t}`));
+        }
+      }
+    } finally {
+      a.free();
+      b.free();
+    }
+  }
 });

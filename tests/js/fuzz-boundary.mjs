@@ -380,6 +380,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     "Animation.inbetweens": () => [mostly(0.6, () => pick([1, 12, 24, 60]))],
     "Animation.toCssKeyframes": () => [mostly(0.6, () => pick(["glide", "a", "_x1"]))],
     "Animation.matchVelocity": () => [mostly(0.7, () => int(5))],
+    "Animation.toTracks": () => [],
   };
   const argsFor = (t) => {
     const shaped = ARGS[t.name];
@@ -460,6 +461,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
         case "toCssKeyframes": case "toGltf": case "easeCss": return typeof r === "string" ? "" : "not a string";
         case "toWebAnimation": return Array.isArray(r.keyframes) && r.keyframes.every((k) => finite(k.offset) && k.offset >= 0 && k.offset <= 1) && finite(r.options.duration) && [1, Infinity].includes(r.options.iterations) ? "" : "not { keyframes, options }";
         case "motionContinuity": return Array.isArray(r) && r.every((j) => ["C2", "C1", "G1", "C0", "none"].includes(j.class)) ? "" : "not joints";
+        case "toTracks": return r instanceof Animation && r.duration === self.duration ? "" : "not an Animation";
         case "matchVelocity": return r && Array.isArray(r.timing?.keys) && r.timing.keys.every((k) => finite(k.time) && finite(k.value)) ? "" : "not a timing";
         case "distanceAt": case "speedAt": case "uAt": case "easeAt": case "duration": case "pathLength": return finite(r) ? "" : "not a number";
       }
@@ -534,7 +536,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
       stats.answers++;
       const why = wrong(t, r, self, dim, args);
       if (why) fail(i, t, args, `answered wrongly: ${why}`);
-      if (t.construct) r.free();
+      if (t.construct || t.name === "Animation.toTracks") r.free();
     }
     if (i >= warmAt && memory() > grown + slack) fail(i, t, args, `grew wasm memory after the warm-up, ${grown} → ${memory()}`);
     if (fresh) {

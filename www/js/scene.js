@@ -117,9 +117,24 @@ export function animationSpec(scene) {
   return spec;
 }
 
-/** The core's Animation and Curve of a scene; throws the core's Error (leaking neither). */
+/**
+ * The core's Animation and Curve of a scene; throws the core's Error (leaking neither).
+ * The animation's per-key angles and scales become tracks of their own (`toTracks`: the
+ * same motion, to rounding under keyed speed and the linear ease, within 1e-6 otherwise);
+ * a timing no track can follow in 2^17 keys keeps them per key, which looks the same.
+ */
 export function buildScene(core, scene) {
-  const animation = new core.Animation(animationSpec(scene));
+  let animation = new core.Animation(animationSpec(scene));
+  try {
+    const tracked = animation.toTracks();
+    animation.free();
+    animation = tracked;
+  } catch (e) {
+    if (!/^animation: /.test(e?.message)) {
+      animation.free();
+      throw e;
+    }
+  }
   try {
     return { animation, curve: new core.Curve(pathSpec(scene)) };
   } catch (e) {
