@@ -25,3 +25,54 @@ test("a document with tracks or other channels is refused, naming the part", () 
   // The plain scene still opens.
   assert.equal(fromDocument(doc(base), validate).keys.length, DEFAULT_SCENE.keys.length);
 });
+
+test("in the page, the tracks look exactly like the per-key channels they replace", async () => {
+  const { open, page } = await import("./browser.mjs");
+  const env = await open();
+  try {
+    /** The stage's pixels at `times`, after `setup` ran on a paused page. */
+    const frames = async (perKey, scene) => {
+      const p = await page(env, "");
+      const drawn = await p.evaluate(async ([perKey, scene]) => {
+        const { store } = window.inbetween;
+        if (perKey) {
+          // The core refuses to make tracks: buildScene keeps the channels per key.
+          store.core.Animation.prototype.toTracks = () => {
+            throw new Error("animation: per key, for the comparison");
+          };
+        }
+        store.playing = false;
+        store.commit({ ...store.scene, ...scene });
+        const out = [];
+        for (const t of [0, 0.37, 1.3, 2.9, 4.4, 5.99]) {
+          store.time = t;
+          const f0 = window.inbetween.frames;
+          await new Promise((done) => {
+            const tick = () => (window.inbetween.frames > f0 + 1 ? done() : requestAnimationFrame(tick));
+            requestAnimationFrame(tick);
+          });
+          const { object } = window.inbetween;
+          out.push({ object, pixels: window.inbetween.view.canvas.toDataURL() });
+        }
+        return out;
+      }, [perKey, scene]);
+      assert.deepEqual(p.errors, []);
+      await p.context().close();
+      return drawn;
+    };
+    for (const scene of [{}, { speed: "constant", ease: "sine-in-out" }, { speed: "keyed", ease: "back-in-out", closed: false }]) {
+      const [tracks, perKey] = [await frames(false, scene), await frames(true, scene)];
+      tracks.forEach((f, i) => {
+        const g = perKey[i];
+        const turn = 2 * Math.PI;
+        const da = f.object.angle - g.object.angle;
+        assert.ok(Math.abs(f.object.x - g.object.x) < 1e-9 && Math.abs(f.object.y - g.object.y) < 1e-9, `${JSON.stringify(scene)}: the position at ${f.object.time}`);
+        assert.ok(Math.abs(da - Math.round(da / turn) * turn) < 1e-5, `${JSON.stringify(scene)}: the angle at ${f.object.time}`);
+        assert.ok(Math.abs(f.object.scale - g.object.scale) < 2e-6, `${JSON.stringify(scene)}: the scale at ${f.object.time}`);
+        assert.equal(f.pixels, g.pixels, `${JSON.stringify(scene)}: the stage at ${f.object.time} s is drawn the same`);
+      });
+    }
+  } finally {
+    await env.close();
+  }
+});
