@@ -353,3 +353,53 @@ test("with an injected clock, 24 simulated hours show no drift and no growth of 
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("the Export menu: every format downloads a file that holds what its note says", async () => {
+  const p = await fresh();
+  const take = async (id) => {
+    const [d] = await Promise.all([p.waitForEvent("download"), p.click(`#${id}`)]);
+    const chunks = [];
+    for await (const c of await d.createReadStream()) chunks.push(c);
+    return { name: d.suggestedFilename(), text: Buffer.concat(chunks).toString("utf8") };
+  };
+  const notes = await p.$$eval("#export-menu li", (rows) => rows.map((r) => [r.querySelector("button").id, r.querySelector(".note").textContent]));
+  assert.deepEqual(notes.map(([id]) => id), ["export", "export-svg", "export-css", "export-wa", "export-gltf"]);
+  assert.ok(notes.every(([, note]) => note.length > 20), "each has its note");
+  const files = {};
+  for (const [id] of notes) files[id] = await take(id);
+  assert.equal(files.export.name, "scene.json");
+  assert.equal(JSON.parse(files.export.text).format, "inbetween-scene");
+  assert.match(files["export-svg"].text, /^<svg [^>]*>\n {2}<path d="M[-\d.]+ [-\d.]+ C/);
+  // The CSS moves, turns and scales (the scale is a track of its own now).
+  const css = files["export-css"].text;
+  assert.equal(files["export-css"].name, "inbetween.css");
+  assert.match(css, /@keyframes inbetween \{/);
+  assert.match(css, /translate\([-\d.]+px, [-\d.]+px\) rotate\([-\d.]+rad\)/);
+  assert.match(css, /@keyframes inbetween-scale \{[^}]*scale: [\d.]+/);
+  // The Web Animations module imports, and loops for ever as the scene does.
+  const dir = mkdtempSync(join(tmpdir(), "inbetween-wa-"));
+  writeFileSync(join(dir, "a.mjs"), files["export-wa"].text);
+  const wa = await import(join(dir, "a.mjs"));
+  assert.equal(wa.options.iterations, Infinity);
+  assert.equal(wa.options.duration, 6000);
+  assert.ok(wa.keyframes.length > 10 && wa.keyframes.every((k) => k.offset >= 0 && k.offset <= 1));
+  assert.ok(wa.keyframes.some((k) => "transform" in k) && wa.keyframes.some((k) => "scale" in k));
+  // glTF: a node moved, turned and scaled.
+  const gltf = JSON.parse(files["export-gltf"].text);
+  assert.equal(gltf.asset.version, "2.0");
+  assert.deepEqual(gltf.animations[0].channels.map((c) => c.target.path).sort(), ["rotation", "scale", "translation"]);
+  // A format the core cannot make says why, and downloads nothing.
+  await p.evaluate(() => {
+    window.inbetween.store.animation.toGltf = () => {
+      throw new Error("animation.path.points[3]: beyond float32");
+    };
+  });
+  let downloaded = false;
+  p.once("download", () => (downloaded = true));
+  await p.click("#export-gltf");
+  await p.waitForTimeout(300);
+  assert.equal(await p.textContent("#status"), "glTF: animation.path.points[3]: beyond float32");
+  assert.equal(downloaded, false);
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

@@ -13,6 +13,7 @@ import { Overlays } from "./overlays.js";
 import { Plots } from "./plots.js";
 import { Tour } from "./tour.js";
 import { View3D } from "./view3d.js";
+import { exportMenu } from "./exports.js";
 
 const $ = (id) => document.getElementById(id);
 const status = $("status");
@@ -132,14 +133,8 @@ async function boot() {
     store.commit(defaultScene());
     report("Reset to the default scene (Undo brings yours back).", false);
   });
-  $("export").addEventListener("click", () => storage.download("scene.json", storage.sceneText(store.scene)));
-  $("export-svg").addEventListener("click", () => {
-    // The path data comes from the core: letters, spaces and numbers only.
-    const d = store.curve.toSvgPath();
-    const svg = `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 960 600">\n` +
-      `  <path d="${d}" fill="none" stroke="#2458d6" stroke-width="3"/>\n</svg>\n`;
-    storage.download("curve.svg", svg, "image/svg+xml");
-  });
+  const exported = () => ({ scene: store.scene, curve: store.curve, animation: store.animation, sceneText: storage.sceneText });
+  exportMenu($("export-menu"), exported, storage.download, report);
   $("import").addEventListener("change", async (e) => {
     const file = e.target.files[0];
     e.target.value = "";
