@@ -26,7 +26,7 @@ use std::fmt;
 /// channel at the points where it is checked, `m` the largest magnitude among the channel's
 /// values at the keys: 1e-6 of a radian, of a unit of scale — a millionth of an object's
 /// size, far below a pixel.
-pub const TO_TRACKS_TOLERANCE: f64 = 1e-6;
+pub const TO_TRACKS_TOLERANCE: f64 = 1e-6; // its text is in ToTracksError's message
 
 /// A stretch between two joints is halved at most this often: a piece is then 2⁻³⁶ of it
 /// (1.5e-11, wider than a track spec's least gap between keys, 1e-12 of their times). Only
@@ -53,16 +53,17 @@ pub enum ToTracksError {
 }
 
 impl fmt::Display for ToTracksError {
+    // Written without `{:e}` or `{:?}`, which would bring the standard float and string
+    // formatting into the wasm (25 KB); the tolerance is a constant, so its text is too.
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         let ToTracksError::TooManyKeys(name) = self;
-        let what = match name {
-            Some(n) => format!("channel {n:?}"),
-            None => "the key angles".to_string(),
-        };
+        match name {
+            Some(n) => write!(f, "channel \"{n}\"")?,
+            None => f.write_str("the key angles")?,
+        }
         write!(
             f,
-            "{what} would need more than {MAX_TRACK_KEYS} track keys to stay within \
-             {TO_TRACKS_TOLERANCE:e} of the channel"
+            " would need more than {MAX_TRACK_KEYS} track keys to stay within 1e-6 of the channel"
         )
     }
 }

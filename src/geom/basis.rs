@@ -81,6 +81,30 @@ pub fn cardinal_matrix(tension: f64) -> Matrix4 {
 }
 
 impl Basis {
+    /// The basis's name, as the JS API writes it: `"linear"`, `"hermite"`, `"bezier"`,
+    /// `"bspline"`, `"cardinal"`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Basis::Linear => "linear",
+            Basis::Hermite => "hermite",
+            Basis::Bezier => "bezier",
+            Basis::BSpline => "bspline",
+            Basis::Cardinal(_) => "cardinal",
+        }
+    }
+
+    /// The names of `G`'s rows, as each variant's documentation gives them (Foley's for
+    /// Hermite; `"0"` for a row the basis does not use).
+    pub fn row_names(self) -> [&'static str; 4] {
+        match self {
+            Basis::Linear => ["P0", "P1", "0", "0"],
+            Basis::Hermite => ["P1", "P4", "R1", "R4"],
+            Basis::Bezier => ["V0", "V1", "V2", "V3"],
+            Basis::BSpline => ["B0", "B1", "B2", "B3"],
+            Basis::Cardinal(_) => ["P0", "P1", "P2", "P3"],
+        }
+    }
+
     /// The basis matrix `M`.
     pub fn matrix(self) -> Matrix4 {
         match self {

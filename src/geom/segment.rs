@@ -18,6 +18,11 @@ pub struct Segment {
     pub coeffs: [DVec3; 4],
     /// The same cubic as Bézier control points.
     pub bez: CubicBez,
+    /// The basis `M` it was made with: for a kind whose segments differ (non-uniform
+    /// Catmull-Rom is Hermite's with its own tangents), this segment's.
+    pub basis: Basis,
+    /// The geometry rows `G`, as the basis names them.
+    pub g: [DVec3; 4],
 }
 
 #[inline]
@@ -33,6 +38,8 @@ impl Segment {
         Segment {
             coeffs: apply(&basis.matrix(), &g),
             bez: CubicBez::from_array(bez),
+            basis,
+            g,
         }
     }
 
@@ -141,6 +148,7 @@ mod tests {
             Basis::Cardinal(0.7),
         ] {
             let s = Segment::new(basis, g());
+            assert_eq!((s.basis, s.g), (basis, g()), "the segment keeps its M and G");
             for k in 0..=16 {
                 let t = k as f64 / 16.0;
                 assert!((s.eval(t) - s.bez.eval(t)).length() < 1e-13, "{basis:?}");

@@ -4,6 +4,7 @@
 use super::args;
 use super::{coords, err, flat, set, MAX_COMB, MAX_DISTANCES, MAX_SAMPLES};
 use crate::curve::{Continuity, Curve};
+use crate::export::number::Num;
 use crate::spec::error::SpecError;
 use crate::spec::CurveSpec;
 use glam::DVec3;
@@ -203,6 +204,54 @@ impl JsCurve {
             .iter()
             .map(|h| JsValue::from(Float64Array::from(&flat(&h.to_array(), dim)[..])))
             .collect())
+    }
+
+    /// Segment `segment` in the form `Q(t) = T · M · G`, at its local `t ∈ [0, 1]`:
+    /// `{ basis, rows, matrix, geometry, T, blend, point }` — its basis's name, the names of
+    /// `G`'s rows, `M` as 4 rows of 4 numbers, `G` as `4 · dim` numbers (the rows one after
+    /// another), `T = [t³ t² t 1]`, the blending functions `B(t) = T · M` and `Q(t)` itself.
+    /// The basis is the segment's own: a centripetal or chordal Catmull-Rom segment is
+    /// Hermite's, with the tangents its knots give; a clamped B-spline's end segments repeat
+    /// the end point in `G`; a natural spline's are Hermite's with the solved tangents.
+    #[wasm_bindgen(
+        js_name = segmentBasis,
+        unchecked_return_type = "{ basis: string; rows: string[]; matrix: number[][]; geometry: Float64Array; T: Float64Array; blend: Float64Array; point: Float64Array }"
+    )]
+    pub fn segment_basis(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "number")] segment: &JsValue,
+        #[wasm_bindgen(unchecked_param_type = "number")] t: &JsValue,
+    ) -> Result<Object, JsError> {
+        let m = self.inner.segment_count();
+        let i = args::count(segment, "segment", 0, m - 1)?;
+        let t = args::number(t, "t")?;
+        if !(0.0..=1.0).contains(&t) {
+            return Err(err(SpecError::new(
+                "t",
+                format!("must be in [0, 1], got {}", Num(t)),
+            )));
+        }
+        let s = &self.inner.segments()[i];
+        let dim = self.inner.dim();
+        let o = Object::new();
+        set(&o, "basis", s.basis.name());
+        let rows: Array = s
+            .basis
+            .row_names()
+            .iter()
+            .map(|r| JsValue::from(*r))
+            .collect();
+        set(&o, "rows", rows);
+        set(&o, "matrix", super::matrix(&s.basis.matrix()));
+        set(&o, "geometry", Float64Array::from(&flat(&s.g, dim)[..]));
+        set(&o, "T", Float64Array::from(&[t * t * t, t * t, t, 1.0][..]));
+        set(&o, "blend", Float64Array::from(&s.basis.blend(t)[..]));
+        set(
+            &o,
+            "point",
+            Float64Array::from(&flat(&[s.eval(t)], dim)[..]),
+        );
+        Ok(o)
     }
 
     /// The polyline of the flatness recursion with ratio `1 + epsilon`.

@@ -130,11 +130,7 @@ const KIND_RULES: [i8; 72] = {
 pub fn basis_matrix(
     #[wasm_bindgen(unchecked_param_type = "Kind")] kind: &JsValue,
 ) -> Result<Array, JsError> {
-    Ok(basis_of(kind)?
-        .matrix()
-        .iter()
-        .map(|row| JsValue::from(Array::from_iter(row.iter().map(|x| JsValue::from(*x)))))
-        .collect())
+    Ok(super::matrix(&basis_of(kind)?.matrix()))
 }
 
 /// The blending functions `B(t) = T · M`: the weight of each of the four geometry rows, at

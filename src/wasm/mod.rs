@@ -28,9 +28,10 @@ pub use curve::JsCurve;
 pub use functions::*;
 pub use track::JsTrack;
 
+use crate::geom::basis::Matrix4;
 use crate::spec::error::SpecError;
 use glam::DVec3;
-use js_sys::{Object, Reflect};
+use js_sys::{Array, Object, Reflect};
 use wasm_bindgen::prelude::*;
 
 #[wasm_bindgen(typescript_custom_section)]
@@ -215,6 +216,13 @@ fn flat(points: &[DVec3], dim: usize) -> Vec<f64> {
         out.extend_from_slice(&p.to_array()[..dim]);
     }
     out
+}
+
+/// A 4×4 matrix as 4 arrays of 4 numbers (rows as multiplied by `T`).
+fn matrix(m: &Matrix4) -> Array {
+    m.iter()
+        .map(|row| JsValue::from(row.iter().map(|x| JsValue::from(*x)).collect::<Array>()))
+        .collect()
 }
 
 fn set(obj: &Object, key: &str, value: impl Into<JsValue>) {

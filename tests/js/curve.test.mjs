@@ -3,7 +3,7 @@ import { test } from "node:test";
 import assert from "node:assert/strict";
 import core from "./core.mjs";
 
-const { Curve } = core;
+const { Curve, basisMatrix } = core;
 const KEYS = [[0, 0], [100, 50], [200, 0], [300, 80]];
 
 test("a linear curve answers pointAt and sample with the fixed semantics", () => {
@@ -45,7 +45,7 @@ test("open catmull-rom uses the phantom-point end tangents", () => {
 });
 
 test("basisMatrix and blend expose T·M", () => {
-  const { basisMatrix, blend } = core;
+  const { blend } = core;
   assert.deepEqual(basisMatrix("bezier"), [[-1, 3, -3, 1], [3, -6, 3, 0], [-3, 3, 0, 0], [1, 0, 0, 0]]);
   assert.deepEqual(basisMatrix("hermite")[0], [2, -2, 1, 1]);
   assert.deepEqual(basisMatrix("catmull-rom")[3], [0, 1, 0, 0]);
@@ -137,4 +137,53 @@ test("points may be typed arrays, alone or mixed with arrays, with the same curv
   assert.throws(() => new Curve({ kind: "linear", points: [new DataView(new ArrayBuffer(16)), [1, 2]] }), /^Error: points\[0\]: invalid type: an object/);
   plain.free();
   typed.free();
+});
+
+test("segmentBasis: T · M · G of every segment of every kind is the curve, with the basis it has", () => {
+  const pts = [[0, 0], [100, 60], [220, 40], [300, 160], [180, 260], [60, 200]];
+  const cases = [
+    [{ kind: "linear", points: pts }, "linear"],
+    [{ kind: "hermite", points: pts, tangents: pts.map(([x, y]) => [y - 50, 40 - x / 3]) }, "hermite"],
+    [{ kind: "bezier", points: pts.concat([[20, 90]]) }, "bezier"],
+    [{ kind: "bspline", points: pts }, "bspline"],
+    [{ kind: "bspline", points: pts, clamped: false }, "bspline"],
+    [{ kind: "catmull-rom", points: pts, alpha: 0 }, "cardinal"],
+    [{ kind: "catmull-rom", points: pts, alpha: 0.5, closed: true }, "hermite"],
+    [{ kind: "catmull-rom", points: pts, alpha: 1, tension: 0.4 }, "hermite"],
+    [{ kind: "natural", points: pts }, "hermite"],
+  ];
+  for (const [spec, basis] of cases) {
+    const c = new Curve(spec);
+    const m = c.segmentCount;
+    for (let i = 0; i < m; i++) {
+      const s = c.segmentBasis(i, 0.5);
+      assert.equal(s.basis, basis, `${spec.kind}: segment ${i}'s basis`);
+      assert.equal(s.rows.length, 4);
+      assert.equal(s.geometry.length, 8);
+      if (basis !== "hermite" && basis !== "linear" && basis !== "cardinal") assert.deepEqual(s.matrix, basisMatrix(basis === "bspline" ? "bspline" : "bezier"));
+      for (const t of [0, 0.25, 0.6, 1]) {
+        // The product, formed here independently of the core, against its own answers.
+        const at = c.segmentBasis(i, t);
+        const T = [t * t * t, t * t, t, 1];
+        assert.deepEqual([...at.T], T);
+        const B = [0, 1, 2, 3].map((j) => T.reduce((acc, tk, k) => acc + tk * s.matrix[k][j], 0));
+        B.forEach((b, j) => assert.ok(Math.abs(b - at.blend[j]) < 1e-15, `B(${t})[${j}]`));
+        const q = [0, 1].map((d) => B.reduce((acc, b, j) => acc + b * s.geometry[2 * j + d], 0));
+        const want = c.pointAt((i + t) / m);
+        for (const d of [0, 1]) {
+          assert.ok(Math.abs(q[d] - want[d]) < 1e-9, `${spec.kind} α=${spec.alpha}: T·M·G at segment ${i}, t ${t}: ${q} vs ${[...want]}`);
+          assert.ok(Math.abs(at.point[d] - want[d]) < 1e-9, `${spec.kind}: point at segment ${i}, t ${t}`);
+        }
+      }
+    }
+    // A clamped B-spline's first segment repeats its first point in G.
+    if (spec.kind === "bspline" && spec.clamped !== false) {
+      const g = c.segmentBasis(0, 0).geometry;
+      assert.deepEqual([...g.slice(0, 6)], [0, 0, 0, 0, 0, 0]);
+    }
+    assert.throws(() => c.segmentBasis(m, 0), new RegExp(`^Error: segment: must be an integer in \\[0, ${m - 1}\\]`));
+    assert.throws(() => c.segmentBasis("1", 0), /^Error: segment: /);
+    assert.throws(() => c.segmentBasis(0, 1.5), /^Error: t: must be in \[0, 1\], got 1\.5/);
+    c.free();
+  }
 });

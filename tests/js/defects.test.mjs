@@ -119,6 +119,13 @@ async function clickWorld(p, x, y) {
   await p.mouse.click(sx, sy);
 }
 
+/** A click at world point (x, y) that adds a key there: with none selected (with one
+ *  selected, a click off the curve deselects it instead). */
+async function addAt(p, x, y) {
+  await p.evaluate(() => (window.inbetween.store.selected = -1));
+  await clickWorld(p, x, y);
+}
+
 /** Drag on the stage from world point a by (dx, dy) screen pixels, in steps. */
 async function dragWorld(p, [x, y], [dx, dy], steps = 6) {
   await top(p);
@@ -269,7 +276,7 @@ const waitPlayerError = (p, id, timeout = 6000) => p
 test("defect 1: a broken share link writes nothing; a broken saved entry is kept in inbetween.recovery", async () => {
   const p = await fresh();
   assert.equal(await shown(p, "#recover"), false, "#recover is hidden while inbetween.recovery is empty");
-  await clickWorld(p, 900, 560); // a new key
+  await addAt(p, 900, 560); // a new key
   const edited = await scene(p);
   assert.equal(edited.keys.length, 8);
   const before = await allStorage(p);
@@ -334,7 +341,7 @@ test("defect 1: a broken share link writes nothing; a broken saved entry is kept
 
 test("defect 2: Share link leaves the address alone, and a link is read once", async () => {
   const p = await fresh();
-  await clickWorld(p, 900, 560);
+  await addAt(p, 900, 560);
   await p.click("#share");
   const url = await p.inputValue("#share-url");
   assert.match(url, /#scene=/, "#share-url holds the link");
@@ -342,7 +349,7 @@ test("defect 2: Share link leaves the address alone, and a link is read once", a
   assert.equal(await p.evaluate(() => location.hash), "",
     `Share link must not change the address; it now reads ${(await p.evaluate(() => location.href)).slice(0, 60)}…`);
   // A further edit, then a reload: the newer autosave, not the link.
-  await clickWorld(p, 60, 560);
+  await addAt(p, 60, 560);
   const newer = await scene(p);
   assert.equal(newer.keys.length, 9);
   await reload(p);
@@ -352,7 +359,7 @@ test("defect 2: Share link leaves the address alone, and a link is read once", a
   const q = await tab(p, link(NATURAL));
   assert.equal((await scene(q)).kind, "natural", "the link opens");
   assert.equal(await q.evaluate(() => location.hash), "", "the hash is consumed on load (cleared from the address)");
-  await clickWorld(q, 900, 560);
+  await addAt(q, 900, 560);
   assert.equal((await scene(q)).keys.length, 4);
   await reload(q);
   const s = await scene(q);
@@ -366,7 +373,7 @@ test("defect 2: Share link leaves the address alone, and a link is read once", a
 
 test("defect 3: opening a valid share link is undoable, and the displaced scene is recoverable", async () => {
   const p = await fresh();
-  await clickWorld(p, 900, 560);
+  await addAt(p, 900, 560);
   await reload(p);
   const mine = await scene(p); // the saved scene, as the page loads it
   const savedText = await stored(p);
@@ -387,7 +394,7 @@ test("defect 3: opening a valid share link is undoable, and the displaced scene 
   assert.deepEqual(JSON.parse(rec.text), JSON.parse(savedText), "inbetween.recovery.text is the saved scene from before the link");
 
   // One edit over the link, a reload: Recover brings the old work back, undoably.
-  await clickWorld(q, 900, 560);
+  await addAt(q, 900, 560);
   const overLink = await scene(q);
   assert.equal(overLink.keys.length, 4);
   await reload(q);
@@ -416,13 +423,13 @@ test("defect 4: a full localStorage is reported (Not saved), retried, and recove
     };
   };
   const p = await fresh({ init });
-  await clickWorld(p, 900, 560);
+  await addAt(p, 900, 560);
   const saveState = () => p.evaluate(() => document.getElementById("save-state")?.textContent.trim() ?? null);
   const savedPoints = async () => JSON.parse(await stored(p)).animation.path.points.length;
   assert.equal(await savedPoints(), 8, "with room, the edit is saved");
 
   await p.evaluate(() => (window.__full = true));
-  await clickWorld(p, 60, 560);
+  await addAt(p, 60, 560);
   assert.equal((await scene(p)).keys.length, 9, "the edit stays on screen");
   const st = await status(p);
   await shot(p, "defect-4-not-saved");
@@ -478,7 +485,7 @@ test("defect 5: one 256 KB limit, enforced where written: every export and autos
 
   // Adding a key by clicking would go over: refused, with the message.
   await clearStatus(p);
-  await clickWorld(p, 930, 570);
+  await addAt(p, 930, 570);
   const keys = (await scene(p)).keys.length;
   await shot(p, "defect-5-refused");
   assert.equal(keys, n,
@@ -651,7 +658,7 @@ test("defect 8: Undo/Redo are enabled exactly when there is something to undo/re
   assert.equal(await p.isDisabled("#undo"), false);
   // A key added by clicking enables Undo too.
   await p.click("#undo");
-  await clickWorld(p, 900, 560);
+  await addAt(p, 900, 560);
   assert.equal(await p.isDisabled("#undo"), false, "after a key added by click, Undo is enabled");
   assert.equal(await p.isDisabled("#redo"), true, "after a key added by click, nothing to redo");
 
@@ -1298,7 +1305,7 @@ test("review: on the timeline the playhead follows the key it retimes, and End s
 
 test("review 2, defect 1: Recover, then Undo, then reload: the recovered scene is offered again, never lost", async () => {
   const p = await fresh();
-  await clickWorld(p, 900, 560);
+  await addAt(p, 900, 560);
   const mine = await scene(p); // the person's work: 8 keys, autosaved
   const mineText = await stored(p);
   await p.close();
@@ -1328,7 +1335,7 @@ test("review 2, defect 1: Recover, then Undo, then reload: the recovered scene i
   assert.equal(await shown(q, "#recover"), false);
   // Undo, then an edit (the Recover is no longer redoable), then reload: still offered.
   await q.keyboard.press(`${MOD}+z`);
-  await clickWorld(q, 900, 560);
+  await addAt(q, 900, 560);
   assert.equal((await scene(q)).keys.length, 4);
   await reload(q);
   assert.equal((await scene(q)).keys.length, 4, "the reload shows the last edit");
@@ -1506,7 +1513,7 @@ test("review 3, defect 1: a share link, another tab's scene or an unreadable ent
   const p = prepare(await ctx.newPage());
   await p.goto(env.url);
   await ready(p);
-  await clickWorld(p, 900, 560);
+  await addAt(p, 900, 560);
   const mine = await stored(p);
   const myScene = await scene(p);
   assert.equal(myScene.keys.length, 8);
@@ -1538,11 +1545,11 @@ test("review 3, defect 1: a share link, another tab's scene or an unreadable ent
   const q = prepare(await ctx.newPage());
   await q.goto(env.url);
   await ready(q);
-  await clickWorld(q, 60, 560);
+  await addAt(q, 60, 560);
   const theirs = await stored(q);
   await q.close();
   await slotFull(p, true);
-  await clickWorld(p, 500, 40);
+  await addAt(p, 500, 40);
   assert.equal(await stored(p), theirs, "the other tab's scene stays saved while the slot cannot keep it");
   assert.match((await status(p)).text, /^Not saved/);
   await slotFull(p, false);
@@ -1557,7 +1564,7 @@ test("review 3, defect 1: a share link, another tab's scene or an unreadable ent
   await reload(p);
   const note = (await status(p)).text;
   assert.doesNotMatch(note, /Recover offers it/, `the slot is empty, so the note must not say Recover offers it: ${JSON.stringify(note)}`);
-  await clickWorld(p, 900, 560);
+  await addAt(p, 900, 560);
   assert.equal(await stored(p), "{ broken", "an edit must not overwrite the unreadable entry while the slot cannot keep it");
   await slotFull(p, false);
   assert.ok(await savedAgain(p));
@@ -1570,10 +1577,11 @@ test("review 3, defect 2: Ctrl+Z or Redo during a drag is ignored: the drag (of 
   const p = await fresh();
   await p.click("#play"); // paused
   const history = () => p.evaluate(() => [window.inbetween.store.history.past.length, window.inbetween.store.history.future.length]);
-  await clickWorld(p, 60, 560); // an edit before: something for Undo to go back to
+  await addAt(p, 60, 560); // an edit before: something for Undo to go back to
   const start = await scene(p);
 
-  // (a) A key added by the press, dragged; Ctrl+Z mid-drag.
+  // (a) A key added by the press (none selected), dragged; Ctrl+Z mid-drag.
+  await p.evaluate(() => (window.inbetween.store.selected = -1));
   await top(p);
   const [ax, ay] = await screen(p, 480, 560);
   await p.mouse.move(ax, ay);
@@ -1661,6 +1669,7 @@ test("review 3, defect 4: arrow nudges and keys added off the board stop at its 
     return { x: b.left, y: b.top, w: b.width, h: b.height };
   });
   await q.mouse.click(r.x + r.w / 2, r.y + 4);
+  await q.evaluate(() => (window.inbetween.store.selected = -1)); // else the second tap deselects
   await q.mouse.click(r.x + r.w / 3, r.y + r.h - 4);
   const keys = (await scene(q)).keys;
   assert.equal(keys.length, 9, "the two taps added two keys");

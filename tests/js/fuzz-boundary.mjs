@@ -368,6 +368,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     rotationAxes: () => [mostly(0.5, () => [0, 0, Math.SQRT1_2, Math.SQRT1_2])],
     "Curve.derivativeAt": () => [u(), mostly(0.6, () => pick([1, 2]))],
     "Curve.sample": () => [small()],
+    "Curve.segmentBasis": () => [mostly(0.7, () => int(4)), mostly(0.7, () => random())],
     "Curve.sampleEvenly": () => [small()],
     "Curve.curvatureComb": () => [small()],
     "Curve.flatten": () => [positive()],
@@ -433,6 +434,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
         case "split": return r.length === 2 && r.every((h) => h.length === 4 * dim) ? "" : "not 2 halves";
         case "continuity": return Array.isArray(r) && r.every((j) => ["C2", "C1", "G1", "C0", "none"].includes(j.class)) ? "" : "not joints";
         case "toSvgPath": return typeof r === "string" ? "" : "not a string";
+        case "segmentBasis": return r.geometry instanceof Float64Array && r.geometry.length === 4 * dim && r.matrix.length === 4 && r.rows.length === 4 && r.point.length === dim && r.blend.length === 4 ? "" : "not { basis, rows, matrix, geometry, T, blend, point }";
         case "length": case "distanceAt": case "uAtDistance": case "curvatureAt": case "dim": case "segmentCount": return finite(r) ? "" : "not a number";
       }
     }

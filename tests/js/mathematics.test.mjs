@@ -189,3 +189,60 @@ test("the 3D view orbits, and the naive interpolation twists where slerp and squ
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("T·M·G in numbers: the segment's own M and G, T at its t, Q(t) where the object is, live while a key is dragged", async () => {
+  const p = await page(env);
+  await paused(p);
+  const table = (id) => p.$$eval(`#tmg-${id} tr`, (rows) => rows.map((r) => [...r.children].map((c) => c.textContent)));
+  const caption = () => p.textContent("#tmg-caption");
+  const frames = (n = 2) => p.evaluate((n) => new Promise((done) => {
+    const f0 = window.inbetween.frames;
+    const tick = () => (window.inbetween.frames >= f0 + n ? done() : requestAnimationFrame(tick));
+    tick();
+  }), n);
+  // A two-segment Bézier: segment 1's G is its key, two handles and the next key.
+  await p.evaluate(() => {
+    const { store } = window.inbetween;
+    store.commit({ ...store.scene, kind: "bezier", closed: false, keyTimes: null,
+      keys: [{ x: 100, y: 400, angle: 0, scale: 1 }, { x: 400, y: 200, angle: 0, scale: 1 }, { x: 800, y: 420, angle: 0, scale: 1 }],
+      handles: [[[150, 200], [300, 150]], [[500, 250], [700, 500]]] });
+    store.time = 4.5; // three quarters of the way: segment 2 of 2 at t = 0.5
+  });
+  await frames();
+  assert.match(await caption(), /^Segment 2 of 2 at t = 0\.5 \(the object's\); M is Bézier's/);
+  const M = await p.evaluate(() => window.inbetween.core.basisMatrix("bezier"));
+  assert.deepEqual(await table("M"), M.map((row) => row.map(String)));
+  assert.deepEqual(await table("G"), [["V₀", "400", "200"], ["V₁", "500", "250"], ["V₂", "700", "500"], ["V₃", "800", "420"]]);
+  assert.deepEqual(await table("T"), [["0.125", "0.25", "0.5", "1"]]);
+  const object = await p.evaluate(() => window.inbetween.object);
+  assert.deepEqual(await table("Q"), [[String(Number(object.x.toFixed(1))), String(Number(object.y.toFixed(1)))]]);
+  // Centripetal Catmull-Rom: the segment's own basis is Hermite's, its tangents in G.
+  await p.evaluate(() => {
+    const { store } = window.inbetween;
+    store.commit({ ...store.scene, kind: "catmull-rom", alpha: 0.5, handles: null });
+  });
+  await frames();
+  assert.match(await caption(), /M is Hermite's, with the tangents this segment's knots give/);
+  assert.deepEqual((await table("G")).map((r) => r[0]), ["P₁", "P₄", "R₁", "R₄"]);
+  assert.deepEqual(await table("M"), [["2", "-2", "1", "1"], ["-3", "3", "-2", "-1"], ["0", "0", "1", "0"], ["1", "0", "0", "0"]]);
+  // The pointer on the curve near the first key: segment 1 is in focus, and while that key
+  // is dragged G follows it.
+  const { screen } = await import("./browser.mjs");
+  const on = await p.evaluate(() => [...window.inbetween.store.curve.pointAt(0.3)]);
+  const [hx, hy] = await screen(p, on[0], on[1]);
+  await p.mouse.move(hx, hy);
+  await frames();
+  assert.match(await caption(), /^Segment 1 of 2 at t = 0\.[56]\d* \(under the pointer\)/);
+  const [kx, ky] = await screen(p, 100, 400);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.mouse.move(kx + 40, ky - 30, { steps: 4 });
+  await frames();
+  const g = await table("G");
+  const key = await p.evaluate(() => window.inbetween.store.scene.keys[0]);
+  assert.deepEqual(g[0], ["P₁", String(Number(key.x.toFixed(1))), String(Number(key.y.toFixed(1)))], "G follows the dragged key");
+  await p.mouse.up();
+  await shot(p, "tmg-table");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

@@ -617,6 +617,21 @@ const edits = {
     const at = emptyPoint(info);
     if (!at) return edits.nudge();
     const s = M.obs.scene;
+    // Off the curve with a key selected, a click deselects it and adds nothing.
+    const { selected, onCurve } = await A.evaluate((w) => {
+      const { store, view } = window.inbetween;
+      return { selected: store.selected, onCurve: store.curve.nearest(w).distance * view.scale <= 10 };
+    }, at.w);
+    if (selected >= 0 && !onCurve) {
+      const what = `click empty canvas at ${at.w} with key ${selected} selected (deselects)`;
+      act(what);
+      await A.mouse.click(at.s[0], at.s[1]);
+      const obs = await settle(what);
+      finishEdit(obs, what, "same");
+      const now = await A.evaluate(() => window.inbetween.store.selected);
+      if (now !== -1) fail("edit", `${what}: key ${now} is still selected`);
+      return;
+    }
     const what = `click the canvas at ${at.w} (add a key)`;
     act(what);
     await A.mouse.click(at.s[0], at.s[1]);
@@ -671,6 +686,11 @@ const edits = {
     const bez1 = applied ? await A.evaluate(() => [...window.inbetween.store.curve.toBezier()]) : null;
     const worst = bez1?.length === bez0.length ? Math.max(0, ...bez1.map((v, j) => Math.abs(v - bez0[j]))) : Infinity;
     const sameCurve = worst <= 1e-9 * Math.max(1, ...bez0.map(Math.abs));
+    // A closed Bézier of 2 keys has no closed curve of 2 points in any other kind.
+    if (s.closed && s.keys.length < 3 && kind !== "bezier") {
+      if (!obs.statusError) fail("kind", `${what}: refused without an error in #status`);
+      return finishEdit(obs, what, "same");
+    }
     finishEdit(obs, what, band(kind === "bezier"), (o) => {
       if (o.scene.kind !== kind) return `the kind is ${o.scene.kind}`;
       if (kind !== "bezier" && !sameCurve && !isDeepStrictEqual(xy(o.scene), xy(s))) return "neither the keys nor the curve were kept";

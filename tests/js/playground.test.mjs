@@ -403,3 +403,98 @@ test("the Export menu: every format downloads a file that holds what its note sa
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("the first-run hint: shown on a first visit, gone at the first edit, and never again", async () => {
+  const p = await fresh();
+  const shown = () => p.isVisible("#hint");
+  assert.equal(await shown(), true);
+  assert.match(await p.textContent("#hint"), /Click or tap to add a key.*drag.*knob/s);
+  // It does not stand in the way: a click through it on the canvas still adds a key.
+  const n = (await scene(p)).keys.length;
+  const box = await p.locator("#hint").boundingBox();
+  await p.mouse.click(box.x + box.width / 2, box.y + box.height / 2);
+  assert.equal((await scene(p)).keys.length, n + 1);
+  assert.equal(await shown(), false);
+  await p.reload();
+  await p.waitForFunction(() => window.inbetween?.frames > 2);
+  assert.equal(await shown(), false, "not again after a reload");
+  await p.context().close();
+  // With storage refused it shows on each visit, until that visit's first edit.
+  const init = () => {
+    Storage.prototype.getItem = () => { throw new DOMException("refused", "SecurityError"); };
+    Storage.prototype.setItem = () => { throw new DOMException("refused", "SecurityError"); };
+  };
+  const q = await page(env, "", { init });
+  assert.equal(await q.isVisible("#hint"), true);
+  await q.keyboard.press("Tab");
+  await q.focus("#stage");
+  await q.keyboard.press("Enter");
+  await waitFrames(q, 2);
+  assert.equal(await q.isVisible("#hint"), false);
+  await q.context().close();
+});
+
+test("a click on empty canvas with a key selected deselects it and adds nothing", async () => {
+  const p = await fresh();
+  await p.click("#play"); // paused
+  const s0 = await scene(p);
+  const [kx, ky] = await screen(p, s0.keys[2].x, s0.keys[2].y);
+  await p.mouse.click(kx, ky);
+  assert.equal(await p.evaluate(() => window.inbetween.store.selected), 2);
+  const [ex, ey] = await screen(p, 60, 580);
+  await p.mouse.click(ex, ey);
+  assert.equal(await p.evaluate(() => window.inbetween.store.selected), -1, "deselected");
+  assert.deepEqual(await scene(p), s0, "no key added");
+  assert.equal(await p.isDisabled("#key-angle"), true, "the key's fields are off");
+  await p.mouse.click(ex, ey);
+  assert.equal((await scene(p)).keys.length, s0.keys.length + 1, "with none selected, the click adds a key");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});
+
+test("the tour: Leave brings back the scene from before it, and each step has a link read once", async () => {
+  const p = await fresh();
+  await p.click("#play");
+  const [ex, ey] = await screen(p, 900, 560);
+  await p.mouse.click(ex, ey); // an edit of the person's own
+  const mine = await scene(p);
+  const onion = () => p.evaluate(() => window.inbetween.overlays.show.on.onion);
+  assert.equal(await onion(), false);
+  await p.click("#tour-start");
+  await p.click("#tour-next");
+  assert.equal(await p.textContent("#tour-title"), "A Hermite segment");
+  assert.equal(await p.getAttribute("#tour-link", "href"), "#tour=2");
+  assert.equal(await p.isVisible("#tour-leave"), true);
+  await p.click("#tour-leave");
+  assert.deepEqual(await scene(p), mine, "Leave brings back the scene from before the tour");
+  assert.equal(await onion(), false, "and its overlays");
+  assert.equal(await p.textContent("#tour-title"), "A guided tour");
+  assert.equal(await p.isVisible("#tour-leave"), false);
+  await p.keyboard.press("Control+z");
+  assert.equal((await scene(p)).kind, "hermite", "Leave is one undoable edit");
+  await p.keyboard.press("Control+Shift+z");
+  assert.deepEqual(await scene(p), mine);
+
+  // A link to step 6, opened over the saved scene: the saved one is kept for Recover, the
+  // address is cleared, and Leave comes back to it.
+  await p.goto(env.url + "#tour=6");
+  await p.waitForFunction(() => window.inbetween?.frames > 2);
+  assert.equal(await p.textContent("#tour-title"), "Catmull-Rom: through every key");
+  assert.equal(await p.evaluate(() => location.hash), "");
+  assert.equal(await p.textContent("#status"), "Opened step 6 of the tour from the link. Leave the tour (or Undo, or Recover) brings back the scene you had.");
+  assert.equal(await p.evaluate(() => window.inbetween.overlays.show.on.ghost), true, "the step's overlays");
+  assert.deepEqual(JSON.parse(await p.evaluate(() => localStorage.getItem("inbetween.recovery"))).text !== undefined, true);
+  await p.click("#tour-leave");
+  assert.deepEqual(await scene(p), mine);
+  await p.reload();
+  await p.waitForFunction(() => window.inbetween?.frames > 2);
+  assert.equal(await p.textContent("#tour-title"), "A guided tour", "a reload does not reopen the link");
+  assert.deepEqual(await scene(p), mine);
+  // A step that is not one changes nothing and says so.
+  await p.evaluate(() => (location.hash = "#tour=99"));
+  await p.waitForFunction(() => document.getElementById("status").textContent.includes("tour step"));
+  assert.equal(await p.textContent("#status"), "The link's tour step (99) is not one of 1 to 13; the scene you had is unchanged.");
+  assert.deepEqual(await scene(p), mine);
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

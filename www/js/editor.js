@@ -72,13 +72,17 @@ export class Editor {
     store.beginDrag();
     let hit = pick(store, this.view, sx, sy);
     if (!hit) {
-      // Near the curve: a new key in that segment; elsewhere: a new last key.
+      // Near the curve: a new key in that segment; elsewhere: a new last key, unless a key
+      // is selected, which a click on empty canvas deselects instead.
       const { u, distance } = store.curve.nearest(at);
       const m = store.curve.segmentCount;
       let next;
       if (distance * this.view.scale <= CURVE_RADIUS) {
         const seg = Math.min(Math.floor(u * m), m - 1);
         next = edits.insertKey(store.scene, seg, u * m - seg, x, y, store.core);
+      } else if (store.selected >= 0) {
+        this.select(-1);
+        return store.endDrag();
       } else {
         next = edits.appendKey(store.scene, x, y, store.core);
       }

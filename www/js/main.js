@@ -11,9 +11,11 @@ import { Controls, fitFields } from "./controls.js";
 import * as storage from "./storage.js";
 import { Overlays } from "./overlays.js";
 import { Plots } from "./plots.js";
-import { Tour } from "./tour.js";
+import { Tour, STEPS, stepOfHash } from "./tour.js";
 import { View3D } from "./view3d.js";
 import { exportMenu } from "./exports.js";
+import { firstRunHint } from "./hint.js";
+import { MatrixTable } from "./matrix.js";
 
 const $ = (id) => document.getElementById(id);
 const status = $("status");
@@ -90,9 +92,11 @@ async function boot() {
   const view = new View($("stage"));
   const clock = window.inbetweenClock ?? { now: () => performance.now() };
   const overlays = new Overlays(store);
-  const plots = new Plots(store, { blend: $("plot-blend"), motion: $("plot-motion"), ease: $("plot-ease") });
+
   const view3d = new View3D(store, $("view3d"));
-  const app = { core, store, view, frames: 0, object: null, frameMs: [], clock, overlays, plots, view3d };
+  const matrix = new MatrixTable(store, view, { caption: $("tmg-caption"), T: $("tmg-T"), M: $("tmg-M"), G: $("tmg-G"), Q: $("tmg-Q") });
+  const plots = new Plots(store, { blend: $("plot-blend"), motion: $("plot-motion"), ease: $("plot-ease") }, () => matrix.focus());
+  const app = { core, store, view, frames: 0, object: null, frameMs: [], clock, overlays, plots, view3d, matrix };
   window.inbetween = app; // for the console and the end-to-end tests
 
   const controls = new Controls(store, $);
@@ -112,6 +116,8 @@ async function boot() {
     prev: $("tour-prev"),
     next: $("tour-next"),
     start: $("tour-start"),
+    leave: $("tour-leave"),
+    link: $("tour-link"),
   }, syncOverlays);
   store.on("change", () => {
     plots.update();
@@ -121,6 +127,7 @@ async function boot() {
     else if (reportedAt < store.changes) report("", false); // said before this change: stale
     $("share-url").value = ""; // a link made before this change would share the scene as it was
   });
+  firstRunHint(store, $("hint"));
   store.on("notice", (message) => report(message));
   store.on("error", (e) => {
     controls.render(); // every control shows the state in force again
@@ -171,33 +178,56 @@ async function boot() {
     }
   });
 
-  /** A scene in the address: read once, then cleared from it; opening it is one undoable edit. */
+  /**
+   * `scene` committed as an address's: the saved scene is kept for Recover before the new
+   * one is saved over it (the autosave does it, and saves nothing over it while the recovery
+   * slot refuses it). The message to give, or null when the commit was refused.
+   */
+  const commitDisplacing = (scene, opened) => {
+    const before = storage.savedText();
+    const displaces = before !== null && JSON.stringify(scene) !== JSON.stringify(store.scene);
+    const guard = autosave.guard;
+    if (displaces) autosave.protect(before, "link");
+    if (!store.commit(scene)) {
+      autosave.guard = guard;
+      return null;
+    }
+    recovery.render();
+    if (displaces && storage.recovery()?.text === before) return `${opened} Undo (or Recover) brings back the scene you had.`;
+    if (displaces) {
+      return `${opened.slice(0, -1)}; it is not saved, so the scene you had stays saved ` +
+        "(Undo brings it back). The link's scene is saved once storage has room to keep yours for Recover.";
+    }
+    return `${opened} Undo brings back the scene you had.`;
+  };
+
+  /** A scene or a tour step in the address: read once, then cleared from it; opening it is
+   *  one undoable edit. */
   const openLink = () => {
-    if (!storage.hasScene(location.hash)) return;
     const hash = location.hash;
+    const step = stepOfHash(hash);
+    if (!storage.hasScene(hash) && step === null) return;
     history.replaceState(null, "", location.pathname + location.search);
+    if (step !== null) {
+      if (Number.isNaN(step)) {
+        return report(`The link's tour step (${hash.slice(6, 40)}) is not one of 1 to ${STEPS.length}; the scene you had is unchanged.`);
+      }
+      let message = null;
+      app.tour.go(step, (scene) => (message = commitDisplacing(scene, `Opened step ${step + 1} of the tour from the link.`)) !== null);
+      const leave = (m) => m.replace("(Undo brings it back)", "(Leave the tour, or Undo, brings it back)")
+        .replace("Undo (or Recover) brings", "Leave the tour (or Undo, or Recover) brings")
+        .replace(". Undo brings", ". Leave the tour (or Undo) brings");
+      if (message) report(leave(message), false);
+      return;
+    }
     let scene, notes;
     try {
       ({ scene, notes } = fitFields(storage.sceneFromHash(hash, validate)));
     } catch (e) {
       return report(`The link's scene could not be read (${e.message}); the scene you had is unchanged.`);
     }
-    // The saved scene is kept for Recover before the link's is saved over it (the autosave
-    // does it, and saves nothing over it while the recovery slot refuses it).
-    const before = storage.savedText();
-    const displaces = before !== null && JSON.stringify(scene) !== JSON.stringify(store.scene);
-    const guard = autosave.guard;
-    if (displaces) autosave.protect(before, "link");
-    if (!store.commit(scene)) return void (autosave.guard = guard);
-    recovery.render();
-    let message = "Opened the scene from the link. Undo brings back the scene you had.";
-    if (displaces && storage.recovery()?.text === before) {
-      message = "Opened the scene from the link. Undo (or Recover) brings back the scene you had.";
-    } else if (displaces) {
-      message = "Opened the scene from the link; it is not saved, so the scene you had stays saved " +
-        "(Undo brings it back). The link's scene is saved once storage has room to keep yours for Recover.";
-    }
-    report(withNotes(message, notes), notes.length > 0);
+    const message = commitDisplacing(scene, "Opened the scene from the link.");
+    if (message) report(withNotes(message, notes), notes.length > 0);
   };
   openLink();
   window.addEventListener("hashchange", openLink);
@@ -251,6 +281,8 @@ async function boot() {
     draw(app, colors, part);
     part("timeline", () => timeline.render());
     plots.draw(colors, part);
+    const tmg = part("T·M·G table", () => matrix.draw());
+    if (tmg) $("tmg-caption").textContent = tmg;
     part("3D view", () => view3d.draw(colors));
     $("flatten-count").textContent = String(overlays.stats.flatten);
     $("tolerance-count").textContent = String(overlays.stats.tolerance);

@@ -1,11 +1,12 @@
 // Plots beside the stage, each on its own canvas with a cursor: the blending functions of
-// the current basis, distance and speed against time, and the ease. Samples come from the
-// core and are recomputed only when the scene changes.
+// the segment in focus (its own basis, with its G rows named), distance and speed against
+// time, and the ease. Samples come from the core and are recomputed only when the scene,
+// or the segment in focus, changes.
 import { phase } from "./timeline.js";
 import { canvasMessage } from "./view.js";
 
-const BASIS_OF = { linear: "linear", hermite: "hermite", bezier: "bezier", bspline: "bspline", "catmull-rom": "catmull-rom", natural: "hermite" };
 const N = 120;
+const BLEND_COLORS = ["#2458d6", "#c93a24", "#1f8a4c", "#d08a00"];
 
 function setup(canvas) {
   const dpr = window.devicePixelRatio || 1;
@@ -47,11 +48,34 @@ function plot({ ctx, w, h }, series, colors, lo, hi, cursor, fg) {
   ctx.stroke();
 }
 
+/** The names of the G rows, each in its curve's colour, and the axes' ends (t 0 and 1,
+ *  weight 0 and 1). */
+function legend({ ctx, w, h }, rows, colors, fg) {
+  ctx.font = "11px system-ui, sans-serif";
+  ctx.textBaseline = "top";
+  let x = 14;
+  rows.forEach((name, k) => {
+    const label = name.replace(/\d/g, (d) => "₀₁₂₃₄₅₆₇₈₉"[d]);
+    ctx.fillStyle = colors[k];
+    ctx.fillText(label, x, 11);
+    x += ctx.measureText(label).width + 8;
+  });
+  ctx.fillStyle = fg;
+  ctx.globalAlpha = 0.6;
+  ctx.textBaseline = "bottom";
+  ctx.fillText("t = 0", 10, h - 9);
+  const end = "t = 1";
+  ctx.fillText(end, w - 10 - ctx.measureText(end).width, h - 9);
+  ctx.globalAlpha = 1;
+}
+
 export class Plots {
-  constructor(store, els) {
+  constructor(store, els, focus) {
     this.store = store;
     this.els = els; // { blend, motion, ease }
+    this.focus = focus; // () => { segment, t }: the segment whose blending functions are shown
     this.data = null;
+    this.blendOf = null; // the basis (name and M) whose blending functions are sampled
   }
 
   /** Recompute the samples (after a change of the scene); a failure is shown in the plots. */
@@ -65,15 +89,23 @@ export class Plots {
     }
   }
 
+  /** The blending functions B(t) = T · M of `segment`, by its own basis, and its G rows. */
+  blending(segment) {
+    const curve = this.store.curve;
+    const blend = [[], [], [], []];
+    let rows = null;
+    for (let i = 0; i <= N; i++) {
+      const s = curve.segmentBasis(segment, i / N);
+      rows ??= s.rows;
+      for (let k = 0; k < 4; k++) blend[k].push(s.blend[k]);
+    }
+    const range = [Math.min(0, ...blend.flat()), Math.max(1, ...blend.flat())];
+    return { blend, blendRows: rows, blendRange: range };
+  }
+
   sample() {
     const { store } = this;
     const core = store.core;
-    const kind = BASIS_OF[store.scene.kind];
-    const blend = [[], [], [], []];
-    for (let i = 0; i <= N; i++) {
-      const w = core.blend(kind, i / N);
-      for (let k = 0; k < 4; k++) blend[k].push(w[k]);
-    }
     const a = store.animation;
     const d = a.duration;
     const length = a.pathLength || 1;
@@ -87,10 +119,10 @@ export class Plots {
     const ease = [...core.sampleEase(store.scene.ease, N + 1)];
     // Each plot's vertical range: [0, 1] widened to whatever its curves overshoot.
     const range = (...ys) => [Math.min(0, ...ys), Math.max(1, ...ys)];
+    this.blendOf = null;
     return {
-      blend, dist, ease,
+      dist, ease,
       speed: speed.map((v) => v / vmax),
-      blendRange: range(...blend.flat()),
       motionRange: range(...dist),
       easeRange: range(...ease),
     };
@@ -110,11 +142,18 @@ export class Plots {
     const d = store.scene.duration;
     const p = phase(store.scene, store.time) / d;
     each("blending functions plot", els.blend, () => {
-      // The cursor of the blending functions is the object's local t in its segment.
-      const u = store.animation.uAt(store.time);
-      const m = store.curve.segmentCount;
-      const lt = Math.min(u * m - Math.min(Math.floor(u * m), m - 1), 1);
-      plot(setup(els.blend), data.blend, ["#2458d6", "#c93a24", "#1f8a4c", "#d08a00"], ...data.blendRange, lt, colors.fg);
+      // The segment in focus (under the pointer, else the object's), its cursor at its t.
+      // B(t) = T · M depends on M alone: sampled again only when the basis in focus changes.
+      const { segment, t } = this.focus();
+      const m = store.curve.segmentBasis(segment, 0);
+      const key = m.basis + JSON.stringify(m.matrix);
+      if (this.blendOf !== key) {
+        Object.assign(data, this.blending(segment));
+        this.blendOf = key;
+      }
+      const box = setup(els.blend);
+      plot(box, data.blend, BLEND_COLORS, ...data.blendRange, t, colors.fg);
+      legend(box, data.blendRows, BLEND_COLORS, colors.fg);
     });
     each("motion plot", els.motion, () =>
       plot(setup(els.motion), [data.dist, data.speed], [colors.curve, colors.key], ...data.motionRange, p, colors.fg));

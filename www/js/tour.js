@@ -91,28 +91,57 @@ export const STEPS = [
   },
 ];
 
+/** The step index a `#tour=N` address names (N counted from 1), `NaN` for a step that is
+ *  not one, `null` when the address names none. */
+export function stepOfHash(hash) {
+  const m = /^#tour=(.*)$/.exec(hash);
+  if (!m) return null;
+  const n = /^[1-9]\d{0,5}$/.test(m[1]) ? Number(m[1]) : NaN;
+  return n >= 1 && n <= STEPS.length ? n - 1 : NaN;
+}
+
 export class Tour {
   constructor(store, overlays, els, onOverlays) {
     this.store = store;
     this.overlays = overlays;
-    this.els = els; // { title, text, step, prev, next, start }
+    this.els = els; // { title, text, step, prev, next, start, leave, link }
     this.onOverlays = onOverlays;
     this.index = -1;
+    /** The scene and overlays from before the tour started, which leaving brings back. */
+    this.before = null;
     els.prev.addEventListener("click", () => this.go(this.index - 1));
     els.next.addEventListener("click", () => this.go(this.index + 1));
     els.start.addEventListener("click", () => this.go(0));
+    els.leave.addEventListener("click", () => this.leave());
     this.render();
   }
 
-  go(i) {
-    if (i < 0 || i >= STEPS.length) return;
+  /** Step `i`, its scene committed by `commit` (an undoable edit); false when refused. */
+  go(i, commit = (scene) => this.store.commit(scene)) {
+    if (i < 0 || i >= STEPS.length) return false;
     const step = STEPS[i];
-    if (!this.store.commit(structuredClone(step.scene))) return;
-    this.index = i;
     const show = this.overlays.show;
+    const before = this.index < 0 ? { scene: structuredClone(this.store.scene), on: { ...show.on }, ghost: show.ghost } : this.before;
+    if (!commit(structuredClone(step.scene))) return false;
+    this.before = before;
+    this.index = i;
     for (const o of Object.keys(show.on)) show.on[o] = step.overlays.includes(o);
     if (step.ghost) show.ghost = step.ghost;
     this.store.playing = true;
+    this.onOverlays();
+    this.render();
+    return true;
+  }
+
+  /** Back to the scene and overlays from before the tour, as one undoable edit. */
+  leave() {
+    if (this.index < 0) return;
+    const { scene, on, ghost } = this.before;
+    if (!this.store.commit(structuredClone(scene))) return;
+    Object.assign(this.overlays.show.on, on);
+    this.overlays.show.ghost = ghost;
+    this.index = -1;
+    this.before = null;
     this.onOverlays();
     this.render();
   }
@@ -126,5 +155,8 @@ export class Tour {
     els.prev.disabled = index <= 0;
     els.next.disabled = index < 0 || index >= STEPS.length - 1;
     els.start.hidden = index >= 0;
+    els.leave.hidden = index < 0;
+    els.link.hidden = index < 0;
+    els.link.href = `#tour=${index + 1}`;
   }
 }
