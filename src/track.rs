@@ -1070,7 +1070,9 @@ impl Track {
             0.0
         };
         let time = |k: usize| {
-            if k + 1 == count && count > 1 {
+            if count == 1 {
+                t0
+            } else if k + 1 == count {
                 t1
             } else if span.is_finite() {
                 t0 + step * k as f64

@@ -13,9 +13,11 @@
 //! `(2v₀ − 9v₁ + 18v₂ − 5v₃)/6` (the cubic through four equally spaced values, in Bézier
 //! form). A cubic is its own fit, so for keyed, linear timing the track *is* the channel,
 //! up to rounding. Otherwise each stretch is compared with `v` at three points ([`CHECKS`])
-//! and halved until it is within half [`TO_TRACKS_TOLERANCE`] there (the error of a cubic
-//! fit falls as the fourth power of the stretch), at most [`MAX_HALVINGS`] times; the
-//! halves reuse the values already found (three evaluations a piece).
+//! and halved until it is within a quarter of [`TO_TRACKS_TOLERANCE`] there (the error of
+//! a cubic fit falls as the fourth power of the stretch), at least [`MIN_HALVINGS`] and at
+//! most [`MAX_HALVINGS`] times; the halves reuse the values already found (three
+//! evaluations a piece). A check by samples, not a proof: a feature of the timing narrower
+//! than a piece can fall between its checks (the tests measure the bound at 3,000 times).
 
 use super::{Animation, ChannelValues, Rotations};
 use crate::ease::Ease;
@@ -36,13 +38,22 @@ pub const TO_TRACKS_TOLERANCE: f64 = 1e-6; // its text is in ToTracksError's mes
 pub const MAX_HALVINGS: u32 = 36;
 
 
+/// Every stretch between joints is halved at least this often (into 4 pieces) before a
+/// piece's checks may end it: so that a feature narrower than the stretch (an ease that
+/// turns back near its end) falls between checks less easily.
+pub const MIN_HALVINGS: u32 = 2;
+
+/// A piece's fit ends it when within this share of the tolerance at every check.
+const CHECK_SHARE: f64 = 0.25;
+
 /// Where a piece's fit is compared with the channel, as fractions of it: the points that,
 /// with the piece's ends and thirds, are the ends and thirds of its halves. The error of a
 /// cubic through four equally spaced values, `x(x − ⅓)(x − ⅔)(x − 1)` times the fourth
 /// derivative over 24, is largest at `½ ± √5/6`; a sixth from an end it is 0.94 of that,
-/// and the comparison is with half the tolerance, so that the largest error of a smooth
-/// piece is within it, and one of a piece with a kink (where the timing is held, or a
-/// bounce lands) too, up to twice the error at the nearest check.
+/// and the comparison is with a quarter of the tolerance ([`CHECK_SHARE`]), so that the
+/// largest error of a smooth piece is well within it, and one of a piece with a kink (where
+/// the timing is held, or a bounce lands) too, up to four times the error at the nearest
+/// check.
 const CHECKS: [f64; 3] = [1.0 / 6.0, 0.5, 5.0 / 6.0];
 
 /// Why [`Animation::to_tracks`] gave up.
@@ -190,7 +201,7 @@ impl Animation {
                 tolerance: &tolerance,
                 pieces: &mut pieces,
             };
-            fit.piece(a, b, values, MAX_HALVINGS);
+            fit.piece(a, b, values, 0);
             if pieces.len() >= MAX_TRACK_KEYS {
                 return None;
             }
@@ -220,8 +231,16 @@ impl Animation {
     /// (a joint reached at the same moment as the one before adds none).
     fn break_times(&self) -> Vec<f64> {
         let d = self.duration;
+        let mut joints = self.joint_times();
+        // The jumps of a steps ease too, where no cubic can follow: each is a stretch's end,
+        // crossed within 2⁻³⁶ of that stretch, rather than somewhere inside one, where the
+        // checks may fall on its plateaus.
+        if let (None, Ease::Steps(n)) = (&self.timing, self.ease) {
+            joints.extend((1..n).map(|k| d * k as f64 / n as f64));
+            joints.sort_by(f64::total_cmp);
+        }
         let mut times = vec![0.0];
-        for t in self.joint_times().into_iter().chain([d]) {
+        for t in joints.into_iter().chain([d]) {
             let t = t.max(0.0).min(d);
             if t > times[times.len() - 1] {
                 times.push(t);
@@ -308,24 +327,28 @@ struct Fitting<'a, F: Fn(f64) -> Vec<f64>> {
 }
 
 impl<F: Fn(f64) -> Vec<f64>> Fitting<'_, F> {
-    /// The piece from `a` to `b` with its `values` at the ends and thirds.
+    /// The piece from `a` to `b` with its `values` at the ends and thirds, `depth` halvings
+    /// deep. Past [`MAX_TRACK_KEYS`] pieces it stops (the caller gives up).
     fn piece(&mut self, a: f64, b: f64, values: [Vec<f64>; 4], depth: u32) {
+        if self.pieces.len() >= MAX_TRACK_KEYS {
+            return;
+        }
         let fit = Fit::new(&values);
         let h = b - a;
         let checks = CHECKS.map(|f| (self.at)(a + h * f));
         let strays = CHECKS.iter().zip(&checks).any(|(&f, want)| {
             let got = fit.eval(f);
-            (0..want.len()).any(|j| (got[j] - want[j]).abs() > 0.5 * self.tolerance[j])
+            (0..want.len()).any(|j| (got[j] - want[j]).abs() > CHECK_SHARE * self.tolerance[j])
         });
-        if !strays || depth == 0 {
+        if (!strays && depth >= MIN_HALVINGS) || depth == MAX_HALVINGS {
             self.pieces.push((b, fit));
             return;
         }
         let m = a + 0.5 * h;
         let [v0, v1, v2, v3] = values;
         let [c1, c2, c3] = checks;
-        self.piece(a, m, [v0, c1, v1, c2.clone()], depth - 1);
-        self.piece(m, b, [c2, v2, c3, v3], depth - 1);
+        self.piece(a, m, [v0, c1, v1, c2.clone()], depth + 1);
+        self.piece(m, b, [c2, v2, c3, v3], depth + 1);
     }
 }
 
@@ -487,6 +510,64 @@ mod tests {
                 }
             }
         }
+    }
+
+    /// The largest difference of the channel `name` between `a` and `b` over `n` times of
+    /// one cycle, skipping times within `skip` of one of `jumps`.
+    fn channel_difference(a: &Animation, b: &Animation, n: usize, jumps: &[f64], skip: f64) -> f64 {
+        let d = a.duration();
+        (0..=n)
+            .map(|k| d * k as f64 / n as f64)
+            .filter(|t| jumps.iter().all(|j| (t - j).abs() > skip))
+            .map(|t| (a.channels_at(t)[0].2[0] - b.channels_at(t)[0].2[0]).abs())
+            .fold(0.0, f64::max)
+    }
+
+    fn line(points: &[(f64, f64)], closed: bool) -> Curve {
+        let p: Vec<DVec3> = points.iter().map(|&(x, y)| DVec3::new(x, y, 0.0)).collect();
+        Curve::linear(&p, closed)
+    }
+
+    fn with_values(path: Curve, timing: Timing, values: &[f64]) -> Animation {
+        let v: Vec<DVec3> = values.iter().map(|&x| DVec3::new(x, 0.0, 0.0)).collect();
+        Animation::from_path(path, timing).with_channel("c", &v, 1, true)
+    }
+
+    #[test]
+    fn review_steps_springs_small_values_and_degenerate_paths() {
+        // A steps ease: its checks used to fall on its plateaus; its jumps are break times
+        // now, crossed within 2⁻³⁶ of a stretch.
+        for (n, pts) in [(6, vec![(0.0, 0.0), (1.0, 0.0)]), (100, vec![(0.0, 0.0), (1.0, 0.0), (1.0, 1.0)])] {
+            let values: Vec<f64> = (0..pts.len()).map(|i| i as f64).collect();
+            let timing = Timing { ease: Ease::Steps(n), ..Timing::new(1.0) };
+            let a = with_values(line(&pts, false), timing, &values);
+            let b = a.to_tracks().unwrap();
+            let jumps: Vec<f64> = (1..n).map(|k| k as f64 / n as f64).collect();
+            let d = channel_difference(&a, &b, 9_973, &jumps, 1e-9);
+            assert!(d <= TO_TRACKS_TOLERANCE * 2.0, "steps({n}): {d}");
+        }
+        // A spring not settled by the end, on an open path: it turns back after its first
+        // arrival, between the checks of one stretch.
+        let spring = Ease::Spring { spring: crate::spring::Spring::from_bounce(0.45, 0.95), seconds: None };
+        let path = line(&[(0.0, 0.0), (1.0, 0.0), (2.0, 0.0)], false);
+        let a = with_values(path, Timing { ease: spring, ..Timing::new(1.0) }, &[0.0, 1.0, 2.0]);
+        let d = channel_difference(&a, &a.to_tracks().unwrap(), 9_973, &[1.0], 1e-9);
+        assert!(d <= 2.0 * TO_TRACKS_TOLERANCE, "spring: {d}");
+        // Values far below 1: the tolerance is 1e-6 absolute there.
+        let path = line(&[(0.0, 0.0), (1000.0, 0.0), (0.0, 1000.0)], true);
+        let expo = Ease::Penner(Family::Expo, Mode::InOut);
+        let a = with_values(path, Timing { ease: expo, ..Timing::new(1.0) }, &[-3.46e-4, 2.4e-4, 4.2e-4]);
+        let d = channel_difference(&a, &a.to_tracks().unwrap(), 9_973, &[], 0.0);
+        assert!(d <= TO_TRACKS_TOLERANCE, "small values: {d}");
+        // A repeated point at constant speed with a spring that has not moved by the end:
+        // an answer or the error, at once, never the 4 GB the halving once took.
+        let path = line(&[(0.0, 0.0), (0.0, 0.0), (1.0, 0.0)], false);
+        let slow = Ease::Spring { spring: crate::spring::Spring::new(1.0, 7.66), seconds: Some(1e-6) };
+        let timing = Timing { speed: Speed::Constant, ease: slow, ..Timing::new(1e-6) };
+        let a = with_values(path, timing, &[0.0, 1.0, 2.0]);
+        let start = std::time::Instant::now();
+        let _ = a.to_tracks();
+        assert!(start.elapsed().as_secs_f64() < 5.0, "took {:?}", start.elapsed());
     }
 
     #[test]

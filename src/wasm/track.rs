@@ -58,12 +58,17 @@ impl JsTrack {
         (keys.contains(&t0) && keys.contains(&t1)) || values.iter().all(|v| v.is_finite())
     }
 
-    /// The error of samples that are not all finite, at the farther end of `t0`..`t1`.
-    fn finite_or_error(&self, finite: bool, t0: f64, t1: f64) -> Result<(), JsError> {
+    /// The error of `count` samples that are not all finite, at the farther end of `t0`..`t1`
+    /// (at `t0`, the one time sampled, for one).
+    fn finite_or_error(&self, finite: bool, t0: f64, t1: f64, count: usize) -> Result<(), JsError> {
         if finite {
             return Ok(());
         }
-        let (name, t) = farther(t0, t1);
+        let (name, t) = if count == 1 {
+            ("t0", t0)
+        } else {
+            farther(t0, t1)
+        };
         Err(beyond(t, name))
     }
 
@@ -247,7 +252,7 @@ impl JsTrack {
             self.inner.sample_into(t0, t1, n, out);
             finite = self.finite(t0, t1, out);
         });
-        self.finite_or_error(finite, t0, t1)?;
+        self.finite_or_error(finite, t0, t1, n)?;
         Ok(out)
     }
 
@@ -267,7 +272,7 @@ impl JsTrack {
             self.inner.fill_samples(t0, t1, out);
             finite = self.finite(t0, t1, out);
         });
-        self.finite_or_error(finite, t0, t1)?;
+        self.finite_or_error(finite, t0, t1, n)?;
         Ok(out)
     }
 

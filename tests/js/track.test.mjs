@@ -504,3 +504,14 @@ test("sample and sampleView give valueAt's values at every density, scalar and v
     assert.throws(() => t.sampleView(0, 1e10, 3), /^Error: t1: the track's value at 10000000000 is beyond the range of numbers/);
   });
 });
+
+test("review 2: one sample is the value at t0, whatever t1 is", () => {
+  withTrack({ keys: [{ time: 0, value: 0 }, { time: 1, value: 1 }] }, (t) => {
+    assert.equal(t.sample(-9e307, 9e307, 1)[0], t.valueAt(-9e307));
+    assert.equal(t.sampleView(5, -1e308, 1)[0], t.valueAt(5));
+  });
+  withTrack({ keys: [{ time: 0, value: 0, interpolation: "linear" }, { time: 1, value: 1 }], before: "cycle-offset", after: "cycle-offset" }, (t) => {
+    assert.equal(t.sample(-1e308, 1e308, 1)[0], t.valueAt(-1e308));
+    assert.equal(t.sample(-1e308, 1e308, 3)[2], t.valueAt(1e308));
+  });
+});
