@@ -231,22 +231,31 @@ impl Animation {
     /// (a joint reached at the same moment as the one before adds none).
     fn break_times(&self) -> Vec<f64> {
         let d = self.duration;
-        let mut joints = self.joint_times();
         // The jumps of a steps ease too, where no cubic can follow: each is a stretch's end,
         // crossed within 2⁻³⁶ of that stretch, rather than somewhere inside one, where the
-        // checks may fall on its plateaus.
-        if let (None, Ease::Steps(n)) = (&self.timing, self.ease) {
-            joints.extend((1..n).map(|k| d * k as f64 / n as f64));
-            joints.sort_by(f64::total_cmp);
-        }
+        // checks may fall on its plateaus. Both lists increase: merged.
+        let steps = match (&self.timing, self.ease) {
+            (None, Ease::Steps(n)) => (1..n).map(|k| d * k as f64 / n as f64).collect(),
+            _ => Vec::new(),
+        };
+        let joints = self.joint_times();
+        let (mut i, mut j) = (0, 0);
         let mut times = vec![0.0];
-        for t in joints.into_iter().chain([d]) {
+        while i < joints.len() || j < steps.len() {
+            let t = if j == steps.len() || (i < joints.len() && joints[i] <= steps[j]) {
+                i += 1;
+                joints[i - 1]
+            } else {
+                j += 1;
+                steps[j - 1]
+            };
             let t = t.max(0.0).min(d);
             if t > times[times.len() - 1] {
                 times.push(t);
             }
         }
-        if times.len() == 1 {
+        // The duration is positive, so there are at least two.
+        if d > times[times.len() - 1] {
             times.push(d);
         }
         times

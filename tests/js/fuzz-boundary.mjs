@@ -27,6 +27,7 @@ const NAMES = new Set([
   "u", "t", "s", "tau", "order", "count", "epsilon", "tolerance", "distances", "point",
   "times", "fps", "name", "keys", "mode", "q", "toSvgPath", "this",
   "t0", "t1", "interpolation", "handles", "before", "after", "joint", "timing", "property",
+  "segment", "animation",
 ]);
 
 const KINDS = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
