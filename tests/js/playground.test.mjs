@@ -498,3 +498,39 @@ test("the tour: Leave brings back the scene from before it, and each step has a 
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("the selected key's X and Y: typed, moved with its handles, clamped to the board, undoable", async () => {
+  const p = await fresh();
+  await p.click("#play");
+  await p.evaluate(() => {
+    const { store } = window.inbetween;
+    store.commit({ ...store.scene, kind: "bezier", closed: false, keyTimes: null,
+      keys: [{ x: 100, y: 400, angle: 0, scale: 1 }, { x: 400, y: 200, angle: 0, scale: 1 }, { x: 800, y: 420, angle: 0, scale: 1 }],
+      handles: [[[150, 200], [300, 150]], [[500, 250], [700, 500]]] });
+  });
+  const s0 = await scene(p);
+  const [kx, ky] = await screen(p, 400, 200);
+  await p.mouse.click(kx, ky);
+  assert.equal(await p.inputValue("#key-x"), "400");
+  assert.equal(await p.inputValue("#key-y"), "200");
+  await p.fill("#key-x", "412.5");
+  await p.press("#key-x", "Enter");
+  let s = await scene(p);
+  assert.deepEqual([s.keys[1].x, s.keys[1].y], [412.5, 200]);
+  assert.deepEqual(s.handles[0][1], [312.5, 150], "the key's in-handle moved with it");
+  assert.deepEqual(s.handles[1][0], [512.5, 250], "and its out-handle");
+  await p.fill("#key-y", "5000");
+  await p.press("#key-y", "Enter");
+  s = await scene(p);
+  assert.equal(s.keys[1].y, 600, "clamped to the board");
+  assert.equal(await p.textContent("#status"), "Y: must be between 0 and 600 px; set to 600 px.");
+  await p.fill("#key-x", "");
+  await p.press("#key-x", "Enter");
+  assert.match(await p.textContent("#status"), /^X: must be a number from 0 to 960 px/);
+  assert.equal(await p.inputValue("#key-x"), "412.5", "the field shows the value in force");
+  await p.click("#undo");
+  await p.click("#undo");
+  assert.deepEqual(await scene(p), s0, "each typed move is one undoable edit");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

@@ -1,12 +1,15 @@
 // The panel: form controls bound to the scene. Each change is one undoable edit.
 import { withKind, withClosed } from "./scene.js";
-import { withDuration, setAngle, setScale } from "./edits.js";
+import { withDuration, setAngle, setScale, moveKey } from "./edits.js";
 import { WORLD } from "./view.js";
 
 /** The ranges of the number fields (as the fields' min and max state them). */
 const DURATION = { min: 0.1, max: 3600 };
 const SCALE = { min: 0.1, max: 10 };
 const ANGLE = { min: -36000, max: 36000 };
+/** A typed position is on the board, as a dragged or added key is. */
+const BOARD_X = { min: 0, max: WORLD.width };
+const BOARD_Y = { min: 0, max: WORLD.height };
 /** The Tension slider's range and step (its min, max and step). */
 const TENSION = { min: -1, max: 1, perStep: 20 };
 
@@ -137,6 +140,8 @@ export class Controls {
     on("key-angle", "change", "Angle", key((s, i, el) =>
       setAngle(s, i, (this.number(el, "Angle", ANGLE, "°") * Math.PI) / 180)));
     on("key-scale", "change", "Scale", key((s, i, el) => setScale(s, i, this.number(el, "Scale", SCALE, ""))));
+    on("key-x", "change", "X", key((s, i, el) => moveKey(s, i, this.number(el, "X", BOARD_X, " px"), s.keys[i].y)));
+    on("key-y", "change", "Y", key((s, i, el) => moveKey(s, i, s.keys[i].x, this.number(el, "Y", BOARD_Y, " px"))));
   }
 
   /**
@@ -199,6 +204,8 @@ export class Controls {
     if (i >= 0) {
       $("key-angle").value = ((s.keys[i].angle * 180) / Math.PI).toFixed(1);
       $("key-scale").value = String(s.keys[i].scale);
+      $("key-x").value = String(Number(s.keys[i].x.toFixed(2)));
+      $("key-y").value = String(Number(s.keys[i].y.toFixed(2)));
     }
     $("undo").disabled = !store.history.past.length;
     $("redo").disabled = !store.history.future.length;
