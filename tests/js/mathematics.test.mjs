@@ -246,3 +246,35 @@ test("T·M·G in numbers: the segment's own M and G, T at its t, Q(t) where the 
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("the motion's continuity in time beside the curve's: keyed timing keeps G1 joints G1 in time, constant speed makes them C1", async () => {
+  const p = await page(env, "");
+  await paused(p);
+  await p.check("[data-overlay=continuity]");
+  const badges = async () => {
+    await pixels(p);
+    return p.evaluate(() => window.inbetween.overlays.badges.map((b) => ({ joint: b.joint, cls: b.class, inTime: !!b.inTime, x: b.x, y: b.y })));
+  };
+  // The default scene: centripetal Catmull-Rom, keyed speed.
+  let all = await badges();
+  const want = await p.evaluate(() => window.inbetween.store.animation.motionContinuity().filter((j) => j.joint >= 0).map((j) => [j.joint, j.class]));
+  const inTime = all.filter((b) => b.inTime);
+  assert.deepEqual(inTime.map((b) => [b.joint, b.cls]), want, "one outlined badge per joint, the core's class");
+  assert.ok(inTime.every((b) => b.cls === "G1"), "keyed: the speed jumps where the parameter speed does");
+  await p.selectOption("#speed", "constant");
+  all = await badges();
+  assert.ok(all.filter((b) => b.inTime).every((b) => b.cls === "C1"), "constant speed: the velocity is continuous across the G1 joints");
+  assert.ok(all.filter((b) => !b.inTime).every((b) => b.cls === "G1"), "the curve's own badges are unchanged");
+  // Hovering one says what it is.
+  const b = all.find((x) => x.inTime);
+  const at = await p.evaluate(([x, y]) => {
+    const { view } = window.inbetween;
+    const r = view.canvas.getBoundingClientRect();
+    const [sx, sy] = view.toScreen(x, y);
+    return [r.left + sx, r.top + sy];
+  }, [b.x, b.y]);
+  await p.mouse.move(at[0], at[1]);
+  assert.match(await p.textContent("#tip"), new RegExp(`^joint ${b.joint}, passed at [\\d.]+ s: C1 in time\\njump in position: .*\\nin velocity: .*\\nin acceleration: `));
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

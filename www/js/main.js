@@ -414,8 +414,11 @@ function bindMathematics(overlays, view, $) {
     const b = overlays.badgeAt(view, e.clientX - r.left, e.clientY - r.top);
     tip.hidden = !b;
     if (!b) return;
-    tip.textContent = `joint ${b.joint}: ${b.class}\njump in Q: ${b.position.toExponential(2)}\n` +
-      `in dQ/dt: ${b.first.toExponential(2)}\nin d²Q/dt²: ${b.second.toExponential(2)}`;
+    tip.textContent = b.inTime
+      ? `joint ${b.joint}, passed at ${b.time.toFixed(3)} s: ${b.class} in time\njump in position: ` +
+        `${b.position.toExponential(2)}\nin velocity: ${b.velocity.toExponential(2)}\nin acceleration: ${b.acceleration.toExponential(2)}`
+      : `joint ${b.joint}: ${b.class}\njump in Q: ${b.position.toExponential(2)}\n` +
+        `in dQ/dt: ${b.first.toExponential(2)}\nin d²Q/dt²: ${b.second.toExponential(2)}`;
     tip.style.left = `${e.clientX + 14}px`;
     tip.style.top = `${e.clientY + 14}px`;
   });

@@ -176,6 +176,22 @@ export class Overlays {
       ctx.fillText(j.class, bx, by + 0.5 * px);
       out.push({ ...j, x: bx, y: by });
     }
+    // Below each, the motion's continuity in time (`motionContinuity`): what a viewer sees,
+    // after the speed mode and the ease. Outlined, to tell it from the curve's own.
+    for (const j of this.store.animation.motionContinuity()) {
+      if (!(j.joint >= 0)) continue; // a key of a timing track, not a joint
+      const [x, y] = curve.pointAt(j.joint / m);
+      const bx = x + 16 * px, by = y - 32 * px;
+      const color = { C2: "#1f8a4c", C1: "#2458d6", G1: "#8a4cc9", C0: "#c93a24", none: "#000" }[j.class];
+      ctx.fillStyle = "#fff";
+      ctx.fillRect(bx - 11 * px, by - 7 * px, 22 * px, 14 * px);
+      ctx.strokeStyle = color;
+      ctx.lineWidth = px;
+      ctx.strokeRect(bx - 11 * px, by - 7 * px, 22 * px, 14 * px);
+      ctx.fillStyle = color;
+      ctx.fillText(j.class, bx, by + 0.5 * px);
+      out.push({ ...j, time: j.time, inTime: true, x: bx, y: by });
+    }
     return out;
   }
 
