@@ -278,3 +278,27 @@ test("the motion's continuity in time beside the curve's: keyed timing keeps G1 
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("de Casteljau as Pomax draws it: labelled points, the segment's own t : 1 − t, and the two halves of split", async () => {
+  const p = await page(env, "");
+  await paused(p);
+  await p.evaluate(() => {
+    const { store } = window.inbetween;
+    store.commit({ ...store.scene, kind: "bezier", closed: false, keyTimes: null,
+      keys: [{ x: 100, y: 400, angle: 0, scale: 1 }, { x: 400, y: 200, angle: 0, scale: 1 }, { x: 800, y: 420, angle: 0, scale: 1 }],
+      handles: [[[150, 200], [300, 150]], [[500, 250], [700, 500]]] });
+  });
+  await p.check("[data-overlay=decasteljau]");
+  await p.fill("#u", "0.75");
+  await p.dispatchEvent("#u", "input");
+  await pixels(p);
+  const { labels, ratio } = await p.evaluate(() => window.inbetween.overlays.decasteljauLabels);
+  assert.deepEqual(labels, ["P₀", "P₁", "P₂", "P₃", "P₀₁", "P₁₂", "P₂₃", "P₀₁₂", "P₁₂₃", "P₀₁₂₃"]);
+  assert.equal(ratio, "segment 2: t : 1 − t = 0.50 : 0.50", "u = 0.75 is t = 0.5 of the second of two segments");
+  // The traced point is where both halves of split meet.
+  const [q, halves] = await p.evaluate(() => [window.inbetween.overlays.decasteljauPoint, window.inbetween.store.curve.split(0.75).map((h) => [...h])]);
+  assert.deepEqual([halves[0][6], halves[0][7]], q);
+  assert.deepEqual([halves[1][0], halves[1][1]], q);
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

@@ -103,8 +103,29 @@ export class Overlays {
     dots(ctx, bez, 2.5 * px, colors.handle);
   }
 
+  /**
+   * de Casteljau's construction at u, in the segment holding it, as Pomax draws it: the two
+   * halves of `split(u)` with their own control polygons (faint, dashed), the levels of
+   * lerps with every point labelled (P₀…P₃, then P₀₁…, down to the traced point), and the
+   * ratio t : 1 − t of the segment's local t.
+   */
   decasteljau(ctx, px, colors) {
-    const levels = this.store.curve.deCasteljau(this.show.u);
+    const { curve } = this.store;
+    const u = this.show.u;
+    const m = curve.segmentCount;
+    const segment = Math.min(Math.floor(u * m), m - 1);
+    const t = Math.min(Math.max(u * m - segment, 0), 1);
+    for (const [half, color] of curve.split(u).map((h, i) => [pts(h), i ? "#1f8a4c" : "#c93a24"])) {
+      polyline(ctx, half);
+      ctx.setLineDash([5 * px, 4 * px]);
+      ctx.lineWidth = 1.2 * px;
+      ctx.strokeStyle = color;
+      ctx.globalAlpha = 0.45;
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.globalAlpha = 1;
+    }
+    const levels = curve.deCasteljau(u);
     const hues = [colors.handle, "#d08a00", "#8a4cc9"];
     levels.slice(0, 3).forEach((l, i) => {
       const p = pts(l);
@@ -117,6 +138,21 @@ export class Overlays {
     const [q] = pts(levels[3]);
     dots(ctx, [q], 6 * px, colors.select);
     this.decasteljauPoint = q;
+    // Labels: level k's points are P with the indices they blend, P₀₁ = lerp(P₀, P₁, t).
+    const digits = (s) => s.replace(/\d/g, (d) => "₀₁₂₃₄₅₆₇₈₉"[d]);
+    ctx.font = `${11 * px}px system-ui, sans-serif`;
+    ctx.textBaseline = "bottom";
+    ctx.fillStyle = colors.fg;
+    const labels = [];
+    levels.forEach((l, k) => pts(l).forEach(([x, y], i) => {
+      const name = "P" + digits(Array.from({ length: k + 1 }, (_, j) => i + j).join(""));
+      ctx.fillText(name, x + 5 * px, y - 4 * px);
+      labels.push(name);
+    }));
+    const ratio = `segment ${segment + 1}: t : 1 − t = ${t.toFixed(2)} : ${(1 - t).toFixed(2)}`;
+    ctx.font = `${12 * px}px system-ui, sans-serif`;
+    ctx.fillText(ratio, q[0] + 10 * px, q[1] + 20 * px);
+    this.decasteljauLabels = { labels, ratio };
   }
 
   /** The pieces of flatten(ε) over the curve, coloured by depth, with a legend; the dots
