@@ -1714,7 +1714,35 @@ test("review 3: a scene opened with keys beyond the board says so, and keeps the
   assert.match(st, /Keys: none of the 3 keys is on the board \(0–960 × 0–600\)/, st);
   assert.match(st, /one is at 1e10, 1e10/, st);
   assert.equal((await scene(p)).keys[0].x, 1e10, "the keys are kept where they are");
+  assert.match(st, /the stage zooms to fit the scene/, st);
+  // The view fits them: every key is on the canvas, well apart.
+  const onCanvas = await p.evaluate(() => {
+    const { view, store } = window.inbetween;
+    return store.scene.keys.map((k) => view.toScreen(k.x, k.y)).map(([x, y]) => x >= 0 && y >= 0 && x <= view.canvas.clientWidth && y <= view.canvas.clientHeight);
+  });
+  assert.deepEqual(onCanvas, [true, true, true], "the fitted view shows every key");
+  // At 1e10 the canvas cannot draw it exactly, and the stage says so.
+  await p.waitForFunction(() => /^this scene lies 1\.0e\+10 units from the board, too far for the canvas to draw/.test(window.inbetween.drawErrors?.stage ?? ""));
   await shot(p, "review3-far-keys");
+  // Far, but within what the canvas draws: fitted and drawn.
+  const near = doc({ path: { kind: "natural", points: [[1e5, 1e5], [1e5 + 300, 1e5 + 200], [1e5 + 600, 1e5]] }, duration: 3 });
+  await p.setInputFiles("#import", file("review3-near.json", near));
+  await p.waitForFunction(() => /^Imported review3-near/.test(document.getElementById("status").textContent));
+  const [inked, errors] = await p.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(() => {
+    const { view, store } = window.inbetween;
+    // The curve's own pixels: near the screen points of its samples.
+    const d = view.ctx.getImageData(0, 0, view.canvas.width, view.canvas.height).data;
+    const s = store.curve.sample(40);
+    let n = 0;
+    for (let i = 0; i < s.length; i += 2) {
+      const [x, y] = view.toScreen(s[i], s[i + 1]).map((v) => Math.round(v * view.dpr));
+      if (x >= 0 && y >= 0 && x < view.canvas.width && y < view.canvas.height) n += d[4 * (y * view.canvas.width + x) + 3] > 0;
+    }
+    done([n, { ...window.inbetween.drawErrors }]);
+  }))));
+  assert.deepEqual(errors, {}, "nothing failed to draw");
+  assert.ok(inked >= 36, `the fitted scene at 1e5 is drawn where its curve is (${inked} of 40 samples inked)`);
+  await shot(p, "review3-fitted-1e5");
   // Some off, some on: counted.
   const some = doc({ path: { kind: "natural", points: [[100, 100], [300, 400], [2000, 150]] }, duration: 3 });
   await p.setInputFiles("#import", file("review3-some.json", some));

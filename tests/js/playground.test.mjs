@@ -534,3 +534,53 @@ test("the selected key's X and Y: typed, moved with its handles, clamped to the 
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("zoom and pan: Fit shows a scene in 0..1 units at a useful size, Ctrl+wheel zooms about the pointer, a middle drag pans, Board goes back, and editing still hits its keys", async () => {
+  const p = await fresh();
+  await p.click("#play");
+  await p.evaluate(() => {
+    const { store } = window.inbetween;
+    store.commit({ ...store.scene, kind: "catmull-rom", closed: false, keyTimes: null,
+      keys: [{ x: 0.1, y: 0.2, angle: 0, scale: 1 }, { x: 0.5, y: 0.9, angle: 0, scale: 1 }, { x: 0.9, y: 0.3, angle: 0, scale: 1 }] });
+  });
+  const spread = async () => {
+    const a = await screen(p, 0.1, 0.2), b = await screen(p, 0.9, 0.3);
+    return Math.hypot(b[0] - a[0], b[1] - a[1]);
+  };
+  assert.ok((await spread()) < 2, "at the board's scale the scene is a dot");
+  const view0 = await p.evaluate(() => ({ scale: window.inbetween.view.scale }));
+  await p.click("#zoom-fit");
+  assert.ok((await spread()) > 400, `fitted, the keys are far apart on screen (${await spread()} px)`);
+  // A drag of a key in the fitted view moves it in world units.
+  const [kx, ky] = await screen(p, 0.5, 0.9);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.mouse.move(kx + 50, ky, { steps: 3 });
+  await p.mouse.up();
+  const k = (await scene(p)).keys[1];
+  const scale = await p.evaluate(() => window.inbetween.view.scale);
+  assert.ok(Math.abs(k.x - (0.5 + 50 / scale)) < 2 / scale && Math.abs(k.y - 0.9) < 2 / scale, `the key moved by 50 px of the view: ${k.x}, ${k.y}`);
+  // Ctrl+wheel about a point keeps that point under the pointer.
+  const r = await p.evaluate(() => { const b = document.getElementById("stage").getBoundingClientRect(); return [b.left + b.width / 3, b.top + b.height / 3]; });
+  const before = await p.evaluate(([x, y]) => { const { view } = window.inbetween; const b = view.canvas.getBoundingClientRect(); return view.toWorld(x - b.left, y - b.top); }, r);
+  await p.mouse.move(r[0], r[1]);
+  await p.keyboard.down("Control");
+  await p.mouse.wheel(0, -120);
+  await p.keyboard.up("Control");
+  const after = await p.evaluate(([x, y]) => { const { view } = window.inbetween; const b = view.canvas.getBoundingClientRect(); return [view.toWorld(x - b.left, y - b.top), view.scale]; }, r);
+  assert.ok(after[1] > scale, "zoomed in");
+  assert.ok(Math.hypot(after[0][0] - before[0], after[0][1] - before[1]) < 1e-9 * Math.max(1, Math.abs(before[0])), "the point under the pointer stays");
+  // A middle drag pans by what the pointer moved.
+  const c0 = await p.evaluate(() => ({ ...window.inbetween.view.center }));
+  await p.mouse.down({ button: "middle" });
+  await p.mouse.move(r[0] + 40, r[1] + 10, { steps: 2 });
+  await p.mouse.up({ button: "middle" });
+  const c1 = await p.evaluate(() => ({ ...window.inbetween.view.center }));
+  const s1 = await p.evaluate(() => window.inbetween.view.scale);
+  assert.ok(Math.abs(c0.x - c1.x - 40 / s1) < 1e-9 / s1 * 1e3 && Math.abs(c0.y - c1.y - 10 / s1) < 1e-6, "panned");
+  assert.equal((await scene(p)).keys.length, 3, "no key added by zoom or pan");
+  await p.click("#zoom-board");
+  assert.equal(await p.evaluate(() => window.inbetween.view.scale), view0.scale, "Board goes back");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

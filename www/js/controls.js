@@ -44,15 +44,15 @@ export function fitFields(scene) {
     notes.push(`${label}: ${bad} key${bad === 1 ? "" : "s"} outside the ${label} field's ${span}${unit}; set to the nearer end`);
     s = { ...s, keys: s.keys.map((k) => set(k, clamp(value(k), range))) };
   };
-  // Keys beyond the board are kept (moving them would change the scene), but said: the
-  // stage shows the board, and a scene far from it opens to an empty one.
+  // Keys beyond the board are kept (moving them would change the scene), but said; the stage
+  // zooms to fit such a scene (zoom.js), else it would open to an empty board.
   const off = s.keys.filter((k) => !(k.x >= 0 && k.x <= WORLD.width && k.y >= 0 && k.y <= WORLD.height));
   if (off.length) {
     const [x, y] = [off[0].x, off[0].y].map(shown);
     const all = off.length === s.keys.length
       ? `none of the ${s.keys.length} keys is`
       : `${off.length} of ${s.keys.length} keys ${off.length === 1 ? "is" : "are"} not`;
-    notes.push(`Keys: ${all} on the board (0–${WORLD.width} × 0–${WORLD.height}), which is what the stage shows (one is at ${x}, ${y}); they are kept as they are`);
+    notes.push(`Keys: ${all} on the board (0–${WORLD.width} × 0–${WORLD.height}) (one is at ${x}, ${y}); they are kept as they are, and the stage zooms to fit the scene (Board shows the board again)`);
   }
   fit("Scale", SCALE, "", (k) => k.scale, (k, v) => ({ ...k, scale: v }));
   const deg = (k) => (k.angle * 180) / Math.PI;

@@ -26,7 +26,7 @@ export function tangentHandle(key, tangent) {
   return [key.x + tangent[0] / 3, key.y + tangent[1] / 3];
 }
 
-/** How far outside the board (in board sizes) a segment may reach and still be drawn as
+/** How far outside the view (in view sizes) a segment may reach and still be drawn as
  *  one canvas cubic: the canvas flattens a cubic in proportion to its size, so one with a
  *  control point at 1e8 takes seconds to stroke. */
 const FAR = 20;
@@ -34,13 +34,16 @@ const FAR = 20;
 const FAR_SAMPLES = 64;
 
 /** Stroke a curve through its exact Bézier form (toBezier), as d3-shape does; a segment
- *  reaching far off the board is drawn through the core's points instead, and one wholly
- *  off it not at all. */
+ *  reaching far out of the view is drawn through the core's points instead, and one wholly
+ *  out of it not at all. */
 export function strokeCurve(ctx, curve, view, { width = 3, style }) {
   const v = curve.toBezier();
   const m = curve.segmentCount;
-  const [w, h] = [WORLD.width, WORLD.height];
-  const near = (x, y) => x > -FAR * w && x < (FAR + 1) * w && y > -FAR * h && y < (FAR + 1) * h;
+  // The view in world units (the board, unless zoomed or panned).
+  const [x0, y0] = view.toWorld(0, 0);
+  const [x1, y1] = view.toWorld(view.canvas.clientWidth || WORLD.width, view.canvas.clientHeight || WORLD.height);
+  const [w, h] = [x1 - x0, y1 - y0];
+  const near = (x, y) => x > x0 - FAR * w && x < x1 + FAR * w && y > y0 - FAR * h && y < y1 + FAR * h;
   ctx.beginPath();
   ctx.moveTo(v[0], v[1]);
   for (let i = 2, s = 0; i + 6 <= v.length; i += 6, s++) {
@@ -48,8 +51,8 @@ export function strokeCurve(ctx, curve, view, { width = 3, style }) {
     const ys = [v[i - 1], v[i + 1], v[i + 3], v[i + 5]];
     if (xs.every((x, k) => near(x, ys[k]))) {
       ctx.bezierCurveTo(v[i], v[i + 1], v[i + 2], v[i + 3], v[i + 4], v[i + 5]);
-    } else if (Math.max(...xs) < 0 || Math.min(...xs) > w || Math.max(...ys) < 0 || Math.min(...ys) > h) {
-      ctx.moveTo(v[i + 4], v[i + 5]); // the hull, and so the segment, is off the board
+    } else if (Math.max(...xs) < x0 || Math.min(...xs) > x1 || Math.max(...ys) < y0 || Math.min(...ys) > y1) {
+      ctx.moveTo(v[i + 4], v[i + 5]); // the hull, and so the segment, is out of the view
     } else {
       for (let k = 1; k <= FAR_SAMPLES; k++) ctx.lineTo(...curve.pointAt((s + k / FAR_SAMPLES) / m));
     }

@@ -1,7 +1,7 @@
 // The playground: wires the core, the store, the stage, the timeline and the panel, and
 // draws one frame per animation frame from the state.
 import { loadCore } from "./core.js";
-import { View } from "./view.js";
+import { View, WORLD } from "./view.js";
 import { palette, strokeCurve, drawHandles, drawKeys, drawObject } from "./draw.js";
 import { defaultScene } from "./scene.js";
 import { Store } from "./store.js";
@@ -16,6 +16,7 @@ import { View3D } from "./view3d.js";
 import { exportMenu } from "./exports.js";
 import { firstRunHint } from "./hint.js";
 import { MatrixTable } from "./matrix.js";
+import { bindZoom } from "./zoom.js";
 
 const $ = (id) => document.getElementById(id);
 const status = $("status");
@@ -108,6 +109,7 @@ async function boot() {
     readout: $("readout"),
   });
   new Editor(store, view, { onSelect: () => controls.render() });
+  bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") });
   const syncOverlays = bindMathematics(overlays, view, $);
   app.tour = new Tour(store, overlays, {
     title: $("tour-title"),
@@ -439,6 +441,16 @@ function draw(app, colors, part) {
     ctx.restore();
     if (message) failed.push(`${name}: ${message}`);
   };
+  if (view.zoom !== 1 || view.center.x !== WORLD.width / 2 || view.center.y !== WORLD.height / 2) {
+    piece("board", () => {
+      // Zoomed or panned: the board's edge, where dragged and added keys stop.
+      ctx.strokeStyle = colors.fg;
+      ctx.globalAlpha = 0.3;
+      ctx.lineWidth = 1 / view.scale;
+      ctx.setLineDash([6 / view.scale, 4 / view.scale]);
+      ctx.strokeRect(0, 0, WORLD.width, WORLD.height);
+    });
+  }
   app.overlays.draw(ctx, view, colors, "under", piece);
   piece("handles", () => drawHandles(ctx, store.scene, view, colors));
   piece("curve", () => strokeCurve(ctx, store.curve, view, { style: colors.curve }));
@@ -450,7 +462,19 @@ function draw(app, colors, part) {
     drawObject(ctx, x, y, angle, scale, view, colors.object);
     app.object = { x, y, angle, scale, time: store.time };
   });
+  // The canvas keeps its transform in single precision: a view this far from the board
+  // draws nothing exact (a scene at 1e10, fitted), so it says so rather than show a blank.
+  piece("stage", () => {
+    if (Math.max(Math.abs(view.offset.x), Math.abs(view.offset.y)) <= FAR) return;
+    const away = Math.max(Math.abs(view.center.x), Math.abs(view.center.y)).toExponential(1);
+    throw new Error(`this scene lies ${away} units from the board, too far for the canvas to draw; ` +
+      "its numbers are kept (the table, the plots and the export show them), Board shows the board");
+  });
   if (failed.length) view.message(failed, colors.key);
 }
+
+/** Past this many CSS pixels from the canvas's origin, a canvas transform (single
+ *  precision, a 24-bit mantissa) places a point less exactly than a pixel. */
+const FAR = 1e6;
 
 boot().catch((e) => report(`inbetween could not start: ${e.message}`));

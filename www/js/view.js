@@ -3,16 +3,24 @@
 
 export const WORLD = { width: 960, height: 600 };
 
+/** The zoom's range, against the board fitted to the canvas: wide enough for a scene in 0..1
+ *  units and one a million units across. */
+export const ZOOM = { min: 1e-6, max: 1e6 };
+
 export class View {
   constructor(canvas) {
     this.canvas = canvas;
     this.ctx = canvas.getContext("2d");
     this.scale = 1;
     this.offset = { x: 0, y: 0 };
+    /** The zoom over the board's fit, and the world point at the canvas's centre. */
+    this.zoom = 1;
+    this.center = { x: WORLD.width / 2, y: WORLD.height / 2 };
     this.resize();
   }
 
-  /** Fit the board into the canvas's CSS box; returns true when the size changed. */
+  /** Fit the board into the canvas's CSS box, then zoom and pan; returns true when the
+   *  size changed. */
   resize() {
     const { clientWidth: w, clientHeight: h } = this.canvas;
     const dpr = window.devicePixelRatio || 1;
@@ -22,9 +30,44 @@ export class View {
     this.canvas.width = bw;
     this.canvas.height = bh;
     this.dpr = dpr;
-    this.scale = Math.min(w / WORLD.width, h / WORLD.height);
-    this.offset = { x: (w - WORLD.width * this.scale) / 2, y: (h - WORLD.height * this.scale) / 2 };
+    this.base = Math.min(w / WORLD.width, h / WORLD.height) || 1;
+    this.scale = this.base * this.zoom;
+    this.offset = { x: w / 2 - this.center.x * this.scale, y: h / 2 - this.center.y * this.scale };
     return changed;
+  }
+
+  /** Zoom by `factor` about the canvas point (sx, sy), which stays over the same world point. */
+  zoomAt(sx, sy, factor) {
+    const [wx, wy] = this.toWorld(sx, sy);
+    this.zoom = Math.min(Math.max(this.zoom * factor, ZOOM.min), ZOOM.max);
+    const scale = this.base * this.zoom;
+    const { clientWidth: w, clientHeight: h } = this.canvas;
+    this.center = { x: wx - (sx - w / 2) / scale, y: wy - (sy - h / 2) / scale };
+    this.resize();
+  }
+
+  /** Pan by (dx, dy) CSS pixels. */
+  panBy(dx, dy) {
+    this.center = { x: this.center.x - dx / this.scale, y: this.center.y - dy / this.scale };
+    this.resize();
+  }
+
+  /** Show the box `[x0, y0, x1, y1]` (world units) whole, with a margin; a box of no size
+   *  is shown at the board's scale. */
+  fit([x0, y0, x1, y1]) {
+    const { clientWidth: w, clientHeight: h } = this.canvas;
+    const [bw, bh] = [x1 - x0, y1 - y0];
+    const scale = bw > 0 || bh > 0 ? 0.85 * Math.min(bw > 0 ? w / bw : Infinity, bh > 0 ? h / bh : Infinity) : this.base;
+    this.zoom = Math.min(Math.max(scale / this.base, ZOOM.min), ZOOM.max);
+    this.center = { x: (x0 + x1) / 2, y: (y0 + y1) / 2 };
+    this.resize();
+  }
+
+  /** Back to the board, whole. */
+  reset() {
+    this.zoom = 1;
+    this.center = { x: WORLD.width / 2, y: WORLD.height / 2 };
+    this.resize();
   }
 
   /** World point → CSS pixel within the canvas. */

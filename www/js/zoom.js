@@ -1,0 +1,73 @@
+// Zoom and pan of the stage: Ctrl (or ⌘) + wheel and a trackpad's pinch zoom about the
+// pointer, a middle-button drag pans, and the stage's buttons fit the scene, go back to the
+// board, or zoom about the centre. The view alone changes: no edit, nothing saved. A scene
+// that arrives with keys beyond the board is fitted.
+import { WORLD } from "./view.js";
+
+/** The box of the scene's curve (its Bézier points, handles and all) and keys. */
+export function sceneBox(store) {
+  const b = store.curve.toBezier();
+  const d = store.curve.dim;
+  let [x0, y0, x1, y1] = [Infinity, Infinity, -Infinity, -Infinity];
+  const add = (x, y) => {
+    [x0, y0, x1, y1] = [Math.min(x0, x), Math.min(y0, y), Math.max(x1, x), Math.max(y1, y)];
+  };
+  for (let i = 0; i < b.length; i += d) add(b[i], b[i + 1]);
+  for (const k of store.scene.keys) add(k.x, k.y);
+  return [x0, y0, x1, y1];
+}
+
+/** Whether a key of the scene lies beyond the board (only an opened scene has one: edits
+ *  keep keys on it). */
+const offBoard = (scene) => scene.keys.some((k) => !(k.x >= 0 && k.x <= WORLD.width && k.y >= 0 && k.y <= WORLD.height));
+
+/** Whether the view shows none of the scene's keys. */
+function noneShown(store, view) {
+  const [w, h] = [view.canvas.clientWidth, view.canvas.clientHeight];
+  return !store.scene.keys.some((k) => {
+    const [x, y] = view.toScreen(k.x, k.y);
+    return x >= 0 && x <= w && y >= 0 && y <= h;
+  });
+}
+
+export function bindZoom(store, view, { fit, board, zoomIn, zoomOut }) {
+  // A scene that comes with keys beyond the board (a file, a link, the saved entry, Undo
+  // back to one) is fitted when none of its keys is in view: when it arrives, not at every
+  // edit after (a nudge keeps its key in view).
+  const arrive = () => {
+    if (offBoard(store.scene) && noneShown(store, view)) view.fit(sceneBox(store));
+  };
+  arrive();
+  store.on("change", arrive);
+  const c = view.canvas;
+  const local = (e) => {
+    const r = c.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  };
+  c.addEventListener("wheel", (e) => {
+    if (!(e.ctrlKey || e.metaKey)) return; // a plain wheel scrolls the page
+    e.preventDefault();
+    view.zoomAt(...local(e), Math.exp(-Math.max(-100, Math.min(100, e.deltaY)) * 0.01));
+  }, { passive: false });
+  let pan = null;
+  c.addEventListener("pointerdown", (e) => {
+    if (e.button !== 1) return;
+    pan = local(e);
+    c.setPointerCapture?.(e.pointerId);
+    e.preventDefault();
+  });
+  c.addEventListener("pointermove", (e) => {
+    if (!pan) return;
+    const at = local(e);
+    view.panBy(at[0] - pan[0], at[1] - pan[1]);
+    pan = at;
+  });
+  const end = () => (pan = null);
+  c.addEventListener("pointerup", end);
+  c.addEventListener("pointercancel", end);
+  const middle = () => [c.clientWidth / 2, c.clientHeight / 2];
+  fit.addEventListener("click", () => view.fit(sceneBox(store)));
+  board.addEventListener("click", () => view.reset());
+  zoomIn.addEventListener("click", () => view.zoomAt(...middle(), 1.5));
+  zoomOut.addEventListener("click", () => view.zoomAt(...middle(), 1 / 1.5));
+}
