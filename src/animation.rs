@@ -387,6 +387,19 @@ impl Animation {
         if d.length_squared() > 0.0 {
             return d;
         }
+        // Where the speed vanishes, the direction of motion is that of the first derivative
+        // that does not: Q′(t ± ε) ≈ ±ε Q″(t) (after the point going forwards, before it at
+        // the end of an open path), else ≈ ε²/2 Q‴ (a clamped B-spline's ends, where G
+        // repeats the end point three times: Q′ = Q″ = 0 there).
+        let d2 = self.path.deriv2(u);
+        if d2.length_squared() > 0.0 {
+            return if u >= 1.0 && !self.path.is_closed() { -d2 } else { d2 };
+        }
+        let (i, _) = self.path.locate(u);
+        let d3 = self.path.segments()[i].coeffs[0];
+        if d3.length_squared() > 0.0 {
+            return d3;
+        }
         let h = 1e-6;
         let u2 = if u + h <= 1.0 || self.path.is_closed() {
             u + h

@@ -670,3 +670,27 @@ fn joint_times_are_when_the_object_first_reaches_each_joint() {
         }
     }
 }
+
+#[test]
+fn path_orientation_at_a_clamped_b_splines_ends_follows_the_motion() {
+    // The speed vanishes at both ends (G repeats the end point): the object still points
+    // the way it goes, as just after the start and just before the end.
+    let a = anim(r#"{"path":{"kind":"bspline","points":[[170,300],[330,120],[560,170],[800,110]]},"duration":6,"orient":"path"}"#).unwrap();
+    let angle = |t: f64| {
+        let mut s = Vec::new();
+        a.state_into(t, &mut s);
+        s[2]
+    };
+    assert!(
+        (angle(0.0) - angle(1e-6)).abs() < 1e-4,
+        "{} vs {}",
+        angle(0.0),
+        angle(1e-6)
+    );
+    assert!(
+        (angle(6.0) - angle(6.0 - 1e-6)).abs() < 1e-4,
+        "{} vs {}",
+        angle(6.0),
+        angle(6.0 - 1e-6)
+    );
+}

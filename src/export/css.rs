@@ -8,6 +8,7 @@ use crate::geom::numeric::halve_until;
 use crate::spec::error::SpecError;
 use crate::track::{Extrapolation, Interpolation, Track};
 use glam::{DQuat, DVec3};
+use std::f64::consts::TAU;
 use std::fmt::Write;
 
 /// How far CSS keyframes may stray from the animation, relative to the path's size.
@@ -384,11 +385,19 @@ impl Animation {
         let r = |x: f64| Num(if round { (x * 1e4).round() / 1e4 } else { x });
         let mut state = Vec::with_capacity(7);
         let mut out = Vec::with_capacity(times.len());
+        // The 2D angle unwrapped from keyframe to keyframe: CSS interpolates the numbers, so
+        // an angle that wraps from π to −π between two would turn the element the long way.
+        let mut last = f64::NAN;
         for &t in &times {
             state.clear();
             self.state_into(t, &mut state);
             let s = if self.path().dim() == 2 {
-                let [x, y, a] = [state[0], state[1], state[2]].map(r);
+                let mut a = state[2];
+                if last.is_finite() {
+                    a += ((last - a) / TAU + 0.5).floor() * TAU;
+                }
+                last = a;
+                let [x, y, a] = [state[0], state[1], a].map(r);
                 format!("translate({x}px, {y}px) rotate({a}rad)")
             } else {
                 let q = DQuat::from_xyzw(state[3], state[4], state[5], state[6]);
@@ -735,6 +744,30 @@ mod tests {
                 let d = (css_linear(&css, t) - e.eval(t)).abs();
                 assert!(d <= CSS_TOLERANCE, "{name} at {t}: {d}");
             }
+        }
+    }
+
+    #[test]
+    fn a_path_oriented_angle_never_jumps_a_turn_between_keyframes() {
+        // The default scene of the playground turns past ±π: the keyframes' angles follow on
+        // from each other (the review found a jump of 2π between 65.625 % and 68.75 %).
+        let data = Data::from_json(
+            r#"{"path":{"kind":"catmull-rom","alpha":0.5,"closed":true,"points":[[170,300],[330,120],[560,170],[800,110],[780,440],[480,480],[300,420]]},
+                "duration":6,"loop":"repeat","orient":"path"}"#,
+        )
+        .unwrap();
+        let a = Animation::new(&AnimationSpec::from_data(data).unwrap()).unwrap();
+        let angles: Vec<f64> = a
+            .transform_keyframes(false)
+            .iter()
+            .map(|(_, t)| {
+                let at = t.find("rotate(").unwrap() + 7;
+                t[at..t.len() - 4].parse().unwrap()
+            })
+            .collect();
+        assert!(angles.len() > 20);
+        for w in angles.windows(2) {
+            assert!((w[1] - w[0]).abs() < 1.0, "{} → {}", w[0], w[1]);
         }
     }
 }

@@ -243,6 +243,16 @@ test("T·M·G in numbers: the segment's own M and G, T at its t, Q(t) where the 
   assert.deepEqual(g[0], ["P₁", String(Number(key.x.toFixed(1))), String(Number(key.y.toFixed(1)))], "G follows the dragged key");
   await p.mouse.up();
   await shot(p, "tmg-table");
+  // Linear: T = [t 1], M 2×2, G two rows; a B-spline's M in its sixths.
+  await p.mouse.move(5, 5);
+  await p.evaluate(() => { const { store } = window.inbetween; store.commit({ ...store.scene, kind: "linear" }); });
+  await frames();
+  assert.equal((await table("T"))[0].length, 2);
+  assert.deepEqual(await table("M"), [["-1", "1"], ["1", "0"]]);
+  assert.deepEqual((await table("G")).map((r) => r[0]), ["P₀", "P₁"]);
+  await p.evaluate(() => { const { store } = window.inbetween; store.commit({ ...store.scene, kind: "bspline", clamped: true }); });
+  await frames();
+  assert.deepEqual(await table("M"), [["-1/6", "1/2", "-1/2", "1/6"], ["1/2", "-1", "1/2", "0"], ["-1/2", "0", "1/2", "0"], ["1/6", "2/3", "1/6", "0"]]);
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });

@@ -618,11 +618,12 @@ const edits = {
     if (!at) return edits.nudge();
     const s = M.obs.scene;
     // Off the curve with a key selected, a click deselects it and adds nothing.
-    const { selected, onCurve } = await A.evaluate((w) => {
-      const { store, view } = window.inbetween;
-      return { selected: store.selected, onCurve: store.curve.nearest(w).distance * view.scale <= 10 };
+    // (A key the last click appended stays selected and the next click appends again.)
+    const { selected, onCurve, appended } = await A.evaluate((w) => {
+      const { store, view, editor } = window.inbetween;
+      return { selected: store.selected, onCurve: store.curve.nearest(w).distance * view.scale <= 10, appended: editor.appended };
     }, at.w);
-    if (selected >= 0 && !onCurve) {
+    if (selected >= 0 && !onCurve && selected !== appended) {
       const what = `click empty canvas at ${at.w} with key ${selected} selected (deselects)`;
       act(what);
       await A.mouse.click(at.s[0], at.s[1]);

@@ -448,6 +448,12 @@ test("a click on empty canvas with a key selected deselects it and adds nothing"
   assert.equal(await p.isDisabled("#key-angle"), true, "the key's fields are off");
   await p.mouse.click(ex, ey);
   assert.equal((await scene(p)).keys.length, s0.keys.length + 1, "with none selected, the click adds a key");
+  // The key a click appended stays selected, and the next click appends another: a path is
+  // laid out a click a key.
+  const [fx, fy] = await screen(p, 300, 580);
+  await p.mouse.click(fx, fy);
+  assert.equal((await scene(p)).keys.length, s0.keys.length + 2, "a second click appends a second key");
+  assert.equal(await p.evaluate(() => window.inbetween.store.selected), s0.keys.length + 1);
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
@@ -581,6 +587,37 @@ test("zoom and pan: Fit shows a scene in 0..1 units at a useful size, Ctrl+wheel
   assert.equal((await scene(p)).keys.length, 3, "no key added by zoom or pan");
   await p.click("#zoom-board");
   assert.equal(await p.evaluate(() => window.inbetween.view.scale), view0.scale, "Board goes back");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});
+
+test("review: a tour started by its button or a link keeps the scene from before it across a reload and a second link", async () => {
+  const p = await fresh();
+  await p.click("#play");
+  const [ex, ey] = await screen(p, 900, 560);
+  await p.mouse.click(ex, ey); // an edit of the person's own, saved
+  const mine = await scene(p);
+  const recovered = () => p.evaluate(() => JSON.parse(localStorage.getItem("inbetween.recovery") ?? "null")?.text ?? null);
+  await p.click("#tour-start");
+  assert.match(await p.textContent("#status"), /^Started the tour\. Leave the tour \(or Undo, or Recover\) brings back the scene you had\./);
+  await p.click("#tour-next");
+  await p.reload();
+  await p.waitForFunction(() => window.inbetween?.frames > 2);
+  assert.equal(await p.isVisible("#recover"), true, "after a reload mid-tour, Recover is offered");
+  assert.deepEqual(JSON.parse(await recovered()).animation.path.points.length, mine.keys.length, "and holds the scene from before the tour");
+  // Into the tour by a link, then a second link: Recover still holds the scene from before.
+  await p.click("#recover");
+  await p.waitForFunction(() => window.inbetween.store.scene.keys.length === 8);
+  assert.deepEqual(await scene(p), mine);
+  await p.evaluate(() => (location.hash = "#tour=6"));
+  await p.waitForFunction(() => document.getElementById("tour-title").textContent.startsWith("Catmull-Rom"));
+  await p.click("#tour-next");
+  await p.evaluate(() => (location.hash = "#tour=8"));
+  await p.waitForFunction(() => document.getElementById("tour-title").textContent.startsWith("de Casteljau"));
+  assert.equal(await p.textContent("#status"), "Opened step 8 of the tour from the link. Leave the tour brings back the scene you had before it.");
+  assert.equal(JSON.parse(await recovered()).animation.path.points.length, mine.keys.length, "the second link kept Recover's scene");
+  await p.click("#tour-leave");
+  assert.deepEqual(await scene(p), mine);
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });

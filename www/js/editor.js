@@ -43,6 +43,7 @@ export class Editor {
     this.view = view;
     this.onSelect = onSelect;
     this.active = null;
+    this.appended = -1; // the key a click just appended, while it is the selection
     const c = view.canvas;
     c.addEventListener("pointerdown", (e) => this.down(e));
     c.addEventListener("pointermove", (e) => this.move(e));
@@ -58,6 +59,7 @@ export class Editor {
 
   select(i) {
     this.store.selected = i;
+    this.appended = -1;
     this.onSelect(i);
   }
 
@@ -80,7 +82,7 @@ export class Editor {
       if (distance * this.view.scale <= CURVE_RADIUS) {
         const seg = Math.min(Math.floor(u * m), m - 1);
         next = edits.insertKey(store.scene, seg, u * m - seg, x, y, store.core);
-      } else if (store.selected >= 0) {
+      } else if (store.selected >= 0 && store.selected !== this.appended) {
         this.select(-1);
         return store.endDrag();
       } else {
@@ -88,8 +90,14 @@ export class Editor {
       }
       if (!store.drag(next)) return store.endDrag();
       hit = { type: "key", index: this.added(next) };
+      this.select(hit.index);
+      // A key just appended by a click stays selected, and the next click off the curve
+      // appends another (laying out a path is a click a key); any other selection, a
+      // click there deselects.
+      this.appended = store.selected;
+    } else if (hit.type === "key" || hit.type === "angle") {
+      this.select(hit.index);
     }
-    if (hit.type === "key" || hit.type === "angle") this.select(hit.index);
     this.active = hit;
     this.view.canvas.setPointerCapture?.(e.pointerId);
     e.preventDefault();

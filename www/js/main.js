@@ -108,7 +108,7 @@ async function boot() {
     marks: $("marks"),
     readout: $("readout"),
   });
-  new Editor(store, view, { onSelect: () => controls.render() });
+  app.editor = new Editor(store, view, { onSelect: () => controls.render() });
   bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") });
   const syncOverlays = bindMathematics(overlays, view, $);
   app.tour = new Tour(store, overlays, {
@@ -120,7 +120,11 @@ async function boot() {
     start: $("tour-start"),
     leave: $("tour-leave"),
     link: $("tour-link"),
-  }, syncOverlays);
+  }, syncOverlays, (scene) => {
+    const message = commitDisplacing(scene, "Started the tour.");
+    if (message) report(viaLeave(message), false);
+    return message !== null;
+  });
   store.on("change", () => {
     plots.update();
     view3d.update();
@@ -203,6 +207,11 @@ async function boot() {
     return `${opened} Undo brings back the scene you had.`;
   };
 
+  /** commitDisplacing's message for a tour's first step: Leave the tour is the way back. */
+  const viaLeave = (m) => m.replace("(Undo brings it back)", "(Leave the tour, or Undo, brings it back)")
+    .replace("Undo (or Recover) brings", "Leave the tour (or Undo, or Recover) brings")
+    .replace(". Undo brings", ". Leave the tour (or Undo) brings");
+
   /** A scene or a tour step in the address: read once, then cleared from it; opening it is
    *  one undoable edit. */
   const openLink = () => {
@@ -214,12 +223,17 @@ async function boot() {
       if (Number.isNaN(step)) {
         return report(`The link's tour step (${hash.slice(6, 40)}) is not one of 1 to ${STEPS.length}; the scene you had is unchanged.`);
       }
+      const opened = `Opened step ${step + 1} of the tour from the link.`;
       let message = null;
-      app.tour.go(step, (scene) => (message = commitDisplacing(scene, `Opened step ${step + 1} of the tour from the link.`)) !== null);
-      const leave = (m) => m.replace("(Undo brings it back)", "(Leave the tour, or Undo, brings it back)")
-        .replace("Undo (or Recover) brings", "Leave the tour (or Undo, or Recover) brings")
-        .replace(". Undo brings", ". Leave the tour (or Undo) brings");
-      if (message) report(leave(message), false);
+      if (app.tour.index >= 0) {
+        // Already in the tour: the scene it displaces is a tour step's, and what Recover
+        // holds (the scene from before the tour) stays.
+        app.tour.go(step, (scene) => store.commit(scene) && (message = `${opened} Leave the tour brings back the scene you had before it.`) !== null);
+      } else {
+        app.tour.go(step, (scene) => (message = commitDisplacing(scene, opened)) !== null);
+        message &&= viaLeave(message);
+      }
+      if (message) report(message, false);
       return;
     }
     let scene, notes;

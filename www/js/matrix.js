@@ -13,6 +13,15 @@ function num(x, digits) {
   return Object.is(s, -0) ? "0" : String(s);
 }
 
+/** An entry of M: a sixth, third or half as the fraction it is (B-spline's 1/6, 2/3),
+ *  else as `num`. */
+function entry(x) {
+  const k = Math.round(x * 6);
+  if (Math.abs(x * 6 - k) > 1e-12 || k % 6 === 0) return num(x, 3);
+  const [n, d] = k % 3 === 0 ? [k / 3, 2] : k % 2 === 0 ? [k / 2, 3] : [k, 6];
+  return `${n}/${d}`;
+}
+
 /** Why a segment has the basis it has, for the caption. */
 function basisNote(scene, basis) {
   if (scene.kind === "catmull-rom" && basis === "hermite") return "Hermite's, with the tangents this segment's knots give (α ≠ 0)";
@@ -61,11 +70,13 @@ export class MatrixTable {
     const f = this.focus();
     const s = store.curve.segmentBasis(f.segment, f.t);
     const dim = store.curve.dim;
-    const rows = s.rows.map(sub);
+    // The rows G uses (linear uses two: T = [t 1], M 2×2), named as the core names them.
+    const used = s.rows.map((r, j) => (r === "0" ? -1 : j)).filter((j) => j >= 0);
+    const powers = s.basis === "linear" ? [2, 3] : [0, 1, 2, 3]; // of T = [t³ t² t 1]
     const cells = {
-      T: [[...s.T].map((x) => num(x, 3))],
-      M: s.matrix.map((row) => row.map((x) => num(x, 3))),
-      G: rows.map((name, j) => [name, ...Array.from({ length: dim }, (_, d) => num(s.geometry[j * dim + d], 1))]),
+      T: [powers.map((k) => num(s.T[k], 3))],
+      M: powers.map((k) => used.map((j) => entry(s.matrix[k][j]))),
+      G: used.map((j) => [sub(s.rows[j]), ...Array.from({ length: dim }, (_, d) => num(s.geometry[j * dim + d], 1))]),
       Q: [[...s.point].map((x) => num(x, 1))],
     };
     const caption = `Segment ${f.segment + 1} of ${store.curve.segmentCount} at t = ${num(f.t, 3)} (${f.by}); M is ${basisNote(store.scene, s.basis)}.`;

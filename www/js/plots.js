@@ -99,8 +99,11 @@ export class Plots {
       rows ??= s.rows;
       for (let k = 0; k < 4; k++) blend[k].push(s.blend[k]);
     }
-    const range = [Math.min(0, ...blend.flat()), Math.max(1, ...blend.flat())];
-    return { blend, blendRows: rows, blendRange: range };
+    // The rows the basis uses (linear's two), with their curves.
+    const used = rows.map((r, k) => (r === "0" ? -1 : k)).filter((k) => k >= 0);
+    const kept = used.map((k) => blend[k]);
+    const range = [Math.min(0, ...kept.flat()), Math.max(1, ...kept.flat())];
+    return { blend: kept, blendRows: used.map((k) => rows[k]), blendRange: range };
   }
 
   sample() {

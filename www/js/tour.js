@@ -101,8 +101,14 @@ export function stepOfHash(hash) {
 }
 
 export class Tour {
-  constructor(store, overlays, els, onOverlays) {
+  /**
+   * `start(scene)` commits the first step's scene when the tour begins (main keeps the
+   * saved scene for Recover first, so a reload mid-tour loses nothing); later steps are
+   * plain commits.
+   */
+  constructor(store, overlays, els, onOverlays, start = (scene) => store.commit(scene)) {
     this.store = store;
+    this.start = start;
     this.overlays = overlays;
     this.els = els; // { title, text, step, prev, next, start, leave, link }
     this.onOverlays = onOverlays;
@@ -117,7 +123,7 @@ export class Tour {
   }
 
   /** Step `i`, its scene committed by `commit` (an undoable edit); false when refused. */
-  go(i, commit = (scene) => this.store.commit(scene)) {
+  go(i, commit = this.index < 0 ? this.start : (scene) => this.store.commit(scene)) {
     if (i < 0 || i >= STEPS.length) return false;
     const step = STEPS[i];
     const show = this.overlays.show;
