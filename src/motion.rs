@@ -96,7 +96,11 @@ impl Animation {
             x.class = if dp > tol * size || dp.is_nan() {
                 Continuity::None
             } else if dv <= tol * big(l.v, r.v) {
-                if da <= EASE_CURVATURE_TOLERANCE * big(l.a, r.a) || da == 0.0 {
+                // The acceleration's scale: its own, or that of turning at this speed on a
+                // circle the path's size (so that a jump of rounding where the acceleration
+                // is nearly 0, as on a straight stretch at constant speed, counts as none).
+                let scale = big(l.a, r.a).max(big(l.v, r.v).powi(2) / size);
+                if da <= EASE_CURVATURE_TOLERANCE * scale || da == 0.0 {
                     Continuity::C2
                 } else {
                     Continuity::C1
@@ -324,6 +328,19 @@ mod tests {
 
     fn anim(json: &str) -> Animation {
         Animation::new(&AnimationSpec::from_data(Data::from_json(json).unwrap()).unwrap()).unwrap()
+    }
+
+    #[test]
+    fn a_clamped_b_spline_at_constant_speed_is_c2_in_time_where_its_acceleration_vanishes() {
+        // Its first segments are straight: the acceleration there is 0 on both sides of the
+        // joint but for rounding, which is no jump (the review found C1).
+        let a = anim(
+            r#"{"path": {"kind": "bspline", "points": [[170, 300], [330, 120], [560, 170], [800, 110], [780, 440]]},
+                "duration": 6, "speed": "constant"}"#,
+        );
+        let m = a.motion_continuity();
+        let first = m.iter().find(|j| j.joint == Some(1)).unwrap();
+        assert_eq!(first.class, Continuity::C2, "{first:?}");
     }
 
     #[test]

@@ -621,3 +621,45 @@ test("review: a tour started by its button or a link keeps the scene from before
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("review: a scene that arrives tiny or far is fitted, Board stays Board through edits, Undo back to the board shows it, and a far scene's keys are dragged where they lie", async () => {
+  const p = await fresh();
+  await p.click("#play");
+  const dir = mkdtempSync(join(tmpdir(), "inbetween-zoom-"));
+  const open = async (name, points) => {
+    const doc = { format: "inbetween-scene", version: 1, animation: { path: { kind: "catmull-rom", points }, duration: 3 } };
+    writeFileSync(join(dir, name), JSON.stringify(doc));
+    await p.setInputFiles("#import", join(dir, name));
+    await p.waitForFunction((n) => document.getElementById("status").textContent.startsWith(`Imported ${n}`), name);
+  };
+  const zoom = () => p.evaluate(() => window.inbetween.view.zoom);
+  // In 0..1 units: fitted on arrival.
+  await open("unit.json", [[0.1, 0.2], [0.3, 0.8], [0.6, 0.3], [0.9, 0.7]]);
+  assert.ok((await zoom()) > 100, `a scene in 0..1 units is fitted (zoom ${await zoom()})`);
+  // Far: fitted; Board, then an edit: Board stays.
+  await open("far.json", [[1e5, 1e5], [1e5 + 300, 1e5 + 200], [1e5 + 600, 1e5]]);
+  const fitted = await p.evaluate(() => ({ ...window.inbetween.view.center }));
+  assert.ok(Math.abs(fitted.x - (1e5 + 300)) < 1, "the far scene is fitted");
+  // A drag of a far key moves it by the drag, not onto the board.
+  const k = (await scene(p)).keys[1];
+  const [kx, ky] = await screen(p, k.x, k.y);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.mouse.move(kx + 10, ky, { steps: 2 });
+  await p.mouse.up();
+  const moved = (await scene(p)).keys[1];
+  const s = await p.evaluate(() => window.inbetween.view.scale);
+  assert.ok(Math.abs(moved.x - (k.x + 10 / s)) < 1 / s && Math.abs(moved.y - k.y) < 1 / s, `dragged where it lies: ${moved.x}, ${moved.y}`);
+  await p.click("#zoom-board");
+  await p.selectOption("#loop", "pingpong");
+  assert.equal(await zoom(), 1, "an edit after Board leaves the view alone");
+  // Undo back through the import to the unit scene, then to the default: each is shown.
+  await p.keyboard.press("Control+z"); // the loop
+  await p.keyboard.press("Control+z"); // the drag
+  await p.keyboard.press("Control+z"); // the far import: back to the unit scene, fitted
+  assert.ok((await zoom()) > 100, "Undo back to the tiny scene fits it");
+  await p.keyboard.press("Control+z"); // the unit import: the default scene, on the board
+  assert.equal(await zoom(), 1, "Undo back to the default scene shows the board");
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

@@ -3,6 +3,7 @@
 import * as edits from "./edits.js";
 import { knobPosition, tangentHandle } from "./draw.js";
 import { WORLD } from "./view.js";
+import { offBoard } from "./zoom.js";
 
 const KEY_RADIUS = 11; // screen pixels
 const HANDLE_RADIUS = 9;
@@ -44,6 +45,11 @@ export class Editor {
     this.onSelect = onSelect;
     this.active = null;
     this.appended = -1; // the key a click just appended, while it is the selection
+    // After Undo or Redo the selected key counts as the last appended: a path being laid
+    // out a click a key goes on from it.
+    store.on("change", (how) => {
+      if (how === "undo" || how === "redo") this.appended = store.selected;
+    });
     const c = view.canvas;
     c.addEventListener("pointerdown", (e) => this.down(e));
     c.addEventListener("pointermove", (e) => this.move(e));
@@ -69,8 +75,11 @@ export class Editor {
     this.view.canvas.focus({ preventScroll: true });
     const [sx, sy] = this.local(e);
     const at = this.view.toWorld(sx, sy);
-    const [x, y] = onBoard(...at); // where a new key goes
     const { store } = this;
+    // A scene opened with keys beyond the board is edited where it lies; any other keeps its
+    // keys on the board.
+    this.free = offBoard(store.scene);
+    const [x, y] = this.free ? at : onBoard(...at); // where a new key goes
     store.beginDrag();
     let hit = pick(store, this.view, sx, sy);
     if (!hit) {
@@ -110,7 +119,8 @@ export class Editor {
 
   move(e) {
     if (!this.active) return;
-    const [x, y] = onBoard(...this.view.toWorld(...this.local(e)));
+    const at = this.view.toWorld(...this.local(e));
+    const [x, y] = this.free ? at : onBoard(...at);
     const { store } = this;
     const a = this.active;
     const s = store.scene;

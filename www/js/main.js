@@ -56,6 +56,9 @@ function savedScene(validate) {
     if (!loaded) return { scene: defaultScene(), saved: false };
     const { scene, notes } = fitFields(loaded);
     if (!notes.length) return { scene, saved: true };
+    // Notes that changed nothing (keys beyond the board, kept as they are) are told, not a
+    // reason to save again.
+    if (JSON.stringify(scene) === JSON.stringify(loaded)) return { scene, saved: true, note: withNotes("The saved scene:", notes), info: true };
     const note = withNotes("The saved scene had values its fields cannot show (saved as shown at your next edit):", notes);
     return { scene, saved: false, note };
   } catch (e) {
@@ -88,7 +91,7 @@ async function boot() {
   const store = new Store(core, start.scene, { autosave });
   current = store;
   saveState.textContent = start.saved ? "saved" : "not saved yet";
-  if (start.note) report(start.note);
+  if (start.note) report(start.note, !start.info);
 
   const view = new View($("stage"));
   const clock = window.inbetweenClock ?? { now: () => performance.now() };
@@ -109,7 +112,8 @@ async function boot() {
     readout: $("readout"),
   });
   app.editor = new Editor(store, view, { onSelect: () => controls.render() });
-  bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") });
+  const zoom = bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") });
+  app.zoom = zoom;
   const syncOverlays = bindMathematics(overlays, view, $);
   app.tour = new Tour(store, overlays, {
     title: $("tour-title"),
@@ -120,7 +124,10 @@ async function boot() {
     start: $("tour-start"),
     leave: $("tour-leave"),
     link: $("tour-link"),
-  }, syncOverlays, (scene) => {
+  }, () => {
+    syncOverlays();
+    zoom.arrive(); // a tour step, or the scene Leave brings back
+  }, (scene) => {
     const message = commitDisplacing(scene, "Started the tour.");
     if (message) report(viaLeave(message), false);
     return message !== null;
@@ -144,6 +151,7 @@ async function boot() {
   $("redo").addEventListener("click", () => store.redo());
   $("reset").addEventListener("click", () => {
     store.commit(defaultScene());
+    zoom.arrive();
     report("Reset to the default scene (Undo brings yours back).", false);
   });
   const exported = () => ({ scene: store.scene, curve: store.curve, animation: store.animation, sceneText: storage.sceneText });
@@ -155,7 +163,10 @@ async function boot() {
     try {
       if (file.size > storage.MAX_SCENE_BYTES) throw new Error(`scene: larger than ${storage.MAX_SCENE_BYTES / 1024} KB`);
       const { scene, notes } = fitFields(storage.parseScene(await file.text(), validate));
-      if (store.commit(scene)) report(withNotes(`Imported ${file.name} (Undo brings back the scene you had).`, notes), notes.length > 0);
+      if (store.commit(scene)) {
+        zoom.arrive();
+        report(withNotes(`Imported ${file.name} (Undo brings back the scene you had).`, notes), notes.length > 0);
+      }
     } catch (err) {
       report(`Import failed, the scene is unchanged: ${err.message}`);
     }
@@ -171,7 +182,7 @@ async function boot() {
       report("Link ready below.", false);
     }
   });
-  recovery = bindRecovery(store, autosave, validate, report);
+  recovery = bindRecovery(store, autosave, validate, report, () => zoom.arrive());
   autosave.onRecovery = (reason) => {
     recovery.render();
     if (reason === "other tab") report("The scene another tab saved is kept: Recover brings it back.", false);
@@ -243,6 +254,7 @@ async function boot() {
       return report(`The link's scene could not be read (${e.message}); the scene you had is unchanged.`);
     }
     const message = commitDisplacing(scene, "Opened the scene from the link.");
+    if (message) zoom.arrive();
     if (message) report(withNotes(message, notes), notes.length > 0);
   };
   openLink();
@@ -321,7 +333,7 @@ async function boot() {
  * puts its text in the slot again (kept for Recover across reloads), and Redo of the Recover
  * empties it again once saved. An edit made there drops the Redo, and the slot stays full.
  */
-function bindRecovery(store, autosave, validate, report) {
+function bindRecovery(store, autosave, validate, report, arrive) {
   const button = $("recover");
   const dismiss = $("recover-dismiss");
   const readable = (r) => {
@@ -383,6 +395,7 @@ function bindRecovery(store, autosave, validate, report) {
     const read = readable(r);
     if (!read) return storage.download("inbetween-recovered.json", r.text);
     if (store.commit(read.scene)) {
+      arrive();
       marks.push({ r, ahead: 0, owed: false, clear: true });
       settle();
       const kept = storage.recovery() ? " It is not saved yet, so Recover still offers it too." : "";
@@ -479,10 +492,10 @@ function draw(app, colors, part) {
   // The canvas keeps its transform in single precision: a view this far from the board
   // draws nothing exact (a scene at 1e10, fitted), so it says so rather than show a blank.
   piece("stage", () => {
-    if (Math.max(Math.abs(view.offset.x), Math.abs(view.offset.y)) <= FAR) return;
-    const away = Math.max(Math.abs(view.center.x), Math.abs(view.center.y)).toExponential(1);
-    throw new Error(`this scene lies ${away} units from the board, too far for the canvas to draw; ` +
-      "its numbers are kept (the table, the plots and the export show them), Board shows the board");
+    const far = Math.max(Math.abs(view.offset.x), Math.abs(view.offset.y));
+    if (far <= FAR) return;
+    throw new Error(`cannot draw this view exactly (Board or Fit can): it is ${Number(far.toPrecision(2))} px ` +
+      "from the canvas's origin, and the canvas keeps single precision (a scene far from the board, or a zoom this deep); the scene's numbers are kept");
   });
   if (failed.length) view.message(failed, colors.key);
 }

@@ -113,8 +113,10 @@ export class Overlays {
     const { curve } = this.store;
     const u = this.show.u;
     const m = curve.segmentCount;
-    const segment = Math.min(Math.floor(u * m), m - 1);
-    const t = Math.min(Math.max(u * m - segment, 0), 1);
+    // The segment the core takes u in: a closed curve's u = 1 is its seam, segment 1's t = 0.
+    const seam = curve.closed && u >= 1;
+    const segment = seam ? 0 : Math.min(Math.floor(u * m), m - 1);
+    const t = seam ? 0 : Math.min(Math.max(u * m - segment, 0), 1);
     for (const [half, color] of curve.split(u).map((h, i) => [pts(h), i ? "#1f8a4c" : "#c93a24"])) {
       polyline(ctx, half);
       ctx.setLineDash([5 * px, 4 * px]);

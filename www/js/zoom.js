@@ -1,7 +1,7 @@
 // Zoom and pan of the stage: Ctrl (or ⌘) + wheel and a trackpad's pinch zoom about the
 // pointer, a middle-button drag pans, and the buttons by the timeline fit the scene, go back to the
 // board, or zoom about the centre. The view alone changes: no edit, nothing saved. A scene
-// that arrives with keys beyond the board is fitted.
+// that arrives beyond the board, or tiny on it, is fitted (`arrive`).
 import { WORLD } from "./view.js";
 
 /** The box of the scene's curve (its Bézier points, handles and all) and keys. */
@@ -19,7 +19,7 @@ export function sceneBox(store) {
 
 /** Whether a key of the scene lies beyond the board (only an opened scene has one: edits
  *  keep keys on it). */
-const offBoard = (scene) => scene.keys.some((k) => !(k.x >= 0 && k.x <= WORLD.width && k.y >= 0 && k.y <= WORLD.height));
+export const offBoard = (scene) => scene.keys.some((k) => !(k.x >= 0 && k.x <= WORLD.width && k.y >= 0 && k.y <= WORLD.height));
 
 /** Whether the view shows none of the scene's keys. */
 function noneShown(store, view) {
@@ -30,15 +30,31 @@ function noneShown(store, view) {
   });
 }
 
+/** A scene this small (its box under a tenth of the board's shorter side) is drawn fitted:
+ *  one in 0..1 units, say. */
+function tiny(store) {
+  const [x0, y0, x1, y1] = sceneBox(store);
+  return Math.max(x1 - x0, y1 - y0) < Math.min(WORLD.width, WORLD.height) / 10;
+}
+
+/**
+ * Zoom, pan and the buttons; returns `arrive()`, for a scene that has just been opened (a
+ * file, a link, the saved entry, Recover, Reset, a tour step): fitted when it lies beyond
+ * the board or is tiny on it, else the board, when the view shows none of it. Undo and
+ * Redo arrive too; other edits leave the view alone (Board stays Board).
+ */
 export function bindZoom(store, view, { fit, board, zoomIn, zoomOut }) {
-  // A scene that comes with keys beyond the board (a file, a link, the saved entry, Undo
-  // back to one) is fitted when none of its keys is in view: when it arrives, not at every
-  // edit after (a nudge keeps its key in view).
   const arrive = () => {
-    if (offBoard(store.scene) && noneShown(store, view)) view.fit(sceneBox(store));
+    if (offBoard(store.scene) || tiny(store)) {
+      if (noneShown(store, view) || view.zoom === 1) view.fit(sceneBox(store));
+    } else if (noneShown(store, view)) {
+      view.reset();
+    }
   };
   arrive();
-  store.on("change", arrive);
+  store.on("change", (how) => {
+    if (how === "undo" || how === "redo") arrive();
+  });
   const c = view.canvas;
   const local = (e) => {
     const r = c.getBoundingClientRect();
@@ -70,4 +86,5 @@ export function bindZoom(store, view, { fit, board, zoomIn, zoomOut }) {
   board.addEventListener("click", () => view.reset());
   zoomIn.addEventListener("click", () => view.zoomAt(...middle(), 1.5));
   zoomOut.addEventListener("click", () => view.zoomAt(...middle(), 1 / 1.5));
+  return { arrive };
 }
