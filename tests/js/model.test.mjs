@@ -231,10 +231,12 @@ function isolatedKeys(info) {
 }
 /** A world point of empty board: far from every key, knob and handle. */
 function emptyPoint(info) {
+  // On the board, and on the canvas (a fitted view may show another part of the world).
+  const onCanvas = ([x, y]) => x > info.left + 4 && x < info.left + info.width - 4 && y > info.top + 4 && y < info.top + info.height - 4;
   for (let tries = 0; tries < 40; tries++) {
     const w = [round(40 + rng() * 880), round(40 + rng() * 520)];
     const s = toScreen(info, ...w);
-    if (info.keys.every((k) => dist(k, s) > 18) && info.others.every((k) => dist(k, s) > 16)) return { w, s };
+    if (onCanvas(s) && info.keys.every((k) => dist(k, s) > 18) && info.others.every((k) => dist(k, s) > 16)) return { w, s };
   }
   return null;
 }
