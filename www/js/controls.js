@@ -1,7 +1,7 @@
 // The panel: form controls bound to the scene. Each change is one undoable edit.
 import { withKind, withClosed } from "./scene.js";
 import { withDuration, setAngle, setScale, moveKey } from "./edits.js";
-import { WORLD } from "./view.js";
+import { WORLD, isOnBoard } from "./view.js";
 
 /** The ranges of the number fields (as the fields' min and max state them). */
 const DURATION = { min: 0.1, max: 3600 };
@@ -46,7 +46,7 @@ export function fitFields(scene) {
   };
   // Keys beyond the board are kept (moving them would change the scene), but said; the stage
   // zooms to fit such a scene (zoom.js), else it would open to an empty board.
-  const off = s.keys.filter((k) => !(k.x >= 0 && k.x <= WORLD.width && k.y >= 0 && k.y <= WORLD.height));
+  const off = s.keys.filter((k) => !isOnBoard(k));
   if (off.length) {
     const [x, y] = [off[0].x, off[0].y].map(shown);
     const all = off.length === s.keys.length

@@ -26,6 +26,9 @@ export function tangentHandle(key, tangent) {
   return [key.x + tangent[0] / 3, key.y + tangent[1] / 3];
 }
 
+/** Digits as subscripts, for the names of points and rows: "P01" → "P₀₁". */
+export const subscript = (name) => name.replace(/\d/g, (d) => "₀₁₂₃₄₅₆₇₈₉"[d]);
+
 /** How far outside the view (in view sizes) a segment may reach and still be drawn as
  *  one canvas cubic: the canvas flattens a cubic in proportion to its size, so one with a
  *  control point at 1e8 takes seconds to stroke. */

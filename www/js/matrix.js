@@ -2,10 +2,10 @@
 // under the pointer when it is near the curve, else the object's; every number is the core's
 // (`Curve.segmentBasis`): the segment's own basis M, its geometry G, T at t, and Q(t).
 
+import { subscript } from "./draw.js";
+
 const NEAR = 12; // screen pixels from the curve that make its segment the focus
 
-/** The row names as subscripts: "V0" → "V₀". */
-const sub = (name) => name.replace(/\d/g, (d) => "₀₁₂₃₄₅₆₇₈₉"[d]);
 
 /** A number for the table: at most `digits` decimals, no trailing zeros, no "-0". */
 function num(x, digits) {
@@ -76,7 +76,7 @@ export class MatrixTable {
     const cells = {
       T: [powers.map((k) => num(s.T[k], 3))],
       M: powers.map((k) => used.map((j) => entry(s.matrix[k][j]))),
-      G: used.map((j) => [sub(s.rows[j]), ...Array.from({ length: dim }, (_, d) => num(s.geometry[j * dim + d], 1))]),
+      G: used.map((j) => [subscript(s.rows[j]), ...Array.from({ length: dim }, (_, d) => num(s.geometry[j * dim + d], 1))]),
       Q: [[...s.point].map((x) => num(x, 1))],
     };
     const caption = `Segment ${f.segment + 1} of ${store.curve.segmentCount} at t = ${num(f.t, 3)} (${f.by}); M is ${basisNote(store.scene, s.basis)}.`;

@@ -3,7 +3,7 @@
 // joints, tangent/acceleration/curvature and the curvature comb, a ghost of another kind,
 // and an onion skin of the in-betweens.
 import { pathSpec, withKind } from "./scene.js";
-import { drawObject, strokeCurve } from "./draw.js";
+import { drawObject, strokeCurve, subscript } from "./draw.js";
 
 export const OVERLAYS = ["polygon", "decasteljau", "subdivision", "continuity", "frenet", "ghost", "onion"];
 
@@ -141,13 +141,12 @@ export class Overlays {
     dots(ctx, [q], 6 * px, colors.select);
     this.decasteljauPoint = q;
     // Labels: level k's points are P with the indices they blend, P₀₁ = lerp(P₀, P₁, t).
-    const digits = (s) => s.replace(/\d/g, (d) => "₀₁₂₃₄₅₆₇₈₉"[d]);
     ctx.font = `${11 * px}px system-ui, sans-serif`;
     ctx.textBaseline = "bottom";
     ctx.fillStyle = colors.fg;
     const labels = [];
     levels.forEach((l, k) => pts(l).forEach(([x, y], i) => {
-      const name = "P" + digits(Array.from({ length: k + 1 }, (_, j) => i + j).join(""));
+      const name = "P" + subscript(Array.from({ length: k + 1 }, (_, j) => i + j).join(""));
       ctx.fillText(name, x + 5 * px, y - 4 * px);
       labels.push(name);
     }));

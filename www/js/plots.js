@@ -4,6 +4,7 @@
 // or the segment in focus, changes.
 import { phase } from "./timeline.js";
 import { canvasMessage } from "./view.js";
+import { subscript } from "./draw.js";
 
 const N = 120;
 const BLEND_COLORS = ["#2458d6", "#c93a24", "#1f8a4c", "#d08a00"];
@@ -55,7 +56,7 @@ function legend({ ctx, w, h }, rows, colors, fg) {
   ctx.textBaseline = "top";
   let x = 14;
   rows.forEach((name, k) => {
-    const label = name.replace(/\d/g, (d) => "₀₁₂₃₄₅₆₇₈₉"[d]);
+    const label = subscript(name);
     ctx.fillStyle = colors[k];
     ctx.fillText(label, x, 11);
     x += ctx.measureText(label).width + 8;

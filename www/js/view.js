@@ -3,6 +3,9 @@
 
 export const WORLD = { width: 960, height: 600 };
 
+/** Whether the point (a key) lies on the board. */
+export const isOnBoard = ({ x, y }) => x >= 0 && x <= WORLD.width && y >= 0 && y <= WORLD.height;
+
 /** The zoom's range, against the board fitted to the canvas: wide enough for a scene in 0..1
  *  units and one a million units across. */
 export const ZOOM = { min: 1e-6, max: 1e6 };

@@ -2,7 +2,7 @@
 // pointer, a middle-button drag pans, and the buttons by the timeline fit the scene, go back to the
 // board, or zoom about the centre. The view alone changes: no edit, nothing saved. A scene
 // that arrives beyond the board, or tiny on it, is fitted (`arrive`).
-import { WORLD } from "./view.js";
+import { WORLD, isOnBoard } from "./view.js";
 
 /** The box of the scene's curve (its Bézier points, handles and all) and keys. */
 export function sceneBox(store) {
@@ -19,7 +19,7 @@ export function sceneBox(store) {
 
 /** Whether a key of the scene lies beyond the board (only an opened scene has one: edits
  *  keep keys on it). */
-export const offBoard = (scene) => scene.keys.some((k) => !(k.x >= 0 && k.x <= WORLD.width && k.y >= 0 && k.y <= WORLD.height));
+export const offBoard = (scene) => !scene.keys.every(isOnBoard);
 
 /** Whether the view shows none of the scene's keys. */
 function noneShown(store, view) {
