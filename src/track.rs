@@ -1102,35 +1102,29 @@ impl Track {
             if step > 0.0 && t >= first && t < last {
                 let i = self.locate_from(cur.stretch, t);
                 let end = self.times[i + 1];
-                // The run ends at the first time at or after `end`: estimated, then
-                // corrected for the rounding of the times.
-                let guess = ((end - t0) / step).ceil();
-                let mut stop = if guess < count as f64 {
-                    (guess as usize).max(k + 1)
-                } else {
-                    count
-                };
-                while stop > k + 1 && time(stop - 1) >= end {
-                    stop -= 1;
-                }
-                while stop < count && time(stop) < end {
-                    stop += 1;
-                }
                 let st = &self.stretches[i];
-                if let Shape::Poly = st.shape {
-                    let [c0, c1, c2, c3] = st.c;
-                    for k in k..stop {
+                let mut t = t;
+                // The run ends at the first time at or after `end`.
+                loop {
+                    let v = if let Shape::Poly = st.shape {
                         // τ ∈ [0, 1): a comparison, not a clamp call (t ≥ tᵢ is given).
-                        let s = (time(k) - st.t0) * st.inv_dt;
+                        let s = (t - st.t0) * st.inv_dt;
                         let s = if s < 1.0 { s } else { 1.0 };
-                        put(buf, k, c0 + ((c3 * s + c2) * s + c1) * s);
+                        let [c0, c1, c2, c3] = st.c;
+                        c0 + ((c3 * s + c2) * s + c1) * s
+                    } else {
+                        self.value_local(t, &mut cur)
+                    };
+                    put(buf, k, v);
+                    k += 1;
+                    if k == count {
+                        break;
                     }
-                } else {
-                    for k in k..stop {
-                        put(buf, k, self.value_local(time(k), &mut cur));
+                    t = time(k);
+                    if t >= end || t.is_nan() {
+                        break;
                     }
                 }
-                k = stop;
                 cur.stretch = i;
                 cur.tau = f64::NAN;
                 continue;
