@@ -1,5 +1,5 @@
 // Zoom and pan of the stage: Ctrl (or ⌘) + wheel and a trackpad's pinch zoom about the
-// pointer, a middle-button drag pans, and the buttons by the timeline fit the scene, go back to the
+// pointer, a middle-button drag pans, and the buttons below the timeline fit the scene, go back to the
 // board, or zoom about the centre. The view alone changes: no edit, nothing saved. A scene
 // that arrives beyond the board, or tiny on it, is fitted (`arrive`).
 import { WORLD, isOnBoard } from "./view.js";
