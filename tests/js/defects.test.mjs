@@ -1722,7 +1722,7 @@ test("review 3: a scene opened with keys beyond the board says so, and keeps the
   });
   assert.deepEqual(onCanvas, [true, true, true], "the fitted view shows every key");
   // At 1e10 the canvas cannot draw it exactly, and the stage says so.
-  await p.waitForFunction(() => /^cannot draw this view exactly \(Board or Fit can\): it is [\d.e+]+ px from the canvas's origin/.test(window.inbetween.drawErrors?.stage ?? ""));
+  await p.waitForFunction(() => /^cannot draw exactly [\d.e+]+ px from the canvas's origin \(single precision\); the numbers are kept$/.test(window.inbetween.drawErrors?.stage ?? ""));
   await shot(p, "review3-far-keys");
   // Far, but within what the canvas draws: fitted and drawn.
   const near = doc({ path: { kind: "natural", points: [[1e5, 1e5], [1e5 + 300, 1e5 + 200], [1e5 + 600, 1e5]] }, duration: 3 });

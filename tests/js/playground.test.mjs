@@ -663,3 +663,31 @@ test("review: a scene that arrives tiny or far is fitted, Board stays Board thro
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("review 3: a far scene's Enter key lands on its curve, its SVG's box holds it, and an opened scene starts with nothing selected", async () => {
+  const p = await fresh();
+  await p.click("#play");
+  await p.keyboard.press("Tab");
+  await p.focus("#stage");
+  await p.keyboard.press("]");
+  await p.keyboard.press("]");
+  assert.equal(await p.evaluate(() => window.inbetween.store.selected), 1);
+  const dir = mkdtempSync(join(tmpdir(), "inbetween-far-"));
+  const points = [[1e5, 1e5], [1e5 + 300, 1e5 + 200], [1e5 + 600, 1e5], [1e5 + 900, 1e5 + 300]];
+  writeFileSync(join(dir, "far.json"), JSON.stringify({ format: "inbetween-scene", version: 1, animation: { path: { kind: "catmull-rom", points }, duration: 3 } }));
+  await p.setInputFiles("#import", join(dir, "far.json"));
+  await p.waitForFunction(() => document.getElementById("status").textContent.startsWith("Imported far.json"));
+  assert.equal(await p.evaluate(() => window.inbetween.store.selected), -1, "the opened scene has nothing selected");
+  await p.focus("#stage");
+  await p.keyboard.press("]");
+  await p.keyboard.press("Enter");
+  const k = (await scene(p)).keys[1];
+  assert.ok(k.x > 1e5 && k.x < 1e5 + 300 && k.y > 1e5 - 100 && k.y < 1e5 + 300, `Enter's key is on the curve after key 0: ${k.x}, ${k.y}`);
+  const [d] = await Promise.all([p.waitForEvent("download"), p.click("#export-svg")]);
+  const chunks = [];
+  for await (const c of await d.createReadStream()) chunks.push(c);
+  const [x, y, w, h] = Buffer.concat(chunks).toString("utf8").match(/viewBox="([^"]+)"/)[1].split(" ").map(Number);
+  assert.ok(x <= 1e5 && y <= 1e5 && x + w >= 1e5 + 900 && y + h >= 1e5 + 300, `the SVG's box holds the curve: ${[x, y, w, h]}`);
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

@@ -178,7 +178,8 @@ export class Editor {
     let next;
     if (i >= 0) {
       const seg = Math.min(i, m - 1);
-      const [x, y] = onBoard(...store.curve.pointAt((seg + 0.5) / m));
+      const at = store.curve.pointAt((seg + 0.5) / m);
+      const [x, y] = offBoard(scene) ? at : onBoard(...at); // a far scene is edited where it lies
       next = edits.insertKey(scene, seg, 0.5, x, y, store.core);
     } else {
       next = edits.appendKey(scene, WORLD.width / 2, WORLD.height / 2, store.core);

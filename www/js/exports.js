@@ -1,9 +1,21 @@
 // The Export menu: each format a file made by the core's exporters from the scene on the
 // stage, with a one-line note of what it holds. The page writes no format itself.
 
-/** The SVG file of a curve: its path data (letters, spaces and numbers, from the core). */
+/** The SVG file of a curve: its path data (letters, spaces and numbers, from the core), in
+ *  the board's box, or the curve's own (with a margin) where it leaves the board or is tiny
+ *  on it (the box of its Bézier points, which hold it). */
 function svg(curve) {
-  return `<svg xmlns="http://www.w3.org/2000/svg" viewBox="0 0 960 600">\n` +
+  const b = curve.toBezier();
+  const d = curve.dim;
+  const xs = b.filter((_, i) => i % d === 0), ys = b.filter((_, i) => i % d === 1);
+  const [x0, y0, x1, y1] = [Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)];
+  let box = [0, 0, 960, 600];
+  // Beyond the board, or a tenth of it (a scene in 0..1 units): the curve's own box.
+  if (x0 < 0 || y0 < 0 || x1 > 960 || y1 > 600 || Math.max(x1 - x0, y1 - y0) < 60) {
+    const m = 0.05 * Math.max(x1 - x0, y1 - y0) || 1;
+    box = [x0 - m, y0 - m, x1 - x0 + 2 * m, y1 - y0 + 2 * m];
+  }
+  return `<svg xmlns="http://www.w3.org/2000/svg" viewBox="${box.join(" ")}">\n` +
     `  <path d="${curve.toSvgPath()}" fill="none" stroke="#2458d6" stroke-width="3"/>\n</svg>\n`;
 }
 

@@ -114,6 +114,13 @@ async function boot() {
   app.editor = new Editor(store, view, { onSelect: () => controls.render() });
   const zoom = bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") });
   app.zoom = zoom;
+  /** A scene just opened (a file, a link, Recover, Reset, a tour step): nothing of the old
+   *  one stays selected, and the view shows it. */
+  const opened = () => {
+    store.selected = -1;
+    controls.render();
+    zoom.arrive();
+  };
   const syncOverlays = bindMathematics(overlays, view, $);
   app.tour = new Tour(store, overlays, {
     title: $("tour-title"),
@@ -126,7 +133,7 @@ async function boot() {
     link: $("tour-link"),
   }, () => {
     syncOverlays();
-    zoom.arrive(); // a tour step, or the scene Leave brings back
+    opened(); // a tour step, or the scene Leave brings back
   }, (scene) => {
     const message = commitDisplacing(scene, "Started the tour.");
     if (message) report(viaLeave(message), false);
@@ -151,7 +158,7 @@ async function boot() {
   $("redo").addEventListener("click", () => store.redo());
   $("reset").addEventListener("click", () => {
     store.commit(defaultScene());
-    zoom.arrive();
+    opened();
     report("Reset to the default scene (Undo brings yours back).", false);
   });
   const exported = () => ({ scene: store.scene, curve: store.curve, animation: store.animation, sceneText: storage.sceneText });
@@ -164,7 +171,7 @@ async function boot() {
       if (file.size > storage.MAX_SCENE_BYTES) throw new Error(`scene: larger than ${storage.MAX_SCENE_BYTES / 1024} KB`);
       const { scene, notes } = fitFields(storage.parseScene(await file.text(), validate));
       if (store.commit(scene)) {
-        zoom.arrive();
+        opened();
         report(withNotes(`Imported ${file.name} (Undo brings back the scene you had).`, notes), notes.length > 0);
       }
     } catch (err) {
@@ -182,7 +189,7 @@ async function boot() {
       report("Link ready below.", false);
     }
   });
-  recovery = bindRecovery(store, autosave, validate, report, () => zoom.arrive());
+  recovery = bindRecovery(store, autosave, validate, report, () => opened());
   autosave.onRecovery = (reason) => {
     recovery.render();
     if (reason === "other tab") report("The scene another tab saved is kept: Recover brings it back.", false);
@@ -254,7 +261,7 @@ async function boot() {
       return report(`The link's scene could not be read (${e.message}); the scene you had is unchanged.`);
     }
     const message = commitDisplacing(scene, "Opened the scene from the link.");
-    if (message) zoom.arrive();
+    if (message) opened();
     if (message) report(withNotes(message, notes), notes.length > 0);
   };
   openLink();
@@ -494,8 +501,7 @@ function draw(app, colors, part) {
   piece("stage", () => {
     const far = Math.max(Math.abs(view.offset.x), Math.abs(view.offset.y));
     if (far <= FAR) return;
-    throw new Error(`cannot draw this view exactly (Board or Fit can): it is ${Number(far.toPrecision(2))} px ` +
-      "from the canvas's origin, and the canvas keeps single precision (a scene far from the board, or a zoom this deep); the scene's numbers are kept");
+    throw new Error(`cannot draw exactly ${Number(far.toPrecision(2))} px from the canvas's origin (single precision); the numbers are kept`);
   });
   if (failed.length) view.message(failed, colors.key);
 }
