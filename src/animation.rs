@@ -444,6 +444,15 @@ impl Animation {
         self.timing.as_ref()
     }
 
+    /// The 2D rotations' track of angles, when they are given as one (or made one by
+    /// `to_tracks`).
+    pub fn angle_track(&self) -> Option<&Track> {
+        match &self.rotations {
+            Rotations::AngleTrack(t) => Some(t),
+            _ => None,
+        }
+    }
+
     /// The channels given as tracks of numbers (not per point), by name: what the CSS
     /// export writes as properties of their own.
     pub fn scalar_track_channels(&self) -> impl Iterator<Item = (&str, &Track)> {

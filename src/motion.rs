@@ -128,27 +128,46 @@ impl Animation {
     }
 
     /// A timing track that makes the speed continuous at joint `joint` (an inner joint,
-    /// or 0 for a closed path's seam), keeping every joint's time and place: keys at the
-    /// times the object passes the joints ([`Animation::joint_times`]), at the fraction of
-    /// the path's length there, with free handles a third of each stretch long whose
-    /// slopes are the speeds the motion has on each side of each joint, except at `joint`,
-    /// where both sides get the mean of its two. Between joints the timing is the cubic
-    /// Hermite of those speeds (the motion's own timing there need not be a cubic). Used in
-    /// place of `speed` and `ease`, it gives the same joints at the same times, the same
-    /// speeds at every other joint, and one speed at `joint`; where the path itself is G1
-    /// there, the velocity is then continuous.
+    /// or 0 for a closed path's seam), keeping every joint's time and place: the track of
+    /// [`Animation::joint_timing`], except at `joint`, where both sides get the mean of its
+    /// two speeds. Used in place of `speed` and `ease`, it gives the same joints at the same
+    /// times, the same speeds at every other joint, and one speed at `joint`; where the path
+    /// itself is G1 there, the velocity is then continuous.
     ///
-    /// An error when `joint` is not an inner joint (or the seam of a closed path), when the
-    /// path has no length, or when two joints are passed at the same moment (a `steps`
-    /// ease, a joint never reached), which no timing track can key.
+    /// An error when `joint` is not an inner joint (or the seam of a closed path), and
+    /// [`Animation::joint_timing`]'s.
     pub fn match_velocity(&self, joint: usize) -> Result<Track, MatchVelocityError> {
+        let m = self.path().segment_count();
+        let inner = joint > 0 && joint < m;
+        if !(inner || self.path().is_closed() && joint == 0) {
+            return Err(MatchVelocityError::NotAJoint);
+        }
+        self.timing_through_joints(Some(joint))
+    }
+
+    /// The animation's timing as a timing track with a key at each joint: keys at the
+    /// times the object passes the joints ([`Animation::joint_times`]), at the fraction of
+    /// the path's length there, with free handles a third of each stretch long whose slopes
+    /// are the speeds the motion has on each side of each joint. Between joints the timing
+    /// is the cubic Hermite of those speeds (the motion's own timing there need not be a
+    /// cubic: keyed speed runs each segment by its own `t`). A timing track already given
+    /// is returned as it is.
+    ///
+    /// An error when the path has no length, or when two joints are passed at the same
+    /// moment (a `steps` ease, a joint never reached), which no timing track can key.
+    pub fn joint_timing(&self) -> Result<Track, MatchVelocityError> {
+        match self.timing() {
+            Some(t) => Ok(t.clone()),
+            None => self.timing_through_joints(None),
+        }
+    }
+
+    /// [`Animation::joint_timing`]'s track, with the two speeds at joint `matched` (if
+    /// one) replaced by their mean.
+    fn timing_through_joints(&self, matched: Option<usize>) -> Result<Track, MatchVelocityError> {
         let path = self.path();
         let m = path.segment_count();
         let len = path.length();
-        let inner = joint > 0 && joint < m;
-        if !(inner || path.is_closed() && joint == 0) {
-            return Err(MatchVelocityError::NotAJoint);
-        }
         if len == 0.0 {
             return Err(MatchVelocityError::NoLength);
         }
@@ -172,12 +191,14 @@ impl Animation {
         let (arrive, leave) = (slopes[m][0], slopes[0][1]);
         slopes[0] = [leave; 2];
         slopes[m] = [arrive; 2];
-        if joint == 0 {
-            let mean = 0.5 * (arrive + leave);
-            slopes[0] = [mean; 2];
-            slopes[m] = [mean; 2];
-        } else {
-            slopes[joint] = [0.5 * (slopes[joint][0] + slopes[joint][1]); 2];
+        match matched {
+            Some(0) => {
+                let mean = 0.5 * (arrive + leave);
+                slopes[0] = [mean; 2];
+                slopes[m] = [mean; 2];
+            }
+            Some(j) => slopes[j] = [0.5 * (slopes[j][0] + slopes[j][1]); 2],
+            None => {}
         }
         let keys: Vec<Key> = (0..=m)
             .map(|j| {
@@ -397,6 +418,42 @@ mod tests {
         let [d_l, _, d_r, _] = timing.key_sides(1);
         assert!((d_l[0] - 0.5 * (l + r) / len).abs() < 1e-12);
         assert!((d_r[0] - d_l[0]).abs() < 1e-12);
+    }
+
+    #[test]
+    fn joint_timing_passes_the_joints_when_the_motion_does_with_its_speeds() {
+        let a = anim(
+            r#"{"path": {"kind": "catmull-rom", "points": [[0, 0], [100, 80], [200, 0], [300, 60]], "alpha": 0.5},
+                "duration": 3, "keyTimes": [0, 0.5, 2, 3]}"#,
+        );
+        let timing = a.joint_timing().unwrap();
+        let len = a.path().length();
+        let arc = a.path().arc_table();
+        let times = a.joint_times();
+        let keys = timing.keys();
+        assert_eq!(keys.len(), 4);
+        for (j, k) in keys.iter().enumerate() {
+            assert!((k.time - times[j]).abs() < 1e-12, "{j}");
+            let s = if j == 3 { len } else { arc.distance_at(a.path().segments(), j, 0.0) };
+            assert!((k.value[0] - s / len).abs() < 1e-12, "{j}");
+        }
+        // Played in place of the keyed timing: the same joints at the same times, and the
+        // same speeds on both sides of them (the motion's own, to the arc table's accuracy).
+        let mut spec = AnimationSpec::from_data(Data::from_json(
+            r#"{"path": {"kind": "catmull-rom", "points": [[0, 0], [100, 80], [200, 0], [300, 60]], "alpha": 0.5}, "duration": 3}"#,
+        ).unwrap()).unwrap();
+        spec.timing = Some(crate::spec::track::TrackSpec { track: timing.clone(), scalar: true });
+        let b = Animation::new(&spec).unwrap();
+        for &t in &times[1..3] {
+            let (p, q) = (a.position_at(t), b.position_at(t));
+            assert!((p - q).length() < 1e-9 * len, "{t}: {p} {q}");
+            for dt in [-1e-7, 1e-7] {
+                let (u, v) = (a.speed_at(t + dt), b.speed_at(t + dt));
+                assert!((u - v).abs() < 1e-4 * u, "{t} {dt}: {u} {v}");
+            }
+        }
+        // A timing track already given is the answer.
+        assert_eq!(b.joint_timing().unwrap(), timing);
     }
 }
 

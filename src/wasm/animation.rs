@@ -8,7 +8,6 @@ use crate::export::number::Num;
 use crate::motion::MatchVelocityError;
 use crate::spec::error::SpecError;
 use crate::spec::AnimationSpec;
-use crate::track::Handle;
 use js_sys::{Array, Float64Array, Object};
 use wasm_bindgen::prelude::*;
 
@@ -309,25 +308,57 @@ impl JsAnimation {
                 return refuse(rule);
             }
         };
-        let keys = Array::new();
-        for k in track.resolved_keys() {
-            let o = Object::new();
-            set(&o, "time", k.time);
-            set(&o, "value", k.value[0]);
-            set(&o, "handles", "free");
-            let pair = |h: Handle| Array::of2(&h.dt.into(), &h.dv[0].into());
-            set(&o, "in", pair(k.in_handle));
-            set(&o, "out", pair(k.out_handle));
-            keys.push(&o);
-        }
-        let timing = Object::new();
-        set(&timing, "keys", keys);
+        let timing = super::track::track_data(&track, true);
         let o = Object::new();
         set(&o, "timing", timing);
         set(&o, "speed", JsValue::UNDEFINED);
         set(&o, "ease", JsValue::UNDEFINED);
         set(&o, "keyTimes", JsValue::UNDEFINED);
         Ok(o)
+    }
+
+    /// One of the animation's tracks as spec data (`new Track(data)` reads it back): `"timing"`
+    /// (the timing track, or one made from the speed and ease with a key at each joint:
+    /// the same joint times and speeds on both sides, cubic between), `"rotation"` (2D
+    /// angles given as a track, or made one by `toTracks`), or a channel given as a track.
+    #[wasm_bindgen(js_name = trackData, unchecked_return_type = "TrackSpec")]
+    pub fn track_data(
+        &self,
+        #[wasm_bindgen(unchecked_param_type = "string")] name: &JsValue,
+    ) -> Result<Object, JsError> {
+        let name = args::string(name, "name")?;
+        let a = &self.inner;
+        let found = match name.as_str() {
+            "timing" => match a.joint_timing() {
+                Ok(t) => return Ok(super::track::track_data(&t, true)),
+                Err(MatchVelocityError::SameMoment { joint: j }) => {
+                    let rule = format!(
+                        "the motion passes joint {j} no later than joint {} (a steps ease, a stop, \
+                         or a joint never reached): no timing track can key it",
+                        j - 1
+                    );
+                    return Err(err(SpecError::new("timing", rule)));
+                }
+                Err(_) => {
+                    return Err(err(SpecError::new(
+                        "timing",
+                        "the path has no length: there is no timing to key",
+                    )));
+                }
+            },
+            "rotation" => a.angle_track().map(|t| (t, true)),
+            _ => a
+                .track_channels()
+                .find(|(n, _, _)| *n == name)
+                .map(|(_, s, t)| (t, s)),
+        };
+        match found {
+            Some((t, scalar)) => Ok(super::track::track_data(t, scalar)),
+            None => Err(err(SpecError::new(
+                "name",
+                "must be \"timing\", \"rotation\" (2D angles given as a track) or a channel given as a track (toTracks() makes per-point ones tracks)",
+            ))),
+        }
     }
 
     /// `{ keyframes, options }` for `element.animate(...)`: the `transform` keyframes of

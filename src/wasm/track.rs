@@ -7,8 +7,8 @@ use crate::ease::Ease;
 use crate::export::css::{css_property, idl_name, CssKeyframe, CssTiming};
 use crate::export::number::Num;
 use crate::spec::error::SpecError;
-use crate::spec::track::{handle_name, TrackSpec};
-use crate::track::{Handle, Interpolation, Track};
+use crate::spec::track::{handle_name, TrackSpec, EXTRAPOLATION_NAMES};
+use crate::track::{Extrapolation, Handle, HandleMode, Interpolation, Track};
 use js_sys::{Array, Float64Array, Object};
 use wasm_bindgen::prelude::*;
 
@@ -143,6 +143,69 @@ fn interpolation(i: Interpolation) -> JsValue {
         _ => {}
     }
     o.into()
+}
+
+/// A track as the spec `new Track(spec)` reads back into the same track: `{ keys: [{ time,
+/// value, interpolation, handles, in?, out?, tension?, continuity?, bias? }], before,
+/// after }`, values numbers when `scalar`, else arrays of `dim`.
+pub(super) fn track_data(track: &Track, scalar: bool) -> Object {
+    let dim = track.dim();
+    // `+ 0.0` writes −0 (an in handle of no length) as 0, as JSON would.
+    let value = |v: [f64; 4]| -> JsValue {
+        if scalar {
+            (v[0] + 0.0).into()
+        } else {
+            v[..dim]
+                .iter()
+                .map(|&x| JsValue::from_f64(x + 0.0))
+                .collect::<Array>()
+                .into()
+        }
+    };
+    let pair = |h: &Handle| Array::of2(&(h.dt + 0.0).into(), &value(h.dv));
+    let keys = Array::new();
+    for k in track.keys() {
+        let o = Object::new();
+        set(&o, "time", k.time);
+        set(&o, "value", value(k.value));
+        set(&o, "interpolation", interpolation(k.interpolation));
+        set(&o, "handles", handle_name(&k.handles));
+        match &k.handles {
+            HandleMode::Free {
+                in_handle,
+                out_handle,
+            }
+            | HandleMode::Aligned {
+                in_handle,
+                out_handle,
+            } => {
+                set(&o, "in", pair(in_handle));
+                set(&o, "out", pair(out_handle));
+            }
+            HandleMode::Tcb {
+                tension,
+                continuity,
+                bias,
+            } => {
+                set(&o, "tension", *tension);
+                set(&o, "continuity", *continuity);
+                set(&o, "bias", *bias);
+            }
+            _ => {}
+        }
+        keys.push(&o);
+    }
+    let name = |e: Extrapolation| {
+        EXTRAPOLATION_NAMES
+            .iter()
+            .find(|(_, x)| *x == e)
+            .map_or("constant", |(n, _)| n)
+    };
+    let o = Object::new();
+    set(&o, "keys", keys);
+    set(&o, "before", name(track.before()));
+    set(&o, "after", name(track.after()));
+    o
 }
 
 /// Each keyframe as `(offset, { offset, [property]: value, easing })`, merged into `out`

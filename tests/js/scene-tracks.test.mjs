@@ -1,29 +1,45 @@
-// Scenes whose animation has parts the playground cannot edit yet (tracks of their own,
-// channels beside the scale) are refused by name when opened, never opened without them.
+// Scenes whose animation has tracks of its own open with them, and are saved back with
+// them; the parts the playground cannot edit (per-point channels beside the scale, tracks of
+// vectors) are refused by name, never opened without them.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import core from "./core.mjs";
-import { fromDocument, toDocument, DEFAULT_SCENE } from "../../www/js/scene.js";
+import { fromDocument, toDocument, animationSpec, DEFAULT_SCENE } from "../../www/js/scene.js";
 
 const validate = (spec) => new core.Animation(spec).free();
 const doc = (animation) => ({ ...toDocument(structuredClone(DEFAULT_SCENE)), animation });
 
-test("a document with tracks or other channels is refused, naming the part", () => {
+test("a document with tracks opens with them and is written back with them", () => {
   const base = toDocument(structuredClone(DEFAULT_SCENE)).animation;
   const { speed, ease, keyTimes, ...timed } = base;
   void speed, void ease, void keyTimes;
-  const track = { keys: [{ time: 0, value: 0 }, { time: base.duration, value: 1 }] };
+  const track = { keys: [{ time: 0, value: 0 }, { time: base.duration, value: 1, handles: "tcb", tension: 0.5, continuity: 0, bias: 0 }] };
+  for (const [animation, name] of [
+    [{ ...timed, timing: track }, "timing"],
+    [{ ...base, rotations: track }, "rotation"],
+    [{ ...base, channels: { scale: track } }, "scale"],
+    [{ ...base, channels: { ...base.channels, opacity: track } }, "opacity"],
+  ]) {
+    const scene = fromDocument(doc(animation), validate);
+    assert.deepEqual(scene.tracks, { [name]: track }, name);
+    assert.deepEqual(animationSpec(scene), animation, name); // nothing lost, nothing added
+  }
+  // The plain scene still opens, without tracks.
+  assert.equal(fromDocument(doc(base), validate).tracks, null);
+});
+
+test("a document with parts the playground cannot edit is refused, naming the part", () => {
+  const base = toDocument(structuredClone(DEFAULT_SCENE)).animation;
+  const vector = { keys: [{ time: 0, value: [0, 1] }, { time: base.duration, value: [1, 0] }] };
+  const perPoint = base.channels.scale.map(() => 0.5);
   for (const [animation, message] of [
-    [{ ...timed, timing: track }, /^Error: animation\.timing: the playground does not edit tracks yet/],
-    [{ ...base, rotations: track }, /^Error: animation\.rotations: the playground does not edit tracks yet/],
-    [{ ...base, channels: { scale: track } }, /^Error: animation\.channels\.scale: the playground does not edit tracks yet/],
-    [{ ...base, channels: { ...base.channels, opacity: track } }, /^Error: animation\.channels\.opacity: the playground edits the scale channel only/],
+    [{ ...base, channels: { ...base.channels, opacity: perPoint } }, /^Error: animation\.channels\.opacity: the playground keeps channels other than the scale as tracks/],
+    [{ ...base, channels: { ...base.channels, color: vector } }, /^Error: animation\.channels\.color: the playground edits tracks of numbers/],
+    [{ ...base, channels: { ...base.channels, timing: { keys: [{ time: 0, value: 1 }] } } }, /^Error: animation\.channels\.timing: the playground names its own timing so/],
   ]) {
     validate(animation); // the library plays it
     assert.throws(() => fromDocument(doc(animation), validate), message);
   }
-  // The plain scene still opens.
-  assert.equal(fromDocument(doc(base), validate).keys.length, DEFAULT_SCENE.keys.length);
 });
 
 test("in the page, the tracks look exactly like the per-key channels they replace", async () => {

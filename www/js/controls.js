@@ -172,7 +172,8 @@ export class Controls {
       const span = document.createElement("span");
       span.textContent = label.length > 14 ? label.slice(0, 13) + "…" : label;
       b.append(c, span);
-      b.addEventListener("click", () => store.commit({ ...store.scene, ease }));
+      // With timing keys selected in the graph, the ease goes to their stretches.
+      b.addEventListener("click", () => this.easeTarget?.(ease) || store.commit({ ...store.scene, ease }));
       box.append(b);
       requestAnimationFrame(() => drawEase(c, store.core, ease, color));
     }
@@ -197,10 +198,18 @@ export class Controls {
     const color = getComputedStyle(document.documentElement).getPropertyValue("--curve").trim();
     drawEase($("ease-preview"), store.core, s.ease, color);
     $("ease-css").value = store.animation.easeCss();
+    // A track in place of a field: the field shows it is not in force.
+    const timed = !!s.tracks?.timing;
+    for (const id of ["speed", "ease"]) {
+      $(id).disabled = timed;
+      $(id).title = timed ? "The timing is a track (the graph editor's): its Use speed and ease button brings these back" : "";
+    }
     $("loop").value = s.loop;
     $("orient").checked = s.orient === "path";
     const i = store.selected;
     $("key-fields").disabled = i < 0;
+    $("key-angle").disabled = !!s.tracks?.rotation;
+    $("key-scale").disabled = !!s.tracks?.scale;
     if (i >= 0) {
       $("key-angle").value = ((s.keys[i].angle * 180) / Math.PI).toFixed(1);
       $("key-scale").value = String(s.keys[i].scale);

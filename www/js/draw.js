@@ -12,6 +12,7 @@ export function palette() {
     object: get("--object"),
     select: get("--focus"),
     fg: get("--fg"),
+    bg: get("--panel"),
   };
 }
 
@@ -98,21 +99,25 @@ export function drawHandles(ctx, scene, view, colors) {
   for (const [x, y] of ends) ctx.fillRect(x - 4 * px, y - 4 * px, 8 * px, 8 * px);
 }
 
-/** Keys as dots, the selected one ringed, each with its rotation knob. */
+/** Keys as dots, the selected one ringed, each with its rotation knob (none when a track
+ *  keys the rotation). */
 export function drawKeys(ctx, scene, view, selected, colors) {
   const px = 1 / view.scale;
+  const knobs = !scene.tracks?.rotation; // a rotation track keys the angles in time instead
   scene.keys.forEach((k, i) => {
-    const [kx, ky] = knobPosition(k, 26, view);
-    ctx.beginPath();
-    ctx.moveTo(k.x, k.y);
-    ctx.lineTo(kx, ky);
-    ctx.lineWidth = px;
-    ctx.strokeStyle = colors.key;
-    ctx.stroke();
-    ctx.beginPath();
-    ctx.arc(kx, ky, 3.5 * px, 0, 2 * Math.PI);
     ctx.fillStyle = colors.key;
-    ctx.fill();
+    if (knobs) {
+      const [kx, ky] = knobPosition(k, 26, view);
+      ctx.beginPath();
+      ctx.moveTo(k.x, k.y);
+      ctx.lineTo(kx, ky);
+      ctx.lineWidth = px;
+      ctx.strokeStyle = colors.key;
+      ctx.stroke();
+      ctx.beginPath();
+      ctx.arc(kx, ky, 3.5 * px, 0, 2 * Math.PI);
+      ctx.fill();
+    }
     ctx.beginPath();
     ctx.arc(k.x, k.y, 6.5 * px, 0, 2 * Math.PI);
     ctx.fill();
@@ -143,4 +148,18 @@ export function drawObject(ctx, x, y, angle, scale, view, color, alpha = 1) {
   ctx.fillStyle = color;
   ctx.fill();
   ctx.restore();
+}
+
+/**
+ * The object as the animation has it at `time`: placed, turned, scaled by the `scale`
+ * channel and faded by the `opacity` channel (clamped to [0, 1]) where it has them.
+ * Returns `{ x, y, angle, scale, opacity }`.
+ */
+export function drawObjectAt(ctx, animation, time, view, color) {
+  const [x, y, angle] = animation.stateView(time);
+  const channels = animation.channelsAt(time);
+  const scale = channels.scale ?? 1;
+  const opacity = Math.min(Math.max(channels.opacity ?? 1, 0), 1);
+  drawObject(ctx, x, y, angle, scale, view, color, opacity);
+  return { x, y, angle, scale, opacity };
 }

@@ -1,6 +1,7 @@
 // Editing on the canvas: pick, drag, add and delete keys, their handles and rotation knobs.
 // Picking on the curve uses the core's Curve.nearest.
 import * as edits from "./edits.js";
+import { trackFor, throughMoment, withTrack } from "./tracks.js";
 import { knobPosition, tangentHandle } from "./draw.js";
 import { WORLD } from "./view.js";
 import { offBoard } from "./zoom.js";
@@ -24,7 +25,8 @@ export function pick(store, view, sx, sy) {
     if (d <= r && d < bestD) [best, bestD] = [hit, d];
   };
   scene.keys.forEach((k, i) => consider([k.x, k.y], KEY_RADIUS, { type: "key", index: i }));
-  scene.keys.forEach((k, i) => consider(knobPosition(k, 26, view), HANDLE_RADIUS, { type: "angle", index: i }));
+  // A rotation track (the graph's) keys the angles in time: the keys have no knobs then.
+  if (!scene.tracks?.rotation) scene.keys.forEach((k, i) => consider(knobPosition(k, 26, view), HANDLE_RADIUS, { type: "angle", index: i }));
   scene.handles?.forEach((h, s) => [0, 1].forEach((which) => consider(h[which], HANDLE_RADIUS, { type: "handle", index: s, which })));
   scene.tangents?.forEach((t, i) => consider(tangentHandle(scene.keys[i], t), HANDLE_RADIUS, { type: "tangent", index: i }));
   return best;
@@ -39,10 +41,12 @@ export function onBoard(x, y) {
 }
 
 export class Editor {
-  constructor(store, view, { onSelect }) {
+  /** `inbetweenAt(sx, sy, radius)`: the time of the onion skin's in-between there, or null. */
+  constructor(store, view, { onSelect, inbetweenAt = () => null }) {
     this.store = store;
     this.view = view;
     this.onSelect = onSelect;
+    this.inbetweenAt = inbetweenAt;
     this.active = null;
     this.appended = -1; // the key a click just appended, while it is the selection
     // After Undo or Redo the selected key counts as the last appended: a path being laid
@@ -82,7 +86,16 @@ export class Editor {
     const [x, y] = this.free ? at : onBoard(...at); // where a new key goes
     store.beginDrag();
     let hit = pick(store, this.view, sx, sy);
-    if (!hit) {
+    const moment = hit ? null : this.inbetweenAt(sx, sy, HANDLE_RADIUS);
+    if (moment !== null) {
+      // An in-between of the onion skin: dragged along the path, it retimes the motion.
+      try {
+        hit = { type: "inbetween", time: moment, timing: trackFor(store.scene, store.animation, "timing") };
+      } catch (err) {
+        store.endDrag();
+        return store.emit("error", new Error(`Retime: ${err.message}`));
+      }
+    } else if (!hit) {
       // Near the curve: a new key in that segment; elsewhere: a new last key, unless a key
       // is selected, which a click on empty canvas deselects instead.
       const { u, distance } = store.curve.nearest(at);
@@ -127,10 +140,23 @@ export class Editor {
     if (a.type === "key") store.drag(edits.moveKey(s, a.index, x, y));
     else if (a.type === "handle") store.drag(edits.moveHandle(s, a.index, a.which, x, y));
     else if (a.type === "tangent") store.drag(edits.moveTangent(s, a.index, x, y));
+    else if (a.type === "inbetween") store.drag(withTrack(s, "timing", throughMoment(a.timing, a.time, this.fractionAt(at, a))));
     else if (a.type === "angle") {
       const k = s.keys[a.index];
       store.drag(edits.setAngle(s, a.index, Math.atan2(y - k.y, x - k.x)));
     }
+  }
+
+  /**
+   * The fraction of the path's length at the curve point nearest to `at`, on the lap of
+   * the timing at the in-between's moment (a closed path goes round more than once).
+   */
+  fractionAt(at, a) {
+    const { curve } = this.store;
+    const len = curve.length() || 1;
+    const f = curve.distanceAt(curve.nearest(at).u) / len;
+    const now = this.store.animation.distanceAt(a.time) / len;
+    return curve.closed ? f + Math.round(now - f) : f;
   }
 
   up() {

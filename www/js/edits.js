@@ -145,11 +145,19 @@ export function retime(scene, j, time) {
   return { ...clone(scene), keyTimes: kt };
 }
 
-/** The scene with a new duration; key times scale with it. */
+/** The scene with a new duration; key times scale with it, and so do its tracks' times and
+ *  their handles' lengths in time (tracks run in the time within the cycle). */
 export function withDuration(scene, duration) {
   const next = clone(scene);
-  if (next.keyTimes) next.keyTimes = next.keyTimes.map((t) => (t * duration) / scene.duration);
+  const r = duration / scene.duration;
+  if (next.keyTimes) next.keyTimes = next.keyTimes.map((t) => t * r);
   next.duration = duration;
   if (next.keyTimes) next.keyTimes[next.keyTimes.length - 1] = duration;
+  for (const t of Object.values(next.tracks ?? {})) {
+    for (const k of t.keys) {
+      k.time *= r;
+      for (const side of ["in", "out"]) if (k[side]) k[side] = [k[side][0] * r, k[side][1]];
+    }
+  }
   return next;
 }

@@ -1,8 +1,8 @@
 // The playground: wires the core, the store, the stage, the timeline and the panel, and
 // draws one frame per animation frame from the state.
 import { loadCore } from "./core.js";
-import { View, WORLD } from "./view.js";
-import { palette, strokeCurve, drawHandles, drawKeys, drawObject } from "./draw.js";
+import { View, WORLD, canvasMessage } from "./view.js";
+import { palette, strokeCurve, drawHandles, drawKeys, drawObjectAt } from "./draw.js";
 import { defaultScene } from "./scene.js";
 import { Store } from "./store.js";
 import { Editor } from "./editor.js";
@@ -17,6 +17,7 @@ import { exportMenu } from "./exports.js";
 import { firstRunHint } from "./hint.js";
 import { MatrixTable } from "./matrix.js";
 import { bindZoom } from "./zoom.js";
+import { Graph } from "./graph.js";
 
 const $ = (id) => document.getElementById(id);
 const status = $("status");
@@ -111,7 +112,18 @@ async function boot() {
     marks: $("marks"),
     readout: $("readout"),
   });
-  app.editor = new Editor(store, view, { onSelect: () => controls.render() });
+  app.editor = new Editor(store, view, {
+    onSelect: () => controls.render(),
+    inbetweenAt: (sx, sy, radius) => overlays.inbetweenAt(view, sx, sy, radius),
+  });
+  const g = (name) => $(`graph-${name}`);
+  app.graph = new Graph(store, {
+    canvas: $("graph"), channels: g("channels"), speed: g("speed"), fit: g("fit"),
+    interpolation: g("interpolation"), handles: g("handles"), tcb: g("tcb"),
+    tension: g("tension"), continuity: g("continuity"), bias: g("bias"),
+    match: g("match"), remove: g("remove"), add: g("add"), addName: g("add-name"), readout: g("readout"),
+  });
+  controls.easeTarget = (ease) => app.graph.applyEase(ease);
   const zoom = bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") });
   app.zoom = zoom;
   /** A scene just opened (a file, a link, Recover, Reset, a tour step): nothing of the old
@@ -315,6 +327,8 @@ async function boot() {
     const colors = palette();
     draw(app, colors, part);
     part("timeline", () => timeline.render());
+    const graphError = part("graph editor", () => app.graph.draw(colors));
+    if (graphError) canvasMessage($("graph"), `graph editor: ${graphError}`, colors.key);
     plots.draw(colors, part);
     const tmg = part("T·M·G table", () => matrix.draw());
     if (tmg) $("tmg-caption").textContent = tmg;
@@ -491,10 +505,7 @@ function draw(app, colors, part) {
   app.overlays.draw(ctx, view, colors, "over", piece);
   piece("keys", () => drawKeys(ctx, store.scene, view, store.selected, colors));
   piece("object", () => {
-    const [x, y, angle] = store.animation.stateView(store.time);
-    const scale = store.animation.channelsAt(store.time).scale ?? 1;
-    drawObject(ctx, x, y, angle, scale, view, colors.object);
-    app.object = { x, y, angle, scale, time: store.time };
+    app.object = { ...drawObjectAt(ctx, store.animation, store.time, view, colors.object), time: store.time };
   });
   // The canvas keeps its transform in single precision: a view this far from the board
   // draws nothing exact (a scene at 1e10, fitted), so it says so rather than show a blank.

@@ -336,6 +336,27 @@ export class Overlays {
       drawObject(ctx, keys[3 * k], keys[3 * k + 1], keys[3 * k + 2], scaleAt(times[k]) * 0.9, view, colors.key, 0.9);
     }
   }
+
+  /** The time of the onion skin's in-between under the screen point (sx, sy), within
+   *  `radius` px, or null (none there, or the onion skin off or undrawable). */
+  inbetweenAt(view, sx, sy, radius) {
+    const { store, show } = this;
+    if (!show.on.onion) return null;
+    let states;
+    try {
+      states = store.animation.inbetweens(show.fps);
+    } catch {
+      return null;
+    }
+    let best = null;
+    let bestD = radius;
+    for (let k = 0; 3 * k < states.length; k++) {
+      const [x, y] = view.toScreen(states[3 * k], states[3 * k + 1]);
+      const d = Math.hypot(x - sx, y - sy);
+      if (d <= bestD) [best, bestD] = [k / show.fps, d];
+    }
+    return best;
+  }
 }
 
 /** The most in-betweens the onion skin draws: more is a smear, and a slow frame. */

@@ -3,7 +3,7 @@
 // every player on a page shares the one wasm module that core.js loads.
 import { loadCore } from "./core.js";
 import { View } from "./view.js";
-import { strokeCurve, drawKeys, drawObject } from "./draw.js";
+import { strokeCurve, drawKeys, drawObjectAt } from "./draw.js";
 import { fromDocument, buildScene, withKind, KIND_NAMES } from "./scene.js";
 import { phase } from "./timeline.js";
 
@@ -179,9 +179,7 @@ export class InbetweenPlayer extends HTMLElement {
     view.begin();
     strokeCurve(view.ctx, this.curve, view, { style: colors.curve });
     drawKeys(view.ctx, scene, view, -1, colors);
-    const [x, y, angle] = this.animation.stateView(this.time);
-    const scale = this.animation.channelsAt(this.time).scale ?? 1;
-    drawObject(view.ctx, x, y, angle, scale, view, color("--object", "#0b7f57"));
+    const { x, y } = drawObjectAt(view.ctx, this.animation, this.time, view, color("--object", "#0b7f57"));
     this.state = { x, y, time: this.time };
     const scrub = this.$("[data-control=scrub]");
     if (this.playing) scrub.value = String(phase(scene, this.time) / scene.duration);

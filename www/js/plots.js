@@ -9,7 +9,8 @@ import { subscript } from "./draw.js";
 const N = 120;
 const BLEND_COLORS = ["#2458d6", "#c93a24", "#1f8a4c", "#d08a00"];
 
-function setup(canvas) {
+/** Size a canvas to its CSS box at the device's pixel ratio, cleared: `{ ctx, w, h }` in CSS px. */
+export function setup(canvas) {
   const dpr = window.devicePixelRatio || 1;
   const w = canvas.clientWidth, h = canvas.clientHeight;
   if (canvas.width !== Math.round(w * dpr) || canvas.height !== Math.round(h * dpr)) {

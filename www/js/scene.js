@@ -37,6 +37,7 @@ export const DEFAULT_SCENE = Object.freeze({
   loop: "repeat",
   orient: "path",
   title: "",
+  tracks: null,
 });
 
 export function defaultScene() {
@@ -100,20 +101,24 @@ export function pathSpec(scene) {
   return spec;
 }
 
-/** The Animation spec of the scene. */
+/**
+ * The Animation spec of the scene. Its tracks (`scene.tracks`, edited in the graph) take the
+ * place of what they key: `timing` of the speed, ease and key times; `rotation` of the keys'
+ * angles; `scale` of their scales; any other is a channel of its own.
+ */
 export function animationSpec(scene) {
   const owners = pointOwners(scene);
+  const { timing, rotation, ...channels } = scene.tracks ?? {};
   const spec = {
     path: pathSpec(scene),
     duration: scene.duration,
-    speed: scene.speed,
-    ease: scene.ease,
     loop: scene.loop,
     orient: scene.orient,
-    rotations: owners.map((i) => scene.keys[i].angle),
-    channels: { scale: owners.map((i) => scene.keys[i].scale) },
+    rotations: rotation ?? owners.map((i) => scene.keys[i].angle),
+    channels: { scale: owners.map((i) => scene.keys[i].scale), ...channels },
   };
-  if (scene.keyTimes) spec.keyTimes = scene.keyTimes;
+  if (timing) spec.timing = timing;
+  else Object.assign(spec, { speed: scene.speed, ease: scene.ease }, scene.keyTimes && { keyTimes: scene.keyTimes });
   return spec;
 }
 
@@ -151,20 +156,32 @@ export function toDocument(scene) {
 }
 
 /**
- * Throws when the animation has parts the playground cannot edit yet: its own tracks
- * (`timing`, a rotation or channel track) or channels beside the scale. Refused, named,
- * rather than dropped: a file or link opened here and saved again must not lose them.
+ * The animation's tracks as the scene keeps them (`timing`, `rotation`, and the channels
+ * given as tracks), or null; throws on what the playground cannot edit: a channel other than
+ * the scale given per point, or a track of vectors. Refused, named, rather than dropped: a
+ * file or link opened here and saved again must not lose them.
  */
-function untracked(a) {
+function tracksOf(a) {
+  const tracks = {};
   const track = (v) => v !== undefined && v !== null && !Array.isArray(v);
-  const library = "the playground does not edit tracks yet (new Animation(spec) in the library plays them)";
-  if (a.timing !== undefined && a.timing !== null) throw new Error(`animation.timing: ${library}`);
-  if (track(a.rotations)) throw new Error(`animation.rotations: ${library}`);
+  if (track(a.timing)) tracks.timing = a.timing;
+  if (track(a.rotations)) tracks.rotation = a.rotations;
   for (const [name, v] of Object.entries(a.channels ?? {})) {
-    if (name !== "scale") throw new Error(`animation.channels.${name}: the playground edits the scale channel only`);
-    if (track(v)) throw new Error(`animation.channels.scale: ${library}`);
+    if (!track(v)) {
+      if (name !== "scale") throw new Error(`animation.channels.${name}: the playground keeps channels other than the scale as tracks (keys of their own), not one value per point`);
+      continue;
+    }
+    if (name === "timing" || name === "rotation") throw new Error(`animation.channels.${name}: the playground names its own ${name} so; rename the channel`);
+    tracks[name] = v;
   }
+  for (const [name, t] of Object.entries(tracks)) {
+    if (t.keys.some((k) => typeof k.value !== "number")) throw new Error(`animation.${fieldOf(name)}: the playground edits tracks of numbers`);
+  }
+  return Object.keys(tracks).length ? structuredClone(tracks) : null;
 }
+
+/** Where a scene track lives in the Animation spec. */
+export const fieldOf = (name) => (name === "timing" ? "timing" : name === "rotation" ? "rotations" : `channels.${name}`);
 
 /**
  * A scene from an exported document. Throws an Error naming what is wrong; `validate`
@@ -177,14 +194,14 @@ export function fromDocument(doc, validate) {
   if (doc.title !== undefined && typeof doc.title !== "string") throw new Error("title: must be a string");
   const a = doc.animation;
   validate(a); // throws the core's message for anything out of range
-  untracked(a);
+  const tracks = tracksOf(a);
   const path = a.path;
   const pts = path.points;
   if (path.points[0].length !== 2) throw new Error("animation.path.points: the playground edits 2D scenes");
   const bezier = path.kind === "bezier";
   const keyIndex = bezier ? pts.map((_, i) => i).filter((i) => i % 3 === 0) : pts.map((_, i) => i);
-  const rotations = a.rotations ?? pts.map(() => 0);
-  const scale = a.channels?.scale ?? pts.map(() => 1);
+  const rotations = Array.isArray(a.rotations) ? a.rotations : pts.map(() => 0);
+  const scale = Array.isArray(a.channels?.scale) ? a.channels.scale : pts.map(() => 1);
   if (typeof scale[0] !== "number") throw new Error("animation.channels.scale: must be numbers");
   const scene = {
     ...defaultScene(),
@@ -203,6 +220,7 @@ export function fromDocument(doc, validate) {
     loop: a.loop ?? "once",
     orient: a.orient ?? "fixed",
     title: doc.title ?? "",
+    tracks,
   };
   if (bezier) {
     const m = path.closed ? pts.length / 3 : (pts.length - 1) / 3;

@@ -2,6 +2,21 @@
 // stop: on the track, ←/→ scrub, [ and ] go to the previous/next key time (its mark becomes
 // current), Shift+←/→ retime the current mark, Escape lets it go.
 import { retime } from "./edits.js";
+import { moveKeys, withTrack } from "./tracks.js";
+
+/** The key times the marks show: the timing track's keys when the scene has one, else the
+ *  animation's key times. */
+function keyTimes(store) {
+  const timing = store.scene.tracks?.timing;
+  return timing ? timing.keys.map((k) => k.time) : store.animation.keyTimes;
+}
+
+/** The scene with mark `j` moved to `time`: a timing track's key, or a key time. */
+function retimed(scene, j, time) {
+  const timing = scene.tracks?.timing;
+  if (!timing) return retime(scene, j, time);
+  return withTrack(scene, "timing", moveKeys(timing, [j], time - timing.keys[j].time, 0));
+}
 
 /** The time within the cycle that the playhead shows for absolute time `t`. */
 export function phase(scene, t) {
@@ -74,7 +89,7 @@ export class Timeline {
     this.current = j;
     store.beginDrag();
     el.setPointerCapture?.(e.pointerId);
-    const move = (ev) => store.drag(retime(store.scene, j, this.timeAt(ev)));
+    const move = (ev) => store.drag(retimed(store.scene, j, this.timeAt(ev)));
     const up = () => {
       el.removeEventListener("pointermove", move);
       el.removeEventListener("pointerup", up);
@@ -90,13 +105,13 @@ export class Timeline {
   key(e) {
     const { store } = this;
     const d = store.scene.duration;
-    const kt = store.animation.keyTimes;
+    const kt = keyTimes(store);
     const now = phase(store.scene, store.time);
     const arrow = { ArrowLeft: -1, ArrowRight: 1 }[e.key];
     if (arrow && e.shiftKey && this.current > 0 && this.current < kt.length - 1) {
       // The playhead stays on the key it retimes.
-      if (store.commit(retime(store.scene, this.current, kt[this.current] + arrow * d * 0.01))) {
-        store.time = store.animation.keyTimes[this.current];
+      if (store.commit(retimed(store.scene, this.current, kt[this.current] + arrow * d * 0.01))) {
+        store.time = keyTimes(store)[this.current];
       }
     } else if (arrow) {
       this.pause();
@@ -126,7 +141,7 @@ export class Timeline {
   /** The key marks: one element per key time, moved (not rebuilt) as the times change. */
   marks() {
     const { store } = this;
-    const kt = store.animation.keyTimes;
+    const kt = keyTimes(store);
     const d = store.scene.duration;
     const box = this.els.marks;
     while (this.markEls.length > kt.length) this.markEls.pop().remove();
@@ -162,7 +177,7 @@ export class Timeline {
     els.playhead.style.left = `${(100 * p) / d}%`;
     els.track.setAttribute("aria-valuenow", p.toFixed(2));
     els.track.setAttribute("aria-valuemax", String(d));
-    const kt = store.animation.keyTimes;
+    const kt = keyTimes(store);
     const mark = this.current >= 0 ? `, key time ${this.current + 1} of ${kt.length} current` : "";
     els.track.setAttribute("aria-valuetext", `${p.toFixed(2)} s${mark}`);
     els.readout.textContent = `${p.toFixed(2)} / ${d.toFixed(2)} s`;
