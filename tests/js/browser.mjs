@@ -112,3 +112,40 @@ export async function dragCost(p, n) {
   const ms = await p.evaluate(() => [...window.inbetween.frameMs].sort((a, b) => a - b));
   return { ms, median: ms[ms.length >> 1], p95: ms[Math.floor(ms.length * 0.95)], frames: ms.length };
 }
+
+/**
+ * Drag a key of the graph editor's active track across 60 frames, with `tracks` tracks of
+ * `keys` keys each in the scene (the timing, the rotation, the scale and other channels):
+ * the page's work per frame (milliseconds, sorted), its median and p95.
+ */
+export async function graphDragCost(p, tracks = 5, keys = 200) {
+  await p.evaluate(([tracks, keys]) => {
+    const { store, graph } = window.inbetween;
+    const d = store.scene.duration;
+    const track = (f) => ({ keys: Array.from({ length: keys }, (_, i) => ({ time: (d * i) / (keys - 1), value: f(i / (keys - 1)) })) });
+    const names = ["timing", "rotation", "scale", "opacity", "wobble", "extra1", "extra2"].slice(0, tracks);
+    const shapes = { timing: (u) => u, rotation: (u) => Math.sin(12 * u), scale: (u) => 1 + 0.3 * Math.sin(20 * u) };
+    const all = Object.fromEntries(names.map((n) => [n, track(shapes[n] ?? ((u) => 0.5 + 0.4 * Math.cos(15 * u)))]));
+    store.commit({ ...store.scene, tracks: all });
+    store.playing = false;
+    graph.activate("scale");
+  }, [tracks, keys]);
+  await p.locator("#graph").scrollIntoViewIfNeeded();
+  await waitFrames(p, 2);
+  const [kx, ky] = await p.evaluate((i) => {
+    const { graph } = window.inbetween;
+    const r = graph.els.canvas.getBoundingClientRect();
+    const k = graph.points().keys[i];
+    return [r.left + k.x, r.top + k.y];
+  }, keys >> 1);
+  await p.mouse.move(kx, ky);
+  await p.mouse.down();
+  await p.evaluate(() => (window.inbetween.frameMs.length = 0));
+  for (let i = 1; i <= 60; i++) {
+    await p.mouse.move(kx + Math.sin(i / 7) * 2, ky + Math.sin(i / 5) * 20);
+    await waitFrames(p, 1);
+  }
+  await p.mouse.up();
+  const ms = await p.evaluate(() => [...window.inbetween.frameMs].sort((a, b) => a - b));
+  return { ms, median: ms[ms.length >> 1], p95: ms[Math.floor(ms.length * 0.95)], frames: ms.length };
+}

@@ -1,6 +1,6 @@
 // The panel: form controls bound to the scene. Each change is one undoable edit.
 import { withKind, withClosed } from "./scene.js";
-import { withDuration, setAngle, setScale, moveKey } from "./edits.js";
+import { withDuration, setAngle, setScale, moveKey, setJoint } from "./edits.js";
 import { WORLD, isOnBoard } from "./view.js";
 
 /** The ranges of the number fields (as the fields' min and max state them). */
@@ -139,6 +139,7 @@ export class Controls {
     };
     on("key-angle", "change", "Angle", key((s, i, el) =>
       setAngle(s, i, (this.number(el, "Angle", ANGLE, "°") * Math.PI) / 180)));
+    on("key-joint", "change", "Handles at this key", key((s, i, el) => setJoint(s, i, el.value)));
     on("key-scale", "change", "Scale", key((s, i, el) => setScale(s, i, this.number(el, "Scale", SCALE, ""))));
     on("key-x", "change", "X", key((s, i, el) => moveKey(s, i, this.number(el, "X", BOARD_X, " px"), s.keys[i].y)));
     on("key-y", "change", "Y", key((s, i, el) => moveKey(s, i, s.keys[i].x, this.number(el, "Y", BOARD_Y, " px"))));
@@ -195,8 +196,14 @@ export class Controls {
     const ease = JSON.stringify(s.ease);
     choose($("ease"), ease, `custom ${ease}`);
     for (const b of $("ease-gallery").children) b.setAttribute("aria-pressed", String(b.dataset.ease === ease));
-    const color = getComputedStyle(document.documentElement).getPropertyValue("--curve").trim();
-    drawEase($("ease-preview"), store.core, s.ease, color);
+    // Drawn again only when the ease (or the colour scheme) changes: reading the CSS and
+    // resizing a canvas at every step of a drag costs a style recalculation each.
+    const previewed = `${ease} ${matchMedia("(prefers-color-scheme: dark)").matches}`;
+    if (this.previewed !== previewed) {
+      this.previewed = previewed;
+      const color = getComputedStyle(document.documentElement).getPropertyValue("--curve").trim();
+      drawEase($("ease-preview"), store.core, s.ease, color);
+    }
     $("ease-css").value = store.animation.easeCss();
     // A track in place of a field: the field shows it is not in force.
     const timed = !!s.tracks?.timing;
@@ -213,6 +220,7 @@ export class Controls {
     if (i >= 0) {
       $("key-angle").value = ((s.keys[i].angle * 180) / Math.PI).toFixed(1);
       $("key-scale").value = String(s.keys[i].scale);
+      $("key-joint").value = s.keys[i].joint ?? "free";
       $("key-x").value = String(Number(s.keys[i].x.toFixed(2)));
       $("key-y").value = String(Number(s.keys[i].y.toFixed(2)));
     }

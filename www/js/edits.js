@@ -31,9 +31,56 @@ export function moveKey(scene, i, x, y) {
   return next;
 }
 
+/**
+ * Bézier handle `which` (0: the segment's first inner point, its start key's out handle;
+ * 1: its second, its end key's in handle) of segment `segment` moved to (x, y); the other
+ * handle at that key follows its joint mode (JOINT_MODES).
+ */
 export function moveHandle(scene, segment, which, x, y) {
   const next = clone(scene);
   next.handles[segment][which] = [x, y];
+  const j = which === 0 ? segment : (segment + 1) % next.keys.length;
+  keepJoint(next, j, which === 0 ? "out" : "in");
+  return next;
+}
+
+/** Key `j`'s two Bézier handles as [segment, which] pairs: its in and out (null at an end). */
+function jointHandles(scene, j) {
+  const n = scene.keys.length;
+  const m = scene.handles.length;
+  const out = j < m ? [j, 0] : null;
+  const before = scene.closed ? (j + n - 1) % n : j - 1;
+  const inn = before >= 0 && before < m ? [before, 1] : null;
+  return { in: inn, out };
+}
+
+/**
+ * Bring key `j`'s other handle into its joint mode, `lead` ("in" or "out") the one that
+ * stays: mirrored, the point reflected through the key; aligned, turned opposite with its
+ * length kept. In place, on a scene already cloned.
+ */
+function keepJoint(scene, j, lead) {
+  const mode = scene.keys[j].joint ?? "free";
+  const h = jointHandles(scene, j);
+  if (mode === "free" || !h.in || !h.out) return;
+  const [ls, lw] = h[lead];
+  const [os, ow] = h[lead === "in" ? "out" : "in"];
+  const k = scene.keys[j];
+  const [px, py] = scene.handles[ls][lw];
+  const [qx, qy] = scene.handles[os][ow];
+  const [dx, dy] = [px - k.x, py - k.y];
+  const d = Math.hypot(dx, dy);
+  if (d === 0) return; // a handle on its key has no direction to oppose
+  const len = mode === "mirrored" ? d : Math.hypot(qx - k.x, qy - k.y);
+  scene.handles[os][ow] = [k.x - (dx / d) * len, k.y - (dy / d) * len];
+}
+
+/** Key `j` of a Bézier scene with joint mode `mode`; its in handle follows its out one. */
+export function setJoint(scene, j, mode) {
+  const next = clone(scene);
+  if (mode === "free") delete next.keys[j].joint;
+  else next.keys[j].joint = mode;
+  keepJoint(next, j, jointHandles(next, j).out ? "out" : "in");
   return next;
 }
 
@@ -74,6 +121,10 @@ export function insertKey(scene, seg, t, x, y, core) {
     next.handles.splice(seg, 1, [[a[2], a[3]], [a[4], a[5]]], [[b[2], b[3]], [b[4], b[5]]]);
     key.x = a[6];
     key.y = a[7];
+    // The split keeps the shape: the new key's handles are collinear (aligned), and the
+    // neighbours' handles into the segment are shortened, so a mirrored one is aligned now.
+    key.joint = "aligned";
+    for (const k of [next.keys[seg % n], next.keys[(seg + 1) % n]]) if (k.joint === "mirrored") k.joint = "aligned";
   }
   if (next.kind === "hermite") {
     const c = new core.Curve(pathSpec(scene));

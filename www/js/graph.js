@@ -129,7 +129,19 @@ export class Graph {
     hit?.track.free();
     const data = tracks.trackFor(store.scene, store.animation, name);
     const track = new store.core.Track(data);
-    const e = { source, data, track, resolved: track.resolvedKeys(), own: !!own };
+    // The found handles and the overshoot are asked for only where shown or dragged (each
+    // is an object per key across the boundary: 3 ms for 200 keys).
+    let resolved = null;
+    let overshoot = null;
+    const e = {
+      source, data, track, own: !!own,
+      get resolved() {
+        return (resolved ??= track.resolvedKeys());
+      },
+      get overshoot() {
+        return (overshoot ??= track.overshoot());
+      },
+    };
     this.cache.set(name, e);
     return e;
   }
@@ -226,14 +238,15 @@ export class Graph {
   /** The key points of the active track on screen: `[{ i, x, y }]`, and their handles. */
   points(name = this.active) {
     const a = this.axes(name);
-    const { data, resolved } = this.entry(name);
+    const e = this.entry(name);
+    const data = e.data;
     if (this.speed) {
       // The speed on each side of each key of the timing, from its handles' slopes.
       const len = this.store.animation.pathLength;
       const out = [];
       const last = data.keys.length - 1;
       data.keys.forEach((k, i) => {
-        const r = resolved[i];
+        const r = e.resolved[i];
         const slope = ([dt, dv]) => (dt ? dv / dt : 0);
         if (i > 0) out.push({ i, side: "in", x: a.x(k.time) - 3, y: a.y(Math.abs(slope(r.in)) * len) });
         if (i < last) out.push({ i, side: "out", x: a.x(k.time) + 3, y: a.y(Math.abs(slope(r.out)) * len) });
@@ -245,7 +258,7 @@ export class Graph {
     for (const i of this.selection) {
       const k = data.keys[i];
       if (!k) continue;
-      const r = resolved[i];
+      const r = e.resolved[i];
       const bezierIn = i > 0 && interpolationName(data.keys[i - 1], data) === "bezier";
       const bezierOut = i < data.keys.length - 1 && interpolationName(k, data) === "bezier";
       if (bezierIn) handles.push({ i, side: "in", x: a.x(k.time + r.in[0]), y: a.y(k.value + r.in[1]) });
@@ -305,9 +318,11 @@ export class Graph {
       this.selection.delete(hit.i);
       return this.render();
     }
-    const { data, resolved } = this.entry(this.active);
+    const entry = this.entry(this.active);
+    // A key's drag needs the data only; a handle's and a speed's, the handles as found.
+    const resolved = this.speed || hit.type === "handle" ? entry.resolved : null;
     const a = this.axes(this.active);
-    this.gesture = { ...hit, sx, sy, data, resolved, axes: a, name: this.active, ranges: new Map(this.ranges) };
+    this.gesture = { ...hit, sx, sy, data: entry.data, resolved, axes: a, name: this.active };
     store.beginDrag();
     this.render();
   }
@@ -610,11 +625,10 @@ export class Graph {
   /** Where a stretch leaves its keys' values (the core's `overshoot()`), marked with the
    *  amount at its extreme. */
   overshoot(ctx, a, colors) {
-    const { data, track } = this.entry(this.active);
+    const { data, overshoot: list } = this.entry(this.active);
     const c = tracks.channelOf(this.active);
     const [v0, v1] = this.valueSpan(this.active);
     const tiny = OVERSHOOT_SHOWN * (v1 - v0);
-    const list = track.overshoot();
     ctx.font = "11px system-ui, sans-serif";
     ctx.fillStyle = colors.key;
     ctx.strokeStyle = colors.key;

@@ -8,6 +8,14 @@
 import { kindRules } from "../pkg/inbetween.js";
 
 export const FORMAT = "inbetween-scene";
+
+/**
+ * How a Bézier key's two handles move together (its `joint`; "free" when absent):
+ * "mirrored" — opposite and of one length (C1 where the segments meet), "aligned" —
+ * opposite, each its own length (G1: one tangent direction), "free" — each its own (C0: a
+ * corner).
+ */
+export const JOINT_MODES = ["mirrored", "aligned", "free"];
 export const VERSION = 1;
 
 /** The kinds, as the core names them. */
@@ -152,6 +160,10 @@ export function buildScene(core, scene) {
 export function toDocument(scene) {
   const doc = { format: FORMAT, version: VERSION, animation: animationSpec(scene) };
   if (scene.title) doc.title = scene.title;
+  // A Bézier's joints: how its two handles move together at each key (JOINT_MODES).
+  if (scene.kind === "bezier" && scene.keys.some((k) => (k.joint ?? "free") !== "free")) {
+    doc.joints = scene.keys.map((k) => k.joint ?? "free");
+  }
   return doc;
 }
 
@@ -192,6 +204,7 @@ export function fromDocument(doc, validate) {
   if (doc.format !== FORMAT) throw new Error(`format: must be "${FORMAT}"`);
   if (doc.version !== VERSION) throw new Error(`version: must be ${VERSION}, got ${JSON.stringify(doc.version)}`);
   if (doc.title !== undefined && typeof doc.title !== "string") throw new Error("title: must be a string");
+  const joints = doc.joints;
   const a = doc.animation;
   validate(a); // throws the core's message for anything out of range
   const tracks = tracksOf(a);
@@ -222,6 +235,13 @@ export function fromDocument(doc, validate) {
     title: doc.title ?? "",
     tracks,
   };
+  if (joints !== undefined) {
+    const rule = `one of ${JOINT_MODES.map((m) => `"${m}"`).join(", ")} per key of a bezier path (${scene.keys.length})`;
+    if (!bezier || !Array.isArray(joints) || joints.length !== scene.keys.length) throw new Error(`joints: must be ${rule}`);
+    const bad = joints.findIndex((j) => !JOINT_MODES.includes(j));
+    if (bad >= 0) throw new Error(`joints[${bad}]: must be ${rule}`);
+    scene.keys.forEach((k, i) => joints[i] !== "free" && (k.joint = joints[i]));
+  }
   if (bezier) {
     const m = path.closed ? pts.length / 3 : (pts.length - 1) / 3;
     scene.handles = Array.from({ length: m }, (_, i) => [[...pts[3 * i + 1]], [...pts[3 * i + 2]]]);
@@ -239,6 +259,8 @@ export function fromDocument(doc, validate) {
 export function withKind(scene, kind, core) {
   if (kind === scene.kind) return scene;
   const next = { ...scene, kind, tangents: null, handles: null };
+  // Handles made anew are free at every joint (JOINT_MODES), until the person says otherwise.
+  if (kind === "bezier") next.keys = scene.keys.map(({ joint, ...k }) => (void joint, k));
   const exact = kind === "bezier" || kind === "hermite";
   if (!exact) {
     if (kind === "bspline" || scene.kind === "bspline") next.keyTimes = null;
