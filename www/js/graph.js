@@ -146,6 +146,15 @@ export class Graph {
     return e;
   }
 
+  /** Show track `active` (default the timing), as the speed graph when `speed`: what a
+   *  tour step asks for. */
+  show({ active = "timing", speed = false }) {
+    this.time = null;
+    this.ranges.clear();
+    this.speed = this.els.speed.checked = speed && active === "timing";
+    this.activate(active);
+  }
+
   activate(name) {
     if (name !== this.active) this.selection.clear();
     this.active = name;

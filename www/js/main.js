@@ -143,8 +143,9 @@ async function boot() {
     start: $("tour-start"),
     leave: $("tour-leave"),
     link: $("tour-link"),
-  }, () => {
+  }, (step) => {
     syncOverlays();
+    app.graph.show(step?.graph ?? {});
     opened(); // a tour step, or the scene Leave brings back
   }, (scene) => {
     const message = commitDisplacing(scene, "Started the tour.");

@@ -89,6 +89,88 @@ export const STEPS = [
     scene: { ...defaultScene(), orient: "path", keys: defaultScene().keys.map((k, i) => ({ ...k, angle: i % 2 ? 0.8 : 0 })) },
     overlays: [],
   },
+  {
+    title: "Bad things: overshoot",
+    text: "Interpolating curves can swing past their keys. Here Catmull-Rom has tension −1 (its tangents doubled): on the flat stretches it bulges above and below the keys it passes. The dashed ghost is the natural spline: C2, but a step in the keys rings through every segment, the wiggles dying away from the step. In time the same happens with the back and elastic eases (try them in the ease gallery): the object runs past the end and comes back.",
+    scene: scene({ kind: "catmull-rom", alpha: 0, tension: -1, keys: row([420, 420, 170, 170, 420, 420], 110, 150) }),
+    overlays: ["ghost"],
+    ghost: "natural",
+  },
+  {
+    title: "Bad things: a cusp and a loop",
+    text: "A smooth Bézier can still draw a point or a knot. In the first segment the handles cross so that the velocity passes through zero half-way: a cusp, where the tangent (and an object oriented along it) turns right round. Pull the handles a little further and the segment crosses itself: a loop, as in the second. Continuity at the joints says nothing about this: it happens inside a segment.",
+    scene: scene({ kind: "bezier", keys: [key(150, 450), key(450, 450), key(750, 450)], handles: [[[450, 150], [150, 150]], [[900, 150], [300, 150]]], speed: "constant" }),
+    overlays: ["frenet", "polygon"],
+  },
+  {
+    title: "G1 against C1",
+    text: "At the middle key the two handles point in opposite directions but have different lengths (Handles at this key: aligned). The curve has one tangent direction there, G1, but its velocity jumps in length: with keyed timing the object changes speed at the key (the outlined badge: the motion's continuity). Select the key and choose mirrored: one length, C1. Choose free and drag a handle: a corner, C0.",
+    scene: scene({
+      kind: "bezier",
+      keys: [key(150, 420), { ...key(480, 260), joint: "aligned" }, key(810, 420)],
+      handles: [[[200, 200], [380, 310]], [[680, 160], [760, 200]]],
+    }),
+    overlays: ["continuity", "polygon"],
+  },
+  {
+    title: "Timing by hand: per-key eases and holds",
+    text: "The timing is a track in the graph editor below the stage: the fraction of the path travelled against time. Each key says how to get to the next: eased in and out, held (the object waits, then jumps: the motion is not even continuous there), bouncing in, or straight. Select a key in the graph and pick its interpolation, or pick an ease in the gallery for the selected keys.",
+    scene: scene({
+      kind: "catmull-rom",
+      alpha: 0.5,
+      keys: row([420, 200, 400, 180, 380], 160, 160),
+      tracks: {
+        timing: {
+          keys: [
+            { time: 0, value: 0, interpolation: "cubic-in-out" },
+            { time: 1.5, value: 0.25, interpolation: "hold" },
+            { time: 3, value: 0.5, interpolation: "bounce-out" },
+            { time: 4.5, value: 0.75, interpolation: "linear" },
+            { time: 6, value: 1 },
+          ],
+        },
+      },
+    }),
+    overlays: ["onion"],
+    graph: { active: "timing" },
+  },
+  {
+    title: "The speed graph",
+    text: "The graph editor shows the timing's slope as the speed along the path (Speed graph ticked). Drag a key's square up or down: the speed on both sides of that key changes, and with it how far apart the in-betweens are. Alt-drag one side to change it alone. Spacing is timing: close in-betweens are slow, far ones fast. With the onion skin on you can also drag one in-between along the path.",
+    scene: scene({
+      kind: "catmull-rom",
+      alpha: 0.5,
+      keys: row([420, 200, 400, 180, 380], 160, 160),
+      tracks: {
+        timing: {
+          keys: [
+            { time: 0, value: 0, handles: "free", in: [0, 0], out: [1, 0.05] },
+            { time: 3, value: 0.5, handles: "aligned", in: [-1, -0.3], out: [1, 0.3] },
+            { time: 6, value: 1, handles: "free", in: [-1, -0.05], out: [0, 0] },
+          ],
+        },
+      },
+    }),
+    overlays: ["onion"],
+    graph: { active: "timing", speed: true },
+  },
+  {
+    title: "Auto-clamped against auto",
+    text: "The scale here is a track whose handles are found from the keys. With auto (Bessel's slope from both neighbours) the key at 2 s, on a flat between two equal values and a rise, gets a slope: the curve dips below 1 before it and overshoots 2 after the next key, marked with the amount. Select all the keys (A in the graph) and choose auto-clamped: a key at a flat or an extreme gets slope 0 and nothing overshoots. Monotone (PCHIP) does the same by other means.",
+    scene: scene({
+      kind: "catmull-rom",
+      alpha: 0.5,
+      keys: row([420, 200, 400, 180, 380], 160, 160),
+      tracks: {
+        scale: {
+          handles: "auto",
+          keys: [{ time: 0, value: 1 }, { time: 2, value: 1 }, { time: 3, value: 2 }, { time: 4, value: 2 }, { time: 6, value: 1 }],
+        },
+      },
+    }),
+    overlays: [],
+    graph: { active: "scale" },
+  },
 ];
 
 /** The step index a `#tour=N` address names (N counted from 1), `NaN` for a step that is
@@ -134,12 +216,13 @@ export class Tour {
     for (const o of Object.keys(show.on)) show.on[o] = step.overlays.includes(o);
     if (step.ghost) show.ghost = step.ghost;
     this.store.playing = true;
-    this.onOverlays();
+    this.onOverlays(step);
     this.render();
     return true;
   }
 
-  /** Back to the scene and overlays from before the tour, as one undoable edit. */
+  /** Back to the scene and overlays from before the tour, as one undoable edit (and the
+   *  graph editor to its timing). */
   leave() {
     if (this.index < 0) return;
     const { scene, on, ghost } = this.before;
