@@ -163,3 +163,37 @@ export function drawObjectAt(ctx, animation, time, view, color) {
   drawObject(ctx, x, y, angle, scale, view, color, opacity);
   return { x, y, angle, scale, opacity };
 }
+
+/** The grid's step in world units (board pixels): what a dragged or added key snaps to. */
+export const GRID = 20;
+
+/**
+ * The grid over the visible part of the world: lines every GRID units, every fifth darker;
+ * zoomed far out, every fifth (or 25th …) line only, so that lines stay ≥ 8 px apart.
+ */
+export function drawGrid(ctx, view, colors) {
+  const [x0, y0] = view.toWorld(0, 0);
+  const [x1, y1] = view.toWorld(view.canvas.clientWidth, view.canvas.clientHeight);
+  let step = GRID;
+  while (step * view.scale < 8) step *= 5;
+  ctx.strokeStyle = colors.fg;
+  ctx.lineWidth = 1 / view.scale;
+  for (const [major, alpha] of [[false, 0.07], [true, 0.16]]) {
+    const s = major ? step * 5 : step;
+    ctx.globalAlpha = alpha;
+    ctx.beginPath();
+    for (let x = Math.ceil(x0 / s) * s; x <= x1; x += s) {
+      ctx.moveTo(x, y0);
+      ctx.lineTo(x, y1);
+    }
+    for (let y = Math.ceil(y0 / s) * s; y <= y1; y += s) {
+      ctx.moveTo(x0, y);
+      ctx.lineTo(x1, y);
+    }
+    ctx.stroke();
+  }
+  ctx.globalAlpha = 1;
+}
+
+/** (x, y) on the nearest grid point. */
+export const snapToGrid = (x, y) => [Math.round(x / GRID) * GRID, Math.round(y / GRID) * GRID];

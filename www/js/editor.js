@@ -2,7 +2,7 @@
 // Picking on the curve uses the core's Curve.nearest.
 import * as edits from "./edits.js";
 import { trackFor, throughMoment, withTrack } from "./tracks.js";
-import { knobPosition, tangentHandle } from "./draw.js";
+import { knobPosition, tangentHandle, snapToGrid } from "./draw.js";
 import { WORLD } from "./view.js";
 import { offBoard } from "./zoom.js";
 
@@ -41,12 +41,14 @@ export function onBoard(x, y) {
 }
 
 export class Editor {
-  /** `inbetweenAt(sx, sy, radius)`: the time of the onion skin's in-between there, or null. */
-  constructor(store, view, { onSelect, inbetweenAt = () => null }) {
+  /** `inbetweenAt(sx, sy, radius)`: the time of the onion skin's in-between there, or null;
+   *  `snapping()`: whether keys and handles snap to the grid (Alt held: not). */
+  constructor(store, view, { onSelect, inbetweenAt = () => null, snapping = () => false }) {
     this.store = store;
     this.view = view;
     this.onSelect = onSelect;
     this.inbetweenAt = inbetweenAt;
+    this.snapping = snapping;
     this.active = null;
     this.appended = -1; // the key a click just appended, while it is the selection
     // After Undo or Redo the selected key counts as the last appended: a path being laid
@@ -83,7 +85,7 @@ export class Editor {
     // A scene opened with keys beyond the board is edited where it lies; any other keeps its
     // keys on the board.
     this.free = offBoard(store.scene);
-    const [x, y] = this.free ? at : onBoard(...at); // where a new key goes
+    const [x, y] = this.placed(at, e); // where a new key goes
     store.beginDrag();
     let hit = pick(store, this.view, sx, sy);
     const moment = hit ? null : this.inbetweenAt(sx, sy, HANDLE_RADIUS);
@@ -133,7 +135,7 @@ export class Editor {
   move(e) {
     if (!this.active) return;
     const at = this.view.toWorld(...this.local(e));
-    const [x, y] = this.free ? at : onBoard(...at);
+    const [x, y] = this.placed(at, e);
     const { store } = this;
     const a = this.active;
     const s = store.scene;
@@ -145,6 +147,13 @@ export class Editor {
       const k = s.keys[a.index];
       store.drag(edits.setAngle(s, a.index, Math.atan2(y - k.y, x - k.x)));
     }
+  }
+
+  /** Where a key or handle under the pointer at world point `at` goes: on the grid when
+   *  snapping (unless Alt is held), and on the board unless the scene lies beyond it. */
+  placed(at, e) {
+    const p = this.snapping() && !e.altKey ? snapToGrid(...at) : at;
+    return this.free ? p : onBoard(...p);
   }
 
   /**

@@ -2,7 +2,7 @@
 // draws one frame per animation frame from the state.
 import { loadCore } from "./core.js";
 import { View, WORLD, canvasMessage } from "./view.js";
-import { palette, strokeCurve, drawHandles, drawKeys, drawObjectAt } from "./draw.js";
+import { palette, strokeCurve, drawHandles, drawKeys, drawObjectAt, drawGrid } from "./draw.js";
 import { defaultScene } from "./scene.js";
 import { Store } from "./store.js";
 import { Editor } from "./editor.js";
@@ -115,6 +115,7 @@ async function boot() {
   app.editor = new Editor(store, view, {
     onSelect: () => controls.render(),
     inbetweenAt: (sx, sy, radius) => overlays.inbetweenAt(view, sx, sy, radius),
+    snapping: () => $("grid").checked,
   });
   const g = (name) => $(`graph-${name}`);
   app.graph = new Graph(store, {
@@ -500,6 +501,7 @@ function draw(app, colors, part) {
       ctx.strokeRect(0, 0, WORLD.width, WORLD.height);
     });
   }
+  if (document.getElementById("grid").checked) piece("grid", () => drawGrid(ctx, view, colors));
   app.overlays.draw(ctx, view, colors, "under", piece);
   piece("handles", () => drawHandles(ctx, store.scene, view, colors));
   piece("curve", () => strokeCurve(ctx, store.curve, view, { style: colors.curve }));
