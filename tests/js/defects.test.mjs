@@ -1290,6 +1290,7 @@ test("review: on the timeline the playhead follows the key it retimes, and End s
   const p = await fresh();
   await p.click("#play"); // pause
   await p.focus("#track");
+  await p.keyboard.press("Home"); // from the start, however long the page played
   await p.keyboard.press("]");
   await p.keyboard.press("]");
   for (let i = 0; i < 3; i++) await p.keyboard.press("Shift+ArrowLeft");
