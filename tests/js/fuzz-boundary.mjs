@@ -382,6 +382,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     "Animation.inbetweens": () => [mostly(0.6, () => pick([1, 12, 24, 60]))],
     "Animation.toCssKeyframes": () => [mostly(0.6, () => pick(["glide", "a", "_x1"]))],
     "Animation.matchVelocity": () => [mostly(0.7, () => int(5))],
+    "Animation.trackData": () => [mostly(0.8, () => pick(["timing", "rotation", "scale", "opacity", "glide"]))],
     "Animation.toTracks": () => [],
   };
   const argsFor = (t) => {
@@ -466,6 +467,17 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
         case "motionContinuity": return Array.isArray(r) && r.every((j) => ["C2", "C1", "G1", "C0", "none"].includes(j.class)) ? "" : "not joints";
         case "toTracks": return r instanceof Animation && r.duration === self.duration ? "" : "not an Animation";
         case "matchVelocity": return r && Array.isArray(r.timing?.keys) && r.timing.keys.every((k) => finite(k.time) && finite(k.value)) ? "" : "not a timing";
+        case "trackData": {
+          // What it gives, a Track reads back into the same track.
+          if (!r || !Array.isArray(r.keys)) return "not track data";
+          // A channel's data, read back, is the channel: the same value at a time in the cycle.
+          const t = new Track(r);
+          const x = self.duration * 0.37;
+          const channel = self.channelsAt(x)[args[0]];
+          const same = typeof channel !== "number" || Object.is(channel, t.valueAt(x));
+          t.free();
+          return same ? "" : `read back as a track, not the channel: ${t.valueAt} vs ${channel}`;
+        }
         case "distanceAt": case "speedAt": case "uAt": case "easeAt": case "duration": case "pathLength": return finite(r) ? "" : "not a number";
       }
     }

@@ -515,3 +515,50 @@ test("review 2: one sample is the value at t0, whatever t1 is", () => {
     assert.equal(t.sample(-1e308, 1e308, 3)[2], t.valueAt(1e308));
   });
 });
+
+test("trackData: an animation's tracks as data that Track reads back; the timing as it plays, keyed at the joints", () => {
+  const { Animation, Track } = core;
+  const scale = { keys: [{ time: 0, value: 1, handles: "tcb", tension: 0.5, continuity: 0, bias: -0.25 }, { time: 1, value: 2, interpolation: "hold" }, { time: 2, value: 1.5, handles: "free", in: [-0.2, 0.1], out: [0.3, 0] }], after: "cycle" };
+  const a = new Animation({ path: PATH3, duration: 2, keyTimes: [0, 0.5, 2], channels: { scale } });
+  const data = a.trackData("scale");
+  assert.deepEqual(data, {
+    keys: [
+      { time: 0, value: 1, interpolation: "bezier", handles: "tcb", tension: 0.5, continuity: 0, bias: -0.25 },
+      { time: 1, value: 2, interpolation: "hold", handles: "auto-clamped" },
+      { time: 2, value: 1.5, interpolation: "bezier", handles: "free", in: [-0.2, 0.1], out: [0.3, 0] },
+    ],
+    before: "constant",
+    after: "cycle",
+  });
+  const t = new Track(data);
+  for (const x of [0.1, 0.7, 1.3, 1.9]) assert.equal(t.valueAt(x), a.channelsAt(x).scale);
+  t.free();
+  // The timing as it plays: a key at each joint's time, at its fraction of the length, with
+  // the motion's speeds on both sides.
+  const timing = a.trackData("timing");
+  const times = a.jointTimes();
+  assert.deepEqual(timing.keys.map((k) => k.time), [0, times[1], 2]);
+  assert.equal(timing.keys[0].value, 0);
+  assert.equal(timing.keys[2].value, 1);
+  assert.ok(timing.keys.every((k) => k.handles === "free" && !Object.is(k.in[0], -0)));
+  const timed = new Animation({ path: PATH3, duration: 2, timing });
+  for (const x of times) {
+    const [p, q] = [a.positionAt(x), timed.positionAt(x)];
+    near(Math.hypot(p[0] - q[0], p[1] - q[1]), 0, 1e-9, `joint at ${x}`);
+  }
+  near(timed.speedAt(times[1] - 1e-9), a.speedAt(times[1] - 1e-9), 1e-5 * a.speedAt(times[1] - 1e-9), "the speed arriving");
+  near(timed.speedAt(times[1] + 1e-9), a.speedAt(times[1] + 1e-9), 1e-5 * a.speedAt(times[1] + 1e-9), "the speed leaving");
+  assert.deepEqual(timed.trackData("timing"), timing, "a timing track given is the answer");
+  timed.free();
+  // Per-point rotations are not a track until toTracks makes them one.
+  assert.throws(() => a.trackData("rotation"), /^Error: name: must be "timing", "rotation" \(2D angles given as a track\) or a channel given as a track/);
+  assert.throws(() => a.trackData("glide"), /^Error: name: must be "timing"/);
+  assert.throws(() => a.trackData(5), /^Error: name: must be a string/);
+  const turned = new Animation({ path: PATH3, duration: 2, rotations: [0, 1, 0] });
+  const tracked = turned.toTracks();
+  assert.equal(tracked.trackData("rotation").keys.length, 3);
+  // A steps ease passes joints at the same moment: no timing track keys it.
+  const steps = new Animation({ path: PATH3, duration: 2, ease: { steps: 1 } });
+  assert.throws(() => steps.trackData("timing"), /^Error: timing: the motion passes joint 2 no later than joint 1 \(a steps ease/);
+  for (const x of [a, turned, tracked, steps]) x.free();
+});
