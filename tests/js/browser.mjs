@@ -38,8 +38,8 @@ export async function open() {
  * A new page at `path` whose console errors and page errors are collected in `errors`.
  * Resolves once the page has drawn its first frames.
  */
-export async function page(env, path = "", { width = 1280, height = 800, dpr = 1, init } = {}) {
-  const context = await env.browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr });
+export async function page(env, path = "", { width = 1280, height = 800, dpr = 1, init, touch = false } = {}) {
+  const context = await env.browser.newContext({ viewport: { width, height }, deviceScaleFactor: dpr, hasTouch: touch, isMobile: touch });
   const p = await context.newPage();
   const errors = [];
   p.on("console", (m) => m.type() === "error" && errors.push(m.text()));

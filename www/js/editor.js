@@ -168,6 +168,14 @@ export class Editor {
     return curve.closed ? f + Math.round(now - f) : f;
   }
 
+  /** The gesture in progress called off: what it did so far is undone, nothing selected. */
+  cancel() {
+    if (!this.active && this.store.dragStart === null) return;
+    this.active = null;
+    this.store.cancelDrag();
+    this.select(-1);
+  }
+
   up() {
     if (!this.active && this.store.dragStart === null) return;
     this.active = null;

@@ -125,7 +125,8 @@ async function boot() {
     match: g("match"), remove: g("remove"), add: g("add"), addName: g("add-name"), readout: g("readout"),
   });
   controls.easeTarget = (ease) => app.graph.applyEase(ease);
-  const zoom = bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") });
+  const zoom = bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") },
+    { cancelGesture: () => app.editor.cancel() });
   app.zoom = zoom;
   /** A scene just opened (a file, a link, Recover, Reset, a tour step): nothing of the old
    *  one stays selected, and the view shows it. */

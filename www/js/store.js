@@ -103,6 +103,15 @@ export class Store {
     this.emit("change", "edit");
   }
 
+  /** A drag called off (a second finger came down for a pinch): the scene as it was before
+   *  it, nothing recorded, nothing saved. */
+  cancelDrag() {
+    const start = this.dragStart;
+    if (start === null) return;
+    this.dragStart = null;
+    this.set(JSON.parse(start), { record: false, persist: false });
+  }
+
   /** Undo and Redo wait for the end of a drag: the gesture is not in the history yet, and the
    *  pointer still holds a key, handle or mark of the scene on screen. */
   undo() {

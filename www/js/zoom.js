@@ -1,6 +1,7 @@
 // Zoom and pan of the stage: Ctrl (or ⌘) + wheel and a trackpad's pinch zoom about the
-// pointer, a middle-button drag pans, and the buttons below the timeline fit the scene, go back to the
-// board, or zoom about the centre. The view alone changes: no edit, nothing saved. A scene
+// pointer, a middle-button drag pans, two fingers on a touch screen pinch and pan together,
+// and the buttons below the timeline fit the scene, go back to the board, or zoom about the
+// centre. The view alone changes: no edit, nothing saved. A scene
 // that arrives beyond the board, or tiny on it, is fitted (`arrive`).
 import { WORLD, isOnBoard } from "./view.js";
 
@@ -43,7 +44,7 @@ function tiny(store) {
  * the board or is tiny on it, else the board, when the view shows none of it. Undo and
  * Redo arrive too; other edits leave the view alone (Board stays Board).
  */
-export function bindZoom(store, view, { fit, board, zoomIn, zoomOut }) {
+export function bindZoom(store, view, { fit, board, zoomIn, zoomOut }, { cancelGesture = () => {} } = {}) {
   const arrive = () => {
     if (offBoard(store.scene) || tiny(store)) {
       if (noneShown(store, view) || view.zoom === 1) view.fit(sceneBox(store));
@@ -81,10 +82,53 @@ export function bindZoom(store, view, { fit, board, zoomIn, zoomOut }) {
   const end = () => (pan = null);
   c.addEventListener("pointerup", end);
   c.addEventListener("pointercancel", end);
+  bindPinch(c, view, local, cancelGesture);
   const middle = () => [c.clientWidth / 2, c.clientHeight / 2];
   fit.addEventListener("click", () => view.fit(sceneBox(store)));
   board.addEventListener("click", () => view.reset());
   zoomIn.addEventListener("click", () => view.zoomAt(...middle(), 1.5));
   zoomOut.addEventListener("click", () => view.zoomAt(...middle(), 1 / 1.5));
   return { arrive };
+}
+
+/**
+ * Two fingers on the canvas: their distance zooms and their midpoint pans, together. The
+ * second finger's touch never reaches the editor (a capturing listener stops it), and the
+ * first finger's gesture is undone (`cancelGesture`): a pinch adds and moves no key.
+ */
+function bindPinch(c, view, local, cancelGesture) {
+  const touches = new Map(); // pointerId -> canvas point
+  let pinch = null; // { d, m }: the fingers' distance and midpoint last seen
+  const shape = () => {
+    const [a, b] = [...touches.values()];
+    return { d: Math.hypot(b[0] - a[0], b[1] - a[1]), m: [(a[0] + b[0]) / 2, (a[1] + b[1]) / 2] };
+  };
+  c.addEventListener("pointerdown", (e) => {
+    if (e.pointerType !== "touch") return;
+    touches.set(e.pointerId, local(e));
+    if (touches.size < 2) return;
+    e.stopImmediatePropagation();
+    e.preventDefault();
+    if (touches.size === 2) {
+      cancelGesture();
+      pinch = shape();
+    }
+  }, { capture: true });
+  c.addEventListener("pointermove", (e) => {
+    if (!touches.has(e.pointerId)) return;
+    touches.set(e.pointerId, local(e));
+    if (!pinch || touches.size !== 2) return;
+    e.stopImmediatePropagation();
+    const now = shape();
+    // The world point under the old midpoint goes under the new one, then scales about it.
+    view.panBy(now.m[0] - pinch.m[0], now.m[1] - pinch.m[1]);
+    if (pinch.d > 0 && now.d > 0) view.zoomAt(...now.m, now.d / pinch.d);
+    pinch = now;
+  }, { capture: true });
+  const lift = (e) => {
+    if (!touches.delete(e.pointerId)) return;
+    if (touches.size < 2) pinch = null;
+  };
+  c.addEventListener("pointerup", lift, { capture: true });
+  c.addEventListener("pointercancel", lift, { capture: true });
 }
