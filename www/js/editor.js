@@ -9,20 +9,23 @@ import { offBoard } from "./zoom.js";
 const KEY_RADIUS = 11; // screen pixels
 const HANDLE_RADIUS = 9;
 const CURVE_RADIUS = 10;
+/** A finger reaches further: on a touch screen every radius is this much larger (a key's
+ *  target 33 px across, a handle's 27). */
+const TOUCH_REACH = 1.5;
 
 /**
  * What is under the screen point (sx, sy): the nearest pickable thing within its radius, or
  * null. Nearest, not first: on a dense curve another key's rotation knob can lie over the
  * key under the pointer. On a tie a key wins.
  */
-export function pick(store, view, sx, sy) {
+export function pick(store, view, sx, sy, reach = 1) {
   const scene = store.scene;
   let best = null;
   let bestD = Infinity;
   const consider = (p, r, hit) => {
     const [x, y] = view.toScreen(p[0], p[1]);
     const d = Math.hypot(x - sx, y - sy);
-    if (d <= r && d < bestD) [best, bestD] = [hit, d];
+    if (d <= r * reach && d < bestD) [best, bestD] = [hit, d];
   };
   scene.keys.forEach((k, i) => consider([k.x, k.y], KEY_RADIUS, { type: "key", index: i }));
   // A rotation track (the graph's) keys the angles in time: the keys have no knobs then.
@@ -87,8 +90,9 @@ export class Editor {
     this.free = offBoard(store.scene);
     const [x, y] = this.placed(at, e); // where a new key goes
     store.beginDrag();
-    let hit = pick(store, this.view, sx, sy);
-    const moment = hit ? null : this.inbetweenAt(sx, sy, HANDLE_RADIUS);
+    const reach = e.pointerType === "touch" ? TOUCH_REACH : 1;
+    let hit = pick(store, this.view, sx, sy, reach);
+    const moment = hit ? null : this.inbetweenAt(sx, sy, HANDLE_RADIUS * reach);
     if (moment !== null) {
       // An in-between of the onion skin: dragged along the path, it retimes the motion.
       try {
@@ -103,7 +107,7 @@ export class Editor {
       const { u, distance } = store.curve.nearest(at);
       const m = store.curve.segmentCount;
       let next;
-      if (distance * this.view.scale <= CURVE_RADIUS) {
+      if (distance * this.view.scale <= CURVE_RADIUS * reach) {
         const seg = Math.min(Math.floor(u * m), m - 1);
         next = edits.insertKey(store.scene, seg, u * m - seg, x, y, store.core);
       } else if (store.selected >= 0 && store.selected !== this.appended) {

@@ -276,8 +276,8 @@ export class Graph {
     return { keys, handles };
   }
 
-  hit(sx, sy) {
-    const near = (p) => Math.hypot(p.x - sx, p.y - sy) <= HIT;
+  hit(sx, sy, reach = 1) {
+    const near = (p) => Math.hypot(p.x - sx, p.y - sy) <= HIT * reach;
     const { keys, handles } = this.points();
     const h = handles.find(near);
     if (h) return { type: "handle", ...h };
@@ -307,7 +307,7 @@ export class Graph {
     if (e.button !== 0) return;
     let hit;
     try {
-      hit = this.hit(sx, sy);
+      hit = this.hit(sx, sy, e.pointerType === "touch" ? 1.5 : 1); // a finger reaches further
     } catch (err) {
       return store.emit("error", err);
     }

@@ -104,18 +104,22 @@ export class View3D {
     const ctx = canvas.getContext("2d");
     ctx.setTransform(dpr, 0, 0, dpr, 0, 0);
     ctx.clearRect(0, 0, w, h);
-    const pw = w / 3;
-    const f = Math.min(pw / 1000, h / 720);
+    // Three panels side by side, or, on a narrow canvas (a phone), one above the other, so
+    // that neither the views nor their labels overlap.
+    const column = w < 600;
+    const [pw, ph] = column ? [w, h / 3] : [w / 3, h];
+    const f = Math.min(pw / 1000, ph / 720);
     const t = store.time;
     const pos = [...animation.positionAt(t)];
     const u = animation.uAt(t);
     this.rotations = {};
     MODES.forEach(([mode, label], k) => {
-      const cx = pw * (k + 0.5), cy = h * 0.55;
+      const [ox, oy] = column ? [0, ph * k] : [pw * k, 0];
+      const cx = ox + pw / 2, cy = oy + ph * 0.55;
       const P = (p) => this.project(p, cx, cy, f);
       ctx.save();
       ctx.beginPath();
-      ctx.rect(pw * k, 0, pw, h);
+      ctx.rect(ox, oy, pw, ph);
       ctx.clip();
       ctx.beginPath();
       for (let i = 0; i < samples.length; i += 3) {
@@ -146,7 +150,7 @@ export class View3D {
       ctx.fillStyle = colors.fg;
       ctx.font = "12px system-ui, sans-serif";
       ctx.textAlign = "center";
-      ctx.fillText(label, cx, 16);
+      ctx.fillText(label, cx, oy + 16);
       ctx.restore();
     });
   }
