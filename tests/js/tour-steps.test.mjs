@@ -123,6 +123,21 @@ test("auto against auto-clamped: auto overshoots its keys, auto-clamped on every
   });
   assert.ok((await over()) > 0.01);
   assert.equal(await p.evaluate(() => window.inbetween.graph.active), "scale");
+  // Compare handles: the same keys in each mode, with the overshoot the core measures.
+  await p.check("#graph-compare");
+  const expected = await p.evaluate(() => ["auto-clamped", "monotone", "tcb"].map((handles) => {
+    const keys = window.inbetween.store.scene.tracks.scale.keys.map(({ time, value }) => ({ time, value, handles }));
+    const t = new window.inbetween.store.core.Track({ keys });
+    const o = t.overshoot().reduce((m, s) => Math.max(m, s.above, s.below), 0);
+    t.free();
+    return o;
+  }));
+  assert.deepEqual(expected.slice(0, 2), [0, 0], "auto-clamped and monotone never overshoot");
+  assert.ok(expected[2] > 0.01, "TCB at 0, 0, 0 (Catmull-Rom's slopes) does");
+  const legend = await p.textContent("#graph-legend");
+  assert.match(legend, /auto-clamped \(long dashes\): overshoot none, C1 at its weakest key/);
+  assert.match(legend, /monotone \(dots\): overshoot none/);
+  assert.ok(legend.includes(`tcb (dash-dot): overshoot ${expected[2].toPrecision(2)}×`), legend);
   await p.focus("#graph");
   await p.keyboard.press("a");
   await p.selectOption("#graph-handles", "auto-clamped");

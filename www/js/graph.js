@@ -65,6 +65,7 @@ export class Graph {
       this.fitValues();
       this.render();
     });
+    els.compare.addEventListener("change", () => this.render());
     els.fit.addEventListener("click", () => {
       this.time = null;
       this.ranges.clear();
@@ -126,13 +127,14 @@ export class Graph {
     const source = own ?? store.animation;
     const hit = this.cache.get(name);
     if (hit && hit.source === source) return hit;
-    hit?.track.free();
+    hit?.free();
     const data = tracks.trackFor(store.scene, store.animation, name);
     const track = new store.core.Track(data);
     // The found handles and the overshoot are asked for only where shown or dragged (each
     // is an object per key across the boundary: 3 ms for 200 keys).
     let resolved = null;
     let overshoot = null;
+    let compare = null;
     const e = {
       source, data, track, own: !!own,
       get resolved() {
@@ -140,6 +142,13 @@ export class Graph {
       },
       get overshoot() {
         return (overshoot ??= track.overshoot());
+      },
+      get compare() {
+        return (compare ??= compared(store.core, data));
+      },
+      free() {
+        track.free();
+        for (const c of compare ?? []) c.track.free();
       },
     };
     this.cache.set(name, e);
@@ -497,6 +506,15 @@ export class Graph {
     els.remove.disabled = !e.own;
     els.remove.textContent = this.active === "timing" ? "Use speed and ease" : this.active === "rotation" || this.active === "scale" ? "Use the keys' values" : "Remove track";
     const c = tracks.channelOf(this.active);
+    // What each compared handle mode gives: its largest overshoot and its weakest continuity
+    // at an inner key (the core's overshoot() and continuity()).
+    const comparing = els.compare.checked && !this.speed;
+    els.legend.hidden = !comparing;
+    if (comparing) {
+      const unit = c.unit.startsWith("%") ? "%" : c.unit;
+      els.legend.textContent = e.compare.map((g, k) =>
+        `${g.mode} ${DASH_NAMES[k]}: overshoot ${g.overshoot > 0 ? `${(g.overshoot * c.factor).toPrecision(2)}${unit}` : "none"}, ${g.weakest} at its weakest key`).join(" · ");
+    }
     const where = `${c.label}${e.own ? "" : " (as it plays now: the first edit makes it a track of its own)"}`;
     if (this.selection.size === 1) {
       const k = e.data.keys[only];
@@ -530,6 +548,7 @@ export class Graph {
     }
     if (this.speed) this.speedCurve(ctx, a, count);
     else {
+      if (els.compare.checked) this.ghosts(ctx, a, count, colors);
       this.curve(ctx, this.active, count, 1);
       this.overshoot(ctx, a, colors);
     }
@@ -617,6 +636,27 @@ export class Graph {
     ctx.globalAlpha = 1;
   }
 
+  /** The active track's keys with every key's handles auto-clamped, monotone and TCB (0,
+   *  0, 0), dashed (their legend: `render`). */
+  ghosts(ctx, a, count, colors) {
+    this.entry(this.active).compare.forEach((g) => {
+      const values = g.track.sample(a.t0, a.t1, count);
+      ctx.beginPath();
+      for (let i = 0; i < count; i++) {
+        const x = a.x(a.t0 + ((a.t1 - a.t0) * i) / (count - 1));
+        const y = Math.max(-1e4, Math.min(1e4, a.y(values[i])));
+        i ? ctx.lineTo(x, y) : ctx.moveTo(x, y);
+      }
+      ctx.setLineDash(g.dash);
+      ctx.strokeStyle = colors.fg;
+      ctx.globalAlpha = 0.55;
+      ctx.lineWidth = 1.3;
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.globalAlpha = 1;
+    });
+  }
+
   /** The path's speed against time (the animation's own), for the speed graph. */
   speedCurve(ctx, a, count) {
     const an = this.store.animation;
@@ -692,6 +732,27 @@ export class Graph {
       ctx.stroke();
     }
   }
+}
+
+/** The handle modes compared side by side, each with its dash. */
+const COMPARED = [["auto-clamped", [7, 4]], ["monotone", [2, 3]], ["tcb", [9, 3, 2, 3]]];
+const DASH_NAMES = ["(long dashes)", "(dots)", "(dash-dot)"];
+/** Continuity classes from the weakest. */
+const CLASSES = ["none", "C0", "G1", "C1", "C2"];
+
+/**
+ * `data`'s keys with every key's handles in each compared mode: the core Track, its largest
+ * overshoot and its weakest continuity at an inner key.
+ */
+function compared(core, data) {
+  return COMPARED.map(([mode, dash]) => {
+    const keys = data.keys.map(({ time, value, interpolation = data.interpolation ?? "bezier" }) => ({ time, value, interpolation, handles: mode }));
+    const track = new core.Track({ keys, before: data.before ?? "constant", after: data.after ?? "constant" });
+    const overshoot = track.overshoot().reduce((m, o) => Math.max(m, o.above, o.below), 0);
+    const inner = track.continuity().slice(1, -1).map((j) => CLASSES.indexOf(j.class));
+    const weakest = CLASSES[inner.length ? Math.min(...inner) : 4];
+    return { mode, dash, track, overshoot, weakest };
+  });
 }
 
 /** A vertical line across the plot at x, in the current stroke. */

@@ -119,10 +119,10 @@ async function boot() {
   });
   const g = (name) => $(`graph-${name}`);
   app.graph = new Graph(store, {
-    canvas: $("graph"), channels: g("channels"), speed: g("speed"), fit: g("fit"),
+    canvas: $("graph"), channels: g("channels"), speed: g("speed"), compare: g("compare"), fit: g("fit"),
     interpolation: g("interpolation"), handles: g("handles"), tcb: g("tcb"),
     tension: g("tension"), continuity: g("continuity"), bias: g("bias"),
-    match: g("match"), remove: g("remove"), add: g("add"), addName: g("add-name"), readout: g("readout"),
+    match: g("match"), remove: g("remove"), add: g("add"), addName: g("add-name"), readout: g("readout"), legend: g("legend"),
   });
   controls.easeTarget = (ease) => app.graph.applyEase(ease);
   const zoom = bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") },
