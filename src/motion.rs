@@ -20,8 +20,10 @@
 
 use crate::animation::{Animation, LoopMode};
 use crate::curve::{Continuity, CONTINUITY_TOLERANCE};
+use crate::ease::Ease;
 use crate::track::{
-    ease_second, Extrapolation, Handle, HandleMode, Key, Track, EASE_CURVATURE_TOLERANCE,
+    ease_second, Extrapolation, Handle, HandleMode, Interpolation, Key, Track,
+    EASE_CURVATURE_TOLERANCE,
 };
 use glam::DVec3;
 
@@ -145,21 +147,39 @@ impl Animation {
         self.timing_through_joints(Some(joint))
     }
 
-    /// The animation's timing as a timing track with a key at each joint: keys at the
-    /// times the object passes the joints ([`Animation::joint_times`]), at the fraction of
-    /// the path's length there, with free handles a third of each stretch long whose slopes
-    /// are the speeds the motion has on each side of each joint. Between joints the timing
-    /// is the cubic Hermite of those speeds (the motion's own timing there need not be a
-    /// cubic: keyed speed runs each segment by its own `t`). A timing track already given
-    /// is returned as it is.
+    /// The animation's timing as a timing track. A timing track already given is returned
+    /// as it is. At constant speed the timing is exactly one stretch, from 0 at time 0 to 1
+    /// at the duration, interpolated by the ease (the progress is `ease(τ)` of the length).
+    /// Keyed: a key at each joint, at the time the object passes it
+    /// ([`Animation::joint_times`]) and the fraction of the path's length there, with free
+    /// handles a third of each stretch long whose slopes are the speeds the motion has on
+    /// each side of the joint; between joints the timing is the cubic Hermite of those
+    /// speeds (the motion's own there need not be a cubic: keyed speed runs each segment by
+    /// its own `t`, through the ease).
     ///
-    /// An error when the path has no length, or when two joints are passed at the same
-    /// moment (a `steps` ease, a joint never reached), which no timing track can key.
+    /// An error (keyed) when the path has no length, or when two joints are passed at the
+    /// same moment (a `steps` ease, a joint never reached), which no track of joints keys.
     pub fn joint_timing(&self) -> Result<Track, MatchVelocityError> {
-        match self.timing() {
-            Some(t) => Ok(t.clone()),
-            None => self.timing_through_joints(None),
+        if let Some(t) = self.timing() {
+            return Ok(t.clone());
         }
+        if self.is_keyed() {
+            return self.timing_through_joints(None);
+        }
+        let ease = match self.ease() {
+            Ease::Linear => Interpolation::Linear,
+            e => Interpolation::Ease(e),
+        };
+        let keys = vec![
+            Key::scalar(0.0, 0.0).with_interpolation(ease),
+            Key::scalar(self.duration(), 1.0),
+        ];
+        Ok(Track::new(
+            1,
+            keys,
+            Extrapolation::Constant,
+            Extrapolation::Constant,
+        ))
     }
 
     /// [`Animation::joint_timing`]'s track, with the two speeds at joint `matched` (if
@@ -200,17 +220,27 @@ impl Animation {
             Some(j) => slopes[j] = [0.5 * (slopes[j][0] + slopes[j][1]); 2],
             None => {}
         }
-        let keys: Vec<Key> = (0..=m)
+        // (time, fraction of the length, slope arriving, slope leaving) at each joint.
+        let mut points: Vec<Moment> = (0..=m)
             .map(|j| {
-                let dt_in = if j > 0 { times[j] - times[j - 1] } else { 0.0 };
-                let dt_out = if j < m { times[j + 1] - times[j] } else { 0.0 };
-                let [a, b] = slopes[j];
                 let fraction = if j == m {
                     1.0
                 } else {
                     arc.distance_at(path.segments(), j, 0.0) / len
                 };
-                Key::scalar(times[j], fraction).with_handles(HandleMode::Free {
+                (times[j], fraction, slopes[j][0], slopes[j][1])
+            })
+            .collect();
+        if matched.is_none() {
+            points = self.refined(&points, len);
+        }
+        let n = points.len();
+        let keys: Vec<Key> = (0..n)
+            .map(|k| {
+                let (t, v, a, b) = points[k];
+                let dt_in = if k > 0 { t - points[k - 1].0 } else { 0.0 };
+                let dt_out = if k + 1 < n { points[k + 1].0 - t } else { 0.0 };
+                Key::scalar(t, v).with_handles(HandleMode::Free {
                     in_handle: Handle::scalar(-dt_in / 3.0, -a * dt_in / 3.0),
                     out_handle: Handle::scalar(dt_out / 3.0, b * dt_out / 3.0),
                 })
@@ -222,6 +252,62 @@ impl Animation {
             Extrapolation::Constant,
             Extrapolation::Constant,
         ))
+    }
+
+    /// The joints' moments with moments added between them wherever the cubic Hermite of
+    /// two neighbours' fractions and slopes strays from the motion's own progress by more
+    /// than [`TIMING_TOLERANCE`] at a quarter, a half or three quarters of their stretch:
+    /// the stretch is halved there (at most [`TIMING_HALVINGS`] times), the new moment at
+    /// the motion's progress and speed. Hermite's error falls 16-fold a halving where the
+    /// progress is smooth, so few are added (none where a stretch is already a cubic).
+    fn refined(&self, joints: &[Moment], len: f64) -> Vec<Moment> {
+        let d = self.duration();
+        let progress = |t: f64| self.distance_at(t.min(d * (1.0 - 1e-12))) / len;
+        let slope = |t: f64| {
+            let (_, _, speeds) = self.sides(&self.moment(t, None));
+            speeds.map(|v| v / len)
+        };
+        let hermite = |p: &Moment, q: &Moment, t: f64| {
+            let h = q.0 - p.0;
+            let x = (t - p.0) / h;
+            let (x2, x3) = (x * x, x * x * x);
+            p.1 * (2.0 * x3 - 3.0 * x2 + 1.0)
+                + h * p.3 * (x3 - 2.0 * x2 + x)
+                + q.1 * (-2.0 * x3 + 3.0 * x2)
+                + h * q.2 * (x3 - x2)
+        };
+        fn halve(
+            p: Moment,
+            q: Moment,
+            depth: u32,
+            out: &mut Vec<Moment>,
+            f: &dyn Fn(&Moment, &Moment) -> Option<Moment>,
+        ) {
+            if out.len() < crate::track::MAX_KEYS && depth < TIMING_HALVINGS {
+                if let Some(mid) = f(&p, &q) {
+                    halve(p, mid, depth + 1, out, f);
+                    halve(mid, q, depth + 1, out, f);
+                    return;
+                }
+            }
+            out.push(q);
+        }
+        // The moment halving `p`..`q`, or None when the cubic follows the motion there.
+        let split = |p: &Moment, q: &Moment| -> Option<Moment> {
+            let h = q.0 - p.0;
+            let strays = [0.25, 0.5, 0.75].iter().any(|&f| {
+                let t = p.0 + f * h;
+                (hermite(p, q, t) - progress(t)).abs() > TIMING_TOLERANCE
+            });
+            let t = p.0 + 0.5 * h;
+            let [a, b] = slope(t);
+            strays.then_some((t, progress(t), a, b))
+        };
+        let mut out = vec![joints[0]];
+        for w in joints.windows(2) {
+            halve(w[0], w[1], 0, &mut out, &split);
+        }
+        out
     }
 
     /// The moment `time`, at joint `joint` if one, at the timing track's key there if one.
@@ -341,6 +427,18 @@ pub enum MatchVelocityError {
     },
 }
 
+/// A moment of a timing: its time, the fraction of the length travelled, and the slopes
+/// (fractions per second) arriving and leaving.
+type Moment = (f64, f64, f64, f64);
+
+/// [`Animation::joint_timing`]'s track of joints follows the motion's progress to this
+/// fraction of the path's length where it is checked: 1e-4 (a fifth of a pixel on a
+/// 2,000-pixel path).
+pub const TIMING_TOLERANCE: f64 = 1e-4;
+
+/// A stretch between joints is halved at most this often for [`TIMING_TOLERANCE`].
+pub const TIMING_HALVINGS: u32 = 10;
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -431,11 +529,20 @@ mod tests {
         let arc = a.path().arc_table();
         let times = a.joint_times();
         let keys = timing.keys();
-        assert_eq!(keys.len(), 4);
-        for (j, k) in keys.iter().enumerate() {
-            assert!((k.time - times[j]).abs() < 1e-12, "{j}");
+        // Every joint is a key, at its time and its fraction of the length; keys between
+        // them where the cubic of two joints would stray.
+        for (j, &t) in times.iter().enumerate() {
+            let k = keys.iter().find(|k| (k.time - t).abs() < 1e-12).expect("a key at each joint");
             let s = if j == 3 { len } else { arc.distance_at(a.path().segments(), j, 0.0) };
             assert!((k.value[0] - s / len).abs() < 1e-12, "{j}");
+        }
+        assert!(keys.len() > 4 && keys.len() < 40, "{} keys", keys.len());
+        // The track follows the motion's progress within the tolerance (checked at three
+        // points a piece; twice that between them, for the fourth-order error's shape).
+        for k in 0..3000 {
+            let t = 3.0 * k as f64 / 3000.0;
+            let e = (timing.value_at(t)[0] - a.distance_at(t) / len).abs();
+            assert!(e <= 2.0 * TIMING_TOLERANCE, "at {t}: {e}");
         }
         // Played in place of the keyed timing: the same joints at the same times, and the
         // same speeds on both sides of them (the motion's own, to the arc table's accuracy).
@@ -454,6 +561,27 @@ mod tests {
         }
         // A timing track already given is the answer.
         assert_eq!(b.joint_timing().unwrap(), timing);
+    }
+
+    #[test]
+    fn at_constant_speed_the_joint_timing_is_the_ease_itself() {
+        for ease in [r#""linear""#, r#""bounce-out""#, r#""elastic-out""#, r#"{"steps": 6}"#] {
+            let json = format!(
+                r#"{{"path": {{"kind": "catmull-rom", "points": [[0, 0], [100, 80], [200, 0], [300, 60]], "closed": true}},
+                    "duration": 3, "speed": "constant", "ease": {ease}}}"#
+            );
+            let a = anim(&json);
+            let timing = a.joint_timing().unwrap();
+            assert_eq!(timing.keys().len(), 2, "{ease}");
+            let mut spec = AnimationSpec::from_data(Data::from_json(&json).unwrap()).unwrap();
+            spec.timing = Some(crate::spec::track::TrackSpec { track: timing, scalar: true });
+            let b = Animation::new(&spec).unwrap();
+            for k in 0..=300 {
+                let t = 3.0 * k as f64 / 300.0;
+                let (p, q) = (a.position_at(t), b.position_at(t));
+                assert!((p - q).length() < 1e-9, "{ease} at {t}: {p} {q}");
+            }
+        }
     }
 }
 

@@ -38,6 +38,17 @@ pub const TO_TRACKS_TOLERANCE: f64 = 1e-6; // its text is in ToTracksError's mes
 pub const MAX_HALVINGS: u32 = 36;
 
 
+/// No two keys of a made track are closer than this share of their times (ten times a
+/// track spec's least gap, `spec::track::MIN_GAP`, so that `trackData` reads back through
+/// `new Track`): a break time closer to the one before is dropped, and a piece this narrow
+/// is not halved.
+pub const MIN_PIECE: f64 = 1e-11;
+
+/// Whether `b` lies far enough after `a` to be a key of its own ([`MIN_PIECE`]).
+fn apart(a: f64, b: f64) -> bool {
+    b - a > MIN_PIECE * a.abs().max(b.abs())
+}
+
 /// Every stretch between joints is halved at least this often (into 4 pieces) before a
 /// piece's checks may end it: so that a feature narrower than the stretch (an ease that
 /// turns back near its end) falls between checks less easily.
@@ -250,12 +261,16 @@ impl Animation {
                 steps[j - 1]
             };
             let t = t.max(0.0).min(d);
-            if t > times[times.len() - 1] {
+            if apart(times[times.len() - 1], t) {
                 times.push(t);
             }
         }
-        // The duration is positive, so there are at least two.
-        if d > times[times.len() - 1] {
+        // The duration is positive, so there are at least two; a break a hair before it
+        // gives way to it.
+        let last = times.len() - 1;
+        if last > 0 && !apart(times[last], d) {
+            times[last] = d;
+        } else if d > times[last] {
             times.push(d);
         }
         times
@@ -349,11 +364,12 @@ impl<F: Fn(f64) -> Vec<f64>> Fitting<'_, F> {
             let got = fit.eval(f);
             (0..want.len()).any(|j| (got[j] - want[j]).abs() > CHECK_SHARE * self.tolerance[j])
         });
-        if (!strays && depth >= MIN_HALVINGS) || depth == MAX_HALVINGS {
+        let m = a + 0.5 * h;
+        let narrowest = !apart(a, m) || !apart(m, b);
+        if (!strays && depth >= MIN_HALVINGS) || depth == MAX_HALVINGS || narrowest {
             self.pieces.push((b, fit));
             return;
         }
-        let m = a + 0.5 * h;
         let [v0, v1, v2, v3] = values;
         let [c1, c2, c3] = checks;
         self.piece(a, m, [v0, c1, v1, c2.clone()], depth + 1);
@@ -554,6 +570,28 @@ mod tests {
             let jumps: Vec<f64> = (1..n).map(|k| k as f64 / n as f64).collect();
             let d = channel_difference(&a, &b, 9_973, &jumps, 1e-9);
             assert!(d <= TO_TRACKS_TOLERANCE * 2.0, "steps({n}): {d}");
+            // Its keys read back as a spec's: none closer than MIN_PIECE (a joint found a
+            // rounding from a jump once gave two keys 2.8e-14 s apart).
+            for (_, _, t) in b.track_channels() {
+                for w in t.keys().windows(2) {
+                    let gap = crate::spec::track::MIN_GAP * w[1].time.abs();
+                    assert!(w[1].time - w[0].time >= gap, "steps({n}): keys at {} and {}", w[0].time, w[1].time);
+                }
+            }
+        }
+        // The page's case: a closed centripetal loop at keyed speed, steps(6) and steps(100).
+        for n in [6, 100] {
+            let pts = [(170.0, 300.0), (330.0, 120.0), (560.0, 170.0), (800.0, 110.0), (780.0, 440.0), (480.0, 480.0), (300.0, 420.0)];
+            let options = crate::curve::CatmullRom { alpha: 0.5, tension: 0.0 };
+            let path = Curve::catmull_rom(&pts.map(|(x, y)| DVec3::new(x, y, 0.0)), options, true);
+            let timing = Timing { ease: Ease::Steps(n), ..Timing::new(6.0) };
+            let b = with_values(path, timing, &[1.0, 1.3, 1.0, 1.6, 1.0, 0.8, 1.0]).to_tracks().unwrap();
+            for (_, _, t) in b.track_channels() {
+                for w in t.keys().windows(2) {
+                    let gap = crate::spec::track::MIN_GAP * w[1].time.abs();
+                    assert!(w[1].time - w[0].time >= gap, "steps({n}): keys at {} and {}", w[0].time, w[1].time);
+                }
+            }
         }
         // A spring not settled by the end, on an open path: it turns back after its first
         // arrival, between the checks of one stretch.

@@ -534,12 +534,13 @@ test("trackData: an animation's tracks as data that Track reads back; the timing
   for (const x of [0.1, 0.7, 1.3, 1.9]) assert.equal(t.valueAt(x), a.channelsAt(x).scale);
   t.free();
   // The timing as it plays: a key at each joint's time, at its fraction of the length, with
-  // the motion's speeds on both sides.
+  // the motion's speeds on both sides, and keys between where a cubic would stray.
   const timing = a.trackData("timing");
   const times = a.jointTimes();
-  assert.deepEqual(timing.keys.map((k) => k.time), [0, times[1], 2]);
+  const keyTimes = timing.keys.map((k) => k.time);
+  assert.ok([0, times[1], 2].every((t) => keyTimes.includes(t)), JSON.stringify(keyTimes));
   assert.equal(timing.keys[0].value, 0);
-  assert.equal(timing.keys[2].value, 1);
+  assert.equal(timing.keys.at(-1).value, 1);
   assert.ok(timing.keys.every((k) => k.handles === "free" && !Object.is(k.in[0], -0)));
   const timed = new Animation({ path: PATH3, duration: 2, timing });
   for (const x of times) {

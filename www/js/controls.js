@@ -215,11 +215,14 @@ export class Controls {
     $("orient").checked = s.orient === "path";
     const i = store.selected;
     $("key-fields").disabled = i < 0;
-    $("key-angle").disabled = !!s.tracks?.rotation;
-    $("key-scale").disabled = !!s.tracks?.scale;
+    for (const [id, name] of [["key-angle", "rotation"], ["key-scale", "scale"]]) {
+      $(id).disabled = !!s.tracks?.[name];
+      $(id).placeholder = s.tracks?.[name] ? `a ${name} track: in the graph` : "";
+    }
     if (i >= 0) {
-      $("key-angle").value = ((s.keys[i].angle * 180) / Math.PI).toFixed(1);
-      $("key-scale").value = String(s.keys[i].scale);
+      // A track keys it in time instead: the field is blank, not the key's unused value.
+      $("key-angle").value = s.tracks?.rotation ? "" : ((s.keys[i].angle * 180) / Math.PI).toFixed(1);
+      $("key-scale").value = s.tracks?.scale ? "" : String(s.keys[i].scale);
       $("key-joint").value = s.keys[i].joint ?? "free";
       $("key-x").value = String(Number(s.keys[i].x.toFixed(2)));
       $("key-y").value = String(Number(s.keys[i].y.toFixed(2)));
@@ -231,7 +234,7 @@ export class Controls {
 }
 
 /** Show `value` in a select: a value it does not offer is added as an option, `label`. */
-function choose(select, value, label) {
+export function choose(select, value, label) {
   if (![...select.options].some((o) => o.value === value)) {
     const o = document.createElement("option");
     o.value = value;

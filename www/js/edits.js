@@ -1,6 +1,6 @@
 // Edits of a scene: each takes a scene and returns a new one, leaving the old untouched
 // (the undo history keeps it). Geometry that needs the curve asks the core.
-import { segmentCount, minKeys, pathSpec, straightHandles } from "./scene.js";
+import { segmentCount, minKeys, pathSpec, straightHandles, keepJoint, keepJointsAt, longerHandle } from "./scene.js";
 
 const clone = (scene) => structuredClone(scene);
 
@@ -44,43 +44,13 @@ export function moveHandle(scene, segment, which, x, y) {
   return next;
 }
 
-/** Key `j`'s two Bézier handles as [segment, which] pairs: its in and out (null at an end). */
-function jointHandles(scene, j) {
-  const n = scene.keys.length;
-  const m = scene.handles.length;
-  const out = j < m ? [j, 0] : null;
-  const before = scene.closed ? (j + n - 1) % n : j - 1;
-  const inn = before >= 0 && before < m ? [before, 1] : null;
-  return { in: inn, out };
-}
-
-/**
- * Bring key `j`'s other handle into its joint mode, `lead` ("in" or "out") the one that
- * stays: mirrored, the point reflected through the key; aligned, turned opposite with its
- * length kept. In place, on a scene already cloned.
- */
-function keepJoint(scene, j, lead) {
-  const mode = scene.keys[j].joint ?? "free";
-  const h = jointHandles(scene, j);
-  if (mode === "free" || !h.in || !h.out) return;
-  const [ls, lw] = h[lead];
-  const [os, ow] = h[lead === "in" ? "out" : "in"];
-  const k = scene.keys[j];
-  const [px, py] = scene.handles[ls][lw];
-  const [qx, qy] = scene.handles[os][ow];
-  const [dx, dy] = [px - k.x, py - k.y];
-  const d = Math.hypot(dx, dy);
-  if (d === 0) return; // a handle on its key has no direction to oppose
-  const len = mode === "mirrored" ? d : Math.hypot(qx - k.x, qy - k.y);
-  scene.handles[os][ow] = [k.x - (dx / d) * len, k.y - (dy / d) * len];
-}
-
-/** Key `j` of a Bézier scene with joint mode `mode`; its in handle follows its out one. */
+/** Key `j` of a Bézier scene with joint mode `mode`; its shorter handle follows the longer
+ *  (so that a handle dragged onto its key is pulled out again by a mirrored or aligned mode). */
 export function setJoint(scene, j, mode) {
   const next = clone(scene);
   if (mode === "free") delete next.keys[j].joint;
   else next.keys[j].joint = mode;
-  keepJoint(next, j, jointHandles(next, j).out ? "out" : "in");
+  keepJoint(next, j, longerHandle(next, j));
   return next;
 }
 
@@ -147,12 +117,15 @@ export function appendKey(scene, x, y, core) {
   next.keys.push(key);
   if (next.kind === "hermite") next.tangents.push([...next.tangents[next.tangents.length - 1]]);
   if (next.kind === "bezier") {
+    const j = next.keys.length - 2; // the key before the new one
     if (next.closed) {
       // The closing segment now runs last → new → first.
       next.handles[next.handles.length - 1] = straightHandles(last, key, core);
       next.handles.push(straightHandles(key, next.keys[0], core));
+      keepJointsAt(next, [[j, "in"], [0, "out"]]);
     } else {
       next.handles.push(straightHandles(last, key, core));
+      keepJointsAt(next, [[j, "in"]]);
     }
   }
   next.keyTimes = null;

@@ -10,6 +10,7 @@
 import { setup } from "./plots.js";
 import { phase } from "./timeline.js";
 import * as tracks from "./tracks.js";
+import { choose } from "./controls.js";
 
 const M = { left: 52, right: 10, top: 10, bottom: 22 };
 const HIT = 8; // screen pixels
@@ -43,7 +44,9 @@ export class Graph {
     this.cache = new Map(); // name -> { source, data, track, resolved }
     this.gesture = null;
     this.box = null;
-    for (const [label, value] of [["bezier", "bezier"], ["linear", "linear"], ["hold", "hold"], ...store.core.easeNames().map((n) => [`ease: ${n}`, n])]) {
+    // (The ease "linear" is the linear interpolation, offered once.)
+    const eases = store.core.easeNames().filter((n) => n !== "linear").map((n) => [`ease: ${n}`, n]);
+    for (const [label, value] of [["bezier", "bezier"], ["linear", "linear"], ["hold", "hold"], ...eases]) {
       const o = document.createElement("option");
       o.value = JSON.stringify(value);
       o.textContent = label;
@@ -66,6 +69,7 @@ export class Graph {
       this.render();
     });
     els.compare.addEventListener("change", () => this.render());
+    els.delete.addEventListener("click", () => this.deleteSelected());
     els.fit.addEventListener("click", () => {
       this.time = null;
       this.ranges.clear();
@@ -75,10 +79,8 @@ export class Graph {
     els.handles.addEventListener("change", () => this.apply("Handles", (d, r) =>
       tracks.setHandleMode(d, r, this.keysToChange(d), els.handles.value)));
     for (const f of ["tension", "continuity", "bias"]) {
-      els[f].addEventListener("change", () => this.apply(f, (d, r) => {
-        const tcb = Object.fromEntries(["tension", "continuity", "bias"].map((g) => [g, Number(els[g].value)]));
-        return tracks.setHandleMode(d, r, this.keysToChange(d), "tcb", tcb);
-      }));
+      // The slider moved sets its own value; each key keeps its other two.
+      els[f].addEventListener("change", () => this.apply(f, (d) => tracks.setTcb(d, this.keysToChange(d), f, Number(els[f].value))));
     }
     els.match.addEventListener("click", () => this.apply("Match velocity", (d, r) => {
       const [i] = this.selection;
@@ -87,8 +89,8 @@ export class Graph {
     }));
     els.remove.addEventListener("click", () => {
       const name = this.active;
-      if (!store.scene.tracks?.[name]) return;
-      if (store.commit(tracks.withTrack(store.scene, name, null))) this.selection.clear();
+      if (!tracks.ownTrack(store.scene, name)) return;
+      if (this.commit(tracks.withTrack(store.scene, name, null))) this.selection.clear();
     });
     els.add.addEventListener("submit", (e) => {
       e.preventDefault();
@@ -98,10 +100,16 @@ export class Graph {
       }
       if (this.names().includes(name)) return this.activate(name);
       const data = tracks.trackFor(store.scene, store.animation, name);
-      if (store.commit(tracks.withTrack(store.scene, name, data))) this.activate(name);
+      if (this.commit(tracks.withTrack(store.scene, name, data))) this.activate(name);
       els.addName.value = "";
     });
-    store.on("change", () => this.render());
+    // A change the graph did not make (Undo, Redo, Reset, a file, a tour step) may give the
+    // active track other keys, or none: the selection goes.
+    this.editing = false;
+    store.on("change", (how) => {
+      if (!this.editing && how !== "drag") this.selection.clear();
+      this.render();
+    });
     this.render();
   }
 
@@ -111,8 +119,8 @@ export class Graph {
   }
 
   colorOf(name) {
-    if (COLORS[name]) return COLORS[name];
-    const own = Object.keys(this.store.scene.tracks ?? {}).filter((n) => !COLORS[n]);
+    if (Object.hasOwn(COLORS, name)) return COLORS[name];
+    const own = Object.keys(this.store.scene.tracks ?? {}).filter((n) => !Object.hasOwn(COLORS, n));
     return OTHER_COLORS[Math.max(0, own.indexOf(name)) % OTHER_COLORS.length];
   }
 
@@ -123,7 +131,7 @@ export class Graph {
    */
   entry(name) {
     const { store } = this;
-    const own = store.scene.tracks?.[name] ?? null;
+    const own = tracks.ownTrack(store.scene, name);
     const source = own ?? store.animation;
     const hit = this.cache.get(name);
     if (hit && hit.source === source) return hit;
@@ -187,7 +195,19 @@ export class Graph {
       this.render();
       return store.emit("error", new Error(`${label}: ${err.message}`));
     }
-    if (!store.commit(next)) this.render();
+    this.commit(next);
+  }
+
+  /** Commit a scene the graph made (its selection kept); false when refused. */
+  commit(next) {
+    this.editing = true;
+    try {
+      if (this.store.commit(next)) return true;
+      this.render();
+      return false;
+    } finally {
+      this.editing = false;
+    }
   }
 
   /**
@@ -195,15 +215,28 @@ export class Graph {
    * when it went there (one undoable edit), false when the scene's ease is the target.
    */
   applyEase(ease) {
-    if (this.active !== "timing" || !this.selection.size) return false;
-    this.apply("Ease", (d) => tracks.setInterpolation(d, [...this.selection], ease));
+    const timed = !!tracks.ownTrack(this.store.scene, "timing");
+    if (this.active === "timing" && this.selection.size) {
+      this.apply("Ease", (d) => tracks.setInterpolation(d, [...this.selection], ease));
+    } else if (timed) {
+      this.store.emit("error", new Error("Ease: the timing is a track, whose keys have their own interpolations: select timing keys in the graph editor to give their stretches this ease"));
+    } else return false;
     return true;
   }
 
   // --- geometry -------------------------------------------------------------------------
 
+  /** The times shown: as zoomed, else the cycle and every key of the active track. */
   timeSpan() {
-    return this.time ?? [0, this.store.scene.duration];
+    if (this.time) return this.time;
+    let [t0, t1] = [0, this.store.scene.duration];
+    try {
+      const keys = this.entry(this.active).data.keys;
+      [t0, t1] = [Math.min(t0, keys[0].time), Math.max(t1, keys.at(-1).time)];
+    } catch {
+      // a track the core cannot key shows the cycle
+    }
+    return [t0, t1];
   }
 
   /** The value range shown for `name`: as set, else fitted to the track over the cycle. */
@@ -266,8 +299,10 @@ export class Graph {
       data.keys.forEach((k, i) => {
         const r = e.resolved[i];
         const slope = ([dt, dv]) => (dt ? dv / dt : 0);
-        if (i > 0) out.push({ i, side: "in", x: a.x(k.time) - 3, y: a.y(Math.abs(slope(r.in)) * len) });
-        if (i < last) out.push({ i, side: "out", x: a.x(k.time) + 3, y: a.y(Math.abs(slope(r.out)) * len) });
+        // A side's speed is its handle's slope where its stretch is a Bézier (what a drag
+        // sets); a linear, held or eased stretch has no handle to drag.
+        if (i > 0 && interpolationName(data.keys[i - 1], data) === "bezier") out.push({ i, side: "in", x: a.x(k.time) - 3, y: a.y(Math.abs(slope(r.in)) * len) });
+        if (i < last && interpolationName(k, data) === "bezier") out.push({ i, side: "out", x: a.x(k.time) + 3, y: a.y(Math.abs(slope(r.out)) * len) });
       });
       return { keys: out, handles: [] };
     }
@@ -285,20 +320,19 @@ export class Graph {
     return { keys, handles };
   }
 
+  /** What is under (sx, sy): the nearest key or handle of the active track within reach
+   *  (a key on a tie: a handle dragged onto its key leaves the key grabbable), or null. The
+   *  other tracks are context: their buttons make them active. */
   hit(sx, sy, reach = 1) {
-    const near = (p) => Math.hypot(p.x - sx, p.y - sy) <= HIT * reach;
+    const d = (p) => Math.hypot(p.x - sx, p.y - sy);
+    let best = null;
+    const consider = (p, type) => {
+      if (d(p) <= HIT * reach && (!best || d(p) < d(best) || (d(p) === d(best) && type === "key"))) best = { type, ...p };
+    };
     const { keys, handles } = this.points();
-    const h = handles.find(near);
-    if (h) return { type: "handle", ...h };
-    const k = keys.find(near);
-    if (k) return { type: "key", ...k };
-    if (this.speed) return null;
-    for (const name of this.names()) {
-      if (name === this.active) continue;
-      const other = this.points(name).keys.find(near);
-      if (other) return { type: "other", name, ...other };
-    }
-    return null;
+    for (const k of keys) consider(k, "key");
+    for (const h of handles) consider(h, "handle");
+    return best;
   }
 
   // --- gestures -------------------------------------------------------------------------
@@ -319,11 +353,6 @@ export class Graph {
       hit = this.hit(sx, sy, e.pointerType === "touch" ? 1.5 : 1); // a finger reaches further
     } catch (err) {
       return store.emit("error", err);
-    }
-    if (hit?.type === "other") {
-      this.activate(hit.name);
-      this.selection = new Set([hit.i]);
-      hit = { ...hit, type: "key" };
     }
     if (!hit) {
       this.box = { x0: sx, y0: sy, x1: sx, y1: sy, add: e.shiftKey };
@@ -375,7 +404,7 @@ export class Graph {
       const broken = e.altKey || Math.abs(r.in[1] / r.in[0] - r.out[1] / r.out[0]) > 1e-9 * Math.abs(slope || 1);
       next = tracks.setSlopes(g.data, g.resolved, g.i, !broken || g.side === "in" ? slope : null, !broken || g.side === "out" ? slope : null);
     } else if (g.type === "key") {
-      next = tracks.moveKeys(g.data, [...this.selection], a.t(sx) - a.t(g.sx), a.v(sy) - a.v(g.sy));
+      next = tracks.moveKeys(g.data, [...this.selection], a.t(sx) - a.t(g.sx), a.v(sy) - a.v(g.sy), [0, store.scene.duration]);
     } else {
       const k = g.data.keys[g.i];
       next = tracks.setHandle(g.data, g.resolved, g.i, g.side, [a.t(sx) - k.time, a.v(sy) - k.value], e.altKey);
@@ -400,18 +429,27 @@ export class Graph {
     const g = this.gesture;
     this.gesture = null;
     if (!g || g.type === "pan") return;
-    this.store.endDrag();
+    this.editing = true; // the drag's end is the graph's own edit: its selection stays
+    try {
+      this.store.endDrag();
+    } finally {
+      this.editing = false;
+    }
     if (this.speed) this.ranges.delete("speed"); // the speed's axis fits the new timing
   }
 
   /** A double-click on the curve's time adds a key there, on the curve (the shape kept). */
   addAt(e) {
     if (this.speed) return;
-    const [sx] = this.local(e);
+    const [sx, sy] = this.local(e);
     const name = this.active;
+    if (this.hit(sx, sy)) return; // on a key or a handle: the double-click selected it
     this.apply("Add key", (d) => {
-      const time = this.axes(name).t(sx);
+      const a = this.axes(name);
+      const time = a.t(sx);
       const value = this.entry(name).track.valueAt(time);
+      // Within a pixel's reach of a key in time: that key, not a new one beside it.
+      if (d.keys.some((k) => Math.abs(a.x(k.time) - sx) < HIT)) throw new Error("a key is already at that time");
       const { index, data } = tracks.insertKey(d, time, value);
       if (index < 0) throw new Error("a key is already at that time");
       this.selection = new Set([index]);
@@ -421,15 +459,9 @@ export class Graph {
 
   key(e) {
     const name = this.active;
+    if (this.gesture || this.box) return e.preventDefault(); // the gesture first
     if (e.key === "Delete" || e.key === "Backspace") {
-      if (!this.selection.size) return;
-      const least = tracks.leastKeys(name);
-      this.apply("Delete keys", (d) => {
-        const next = tracks.deleteKeys(d, [...this.selection], least);
-        if (!next) throw new Error(`the ${tracks.channelOf(name).label} track keeps at least ${least} key${least > 1 ? "s" : ""}`);
-        this.selection.clear();
-        return next;
-      });
+      this.deleteSelected();
     } else if (e.key === "Escape") {
       this.selection.clear();
       this.render();
@@ -440,16 +472,34 @@ export class Graph {
     e.preventDefault();
   }
 
+  /** The selected keys removed, one undoable edit; refused (and said) when that would leave
+   *  the track fewer keys than it keeps. */
+  deleteSelected() {
+    const name = this.active;
+    if (!this.selection.size || this.gesture) return;
+    const least = tracks.leastKeys(name);
+    this.apply("Delete keys", (d) => {
+      const next = tracks.deleteKeys(d, [...this.selection], least);
+      if (!next) throw new Error(`the ${tracks.channelOf(name).label} track keeps at least ${least} key${least > 1 ? "s" : ""}; select fewer`);
+      this.selection.clear();
+      return next;
+    });
+  }
+
   /** Ctrl+wheel zooms time about the pointer (with Shift: the values), as the stage's does. */
   wheel(e) {
     if (!e.ctrlKey && !e.metaKey) return;
     e.preventDefault();
     const [sx, sy] = this.local(e);
-    const f = Math.exp(Math.max(-1, Math.min(1, e.deltaY / 300)));
+    // Shift+wheel arrives as a horizontal scroll in some browsers: either delta zooms.
+    const f = Math.exp(Math.max(-1, Math.min(1, (e.deltaY || e.deltaX) / 300)));
     if (e.shiftKey) {
       const a = this.axes(this.active);
       const v = a.v(sy);
-      this.ranges.set(this.speed ? "speed" : this.active, [v + (a.v0 - v) * f, v + (a.v1 - v) * f]);
+      // From a millionth to a million times the channel's least span.
+      const least = this.speed ? 1 : tracks.channelOf(this.active).span;
+      const g = Math.min(Math.max(f, (1e-6 * least) / (a.v1 - a.v0)), (1e6 * least) / (a.v1 - a.v0));
+      this.ranges.set(this.speed ? "speed" : this.active, [v + (a.v0 - v) * g, v + (a.v1 - v) * g]);
     } else {
       const [t0, t1] = this.timeSpan();
       const t = this.axes(this.active).t(sx);
@@ -465,7 +515,10 @@ export class Graph {
   render() {
     const { els, store } = this;
     const names = this.names();
-    if (!names.includes(this.active)) this.active = "timing";
+    if (!names.includes(this.active)) {
+      this.active = "timing";
+      this.selection.clear();
+    }
     const box = els.channels;
     const want = names.join("|");
     if (box.dataset.names !== want) {
@@ -484,26 +537,33 @@ export class Graph {
     }
     for (const b of box.children) {
       b.setAttribute("aria-pressed", String(b.dataset.channel === this.active));
-      b.classList.toggle("own", !!store.scene.tracks?.[b.dataset.channel]);
+      b.classList.toggle("own", !!tracks.ownTrack(store.scene, b.dataset.channel));
     }
     let e = null;
     try {
       e = this.entry(this.active);
     } catch (err) {
-      els.readout.textContent = `${tracks.channelOf(this.active).label}: ${err.message}`;
+      // The core's message names its field (timing: …), a channel's its keys.
+      els.readout.textContent = err.message.startsWith(`${this.active}:`) ? err.message : `${tracks.channelOf(this.active).label}: ${err.message}`;
     }
     if (!e) return;
     for (const i of this.selection) if (i >= e.data.keys.length) this.selection.delete(i);
     const chosen = this.keysToChange(e.data).map((i) => e.data.keys[i]);
     const same = (f) => (chosen.every((k) => f(k) === f(chosen[0])) ? f(chosen[0]) : "");
-    els.interpolation.value = same((k) => JSON.stringify(interpolationOf(k, e.data)));
+    const interpolation = same((k) => JSON.stringify(interpolationOf(k, e.data)));
+    if (interpolation) choose(els.interpolation, interpolation, `ease: ${interpolation}`);
+    else els.interpolation.value = ""; // keys of different interpolations
     const mode = same((k) => k.handles ?? e.data.handles ?? "auto-clamped");
     els.handles.value = mode;
     els.tcb.hidden = mode !== "tcb";
     if (mode === "tcb") for (const f of ["tension", "continuity", "bias"]) els[f].value = String(same((k) => k[f] ?? 0) || 0);
     const [only] = this.selection;
-    els.match.disabled = !(this.active === "timing" && this.selection.size === 1 && only > 0 && only < e.data.keys.length - 1);
+    const bezierAround = only > 0 && only < e.data.keys.length - 1 &&
+      interpolationName(e.data.keys[only - 1], e.data) === "bezier" && interpolationName(e.data.keys[only], e.data) === "bezier";
+    els.match.disabled = !(this.active === "timing" && this.selection.size === 1 && bezierAround);
+    els.match.title = "The same speed on both sides of the selected timing key (between two Bézier stretches)";
     els.remove.disabled = !e.own;
+    els.delete.disabled = !this.selection.size;
     els.remove.textContent = this.active === "timing" ? "Use speed and ease" : this.active === "rotation" || this.active === "scale" ? "Use the keys' values" : "Remove track";
     const c = tracks.channelOf(this.active);
     // What each compared handle mode gives: its largest overshoot and its weakest continuity
@@ -515,12 +575,16 @@ export class Graph {
       els.legend.textContent = e.compare.map((g, k) =>
         `${g.mode} ${DASH_NAMES[k]}: overshoot ${g.overshoot > 0 ? `${(g.overshoot * c.factor).toPrecision(2)}${unit}` : "none"}, ${g.weakest} at its weakest key`).join(" · ");
     }
-    const where = `${c.label}${e.own ? "" : " (as it plays now: the first edit makes it a track of its own)"}`;
+    const made = this.active === "timing" && !e.own && store.scene.speed === "keyed"
+      ? " (dashed: as it plays now; solid: the track its joints' keys make, which the first edit makes the scene's own)"
+      : " (as it plays now: the first edit makes it a track of its own)";
+    const where = `${c.label}${e.own ? "" : made}`;
+    const n = e.data.keys.length;
     if (this.selection.size === 1) {
       const k = e.data.keys[only];
-      els.readout.textContent = `${where} — key ${only + 1} of ${e.data.keys.length}: ${k.time.toFixed(3)} s, ${(k.value * c.factor).toFixed(2)} ${c.unit}`;
+      els.readout.textContent = `${where} — key ${only + 1} of ${n}: ${k.time.toFixed(3)} s, ${tracks.withUnit(k.value, this.active)}`;
     } else {
-      els.readout.textContent = `${where} — ${e.data.keys.length} keys, ${this.selection.size} selected`;
+      els.readout.textContent = `${where} — ${n} key${n === 1 ? "" : "s"}, ${this.selection.size} selected`;
     }
   }
 
@@ -535,12 +599,21 @@ export class Graph {
     const a = this.axes(this.active);
     this.grid(ctx, a, colors);
     const count = Math.max(2, Math.min(2000, Math.round((w - M.left - M.right) / 2)));
-    // The other tracks, faint, each on its own value range.
+    // Curves, keys and marks stay inside the plot (the axes' labels are outside it).
+    ctx.save();
+    ctx.beginPath();
+    ctx.rect(M.left, M.top, w - M.left - M.right, h - M.top - M.bottom);
+    ctx.clip();
+    // The other tracks, faint, each on its own value range, with their keys.
     if (!this.speed) {
       for (const name of names) {
         if (name === this.active) continue;
         try {
           this.curve(ctx, name, count, 0.35);
+          ctx.globalAlpha = 0.45;
+          ctx.strokeStyle = this.colorOf(name);
+          for (const k of this.points(name).keys) ctx.strokeRect(k.x - 3, k.y - 3, 6, 6);
+          ctx.globalAlpha = 1;
         } catch {
           // a track the core cannot key now (a steps timing) is simply not drawn faint
         }
@@ -553,6 +626,7 @@ export class Graph {
       this.overshoot(ctx, a, colors);
     }
     this.keys(ctx, colors);
+    ctx.restore();
     // The playhead, at the time within the cycle.
     ctx.strokeStyle = colors.fg;
     ctx.globalAlpha = 0.6;
@@ -581,7 +655,9 @@ export class Graph {
       ctx.globalAlpha = 0.12;
       vertical(ctx, a.x(t), h);
       ctx.globalAlpha = 0.75;
-      ctx.fillText(`${label(t, ts)} s`, a.x(t), h - M.bottom + 4);
+      const text = `${label(t, ts)} s`;
+      const half = ctx.measureText(text).width / 2;
+      ctx.fillText(text, Math.min(Math.max(a.x(t), half + 2), w - half - 2), h - M.bottom + 4);
     }
     const c = this.speed ? { unit: "px/s", factor: 1 } : tracks.channelOf(this.active);
     const vs = tickStep((a.v1 - a.v0) * c.factor, Math.max(2, (h - M.bottom) / 40)) / c.factor;
@@ -613,16 +689,27 @@ export class Graph {
     const a = this.axes(name);
     const { track, own } = this.entry(name);
     const { store } = this;
-    let values;
-    if (name === "timing" && !own) {
+    const values = track.sample(a.t0, a.t1, count);
+    if (name === "timing" && !own && alpha === 1) {
+      // The timing as it plays now, dashed, under the track its keys make (solid), where the
+      // two differ (keyed speed between joints): the first edit plays the solid one.
       const len = store.animation.pathLength || 1;
       const d = store.scene.duration;
-      values = Array.from({ length: count }, (_, i) => {
+      ctx.beginPath();
+      for (let i = 0; i < count; i++) {
         const t = a.t0 + ((a.t1 - a.t0) * i) / (count - 1);
         // (the cycle's end itself, not the next cycle's start a repeat would give)
-        return store.animation.distanceAt(Math.min(Math.max(t, 0), d * (1 - 1e-12))) / len;
-      });
-    } else values = track.sample(a.t0, a.t1, count);
+        const y = a.y(store.animation.distanceAt(Math.min(Math.max(t, 0), d * (1 - 1e-12))) / len);
+        i ? ctx.lineTo(a.x(t), Math.max(-1e4, Math.min(1e4, y))) : ctx.moveTo(a.x(t), y);
+      }
+      ctx.strokeStyle = this.colorOf(name);
+      ctx.globalAlpha = 0.6;
+      ctx.setLineDash([5, 4]);
+      ctx.lineWidth = 1.5;
+      ctx.stroke();
+      ctx.setLineDash([]);
+      ctx.globalAlpha = 1;
+    }
     ctx.beginPath();
     for (let i = 0; i < count; i++) {
       const x = a.x(a.t0 + ((a.t1 - a.t0) * i) / (count - 1));

@@ -122,7 +122,7 @@ async function boot() {
     canvas: $("graph"), channels: g("channels"), speed: g("speed"), compare: g("compare"), fit: g("fit"),
     interpolation: g("interpolation"), handles: g("handles"), tcb: g("tcb"),
     tension: g("tension"), continuity: g("continuity"), bias: g("bias"),
-    match: g("match"), remove: g("remove"), add: g("add"), addName: g("add-name"), readout: g("readout"), legend: g("legend"),
+    match: g("match"), delete: g("delete"), remove: g("remove"), add: g("add"), addName: g("add-name"), readout: g("readout"), legend: g("legend"),
   });
   controls.easeTarget = (ease) => app.graph.applyEase(ease);
   const zoom = bindZoom(store, view, { fit: $("zoom-fit"), board: $("zoom-board"), zoomIn: $("zoom-in"), zoomOut: $("zoom-out") },
@@ -150,7 +150,7 @@ async function boot() {
     app.graph.show(step?.graph ?? {});
     opened(); // a tour step, or the scene Leave brings back
   }, (scene) => {
-    const message = commitDisplacing(scene, "Started the tour.");
+    const message = commitDisplacing(scene, "Started the tour.", "tour");
     if (message) report(viaLeave(message), false);
     return message !== null;
   });
@@ -222,11 +222,11 @@ async function boot() {
    * one is saved over it (the autosave does it, and saves nothing over it while the recovery
    * slot refuses it). The message to give, or null when the commit was refused.
    */
-  const commitDisplacing = (scene, opened) => {
+  const commitDisplacing = (scene, opened, reason = "link") => {
     const before = storage.savedText();
     const displaces = before !== null && JSON.stringify(scene) !== JSON.stringify(store.scene);
     const guard = autosave.guard;
-    if (displaces) autosave.protect(before, "link");
+    if (displaces) autosave.protect(before, reason);
     if (!store.commit(scene)) {
       autosave.guard = guard;
       return null;
@@ -410,7 +410,11 @@ function bindRecovery(store, autosave, validate, report, arrive) {
     const r = storage.recovery();
     button.hidden = dismiss.hidden = !r;
     if (!r) return;
-    const labels = { link: "Recover the scene from before the link", "other tab": "Recover the scene another tab saved" };
+    const labels = {
+      link: "Recover the scene from before the link",
+      tour: "Recover the scene from before the tour",
+      "other tab": "Recover the scene another tab saved",
+    };
     button.textContent = readable(r) ? labels[r.reason] ?? "Recover the saved scene" : "Download the unreadable saved scene";
   };
   button.addEventListener("click", () => {

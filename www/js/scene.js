@@ -305,7 +305,10 @@ export function withClosed(scene, closed, core) {
     return next;
   }
   next.handles = [...scene.handles, straightHandles(keys[keys.length - 1], keys[0], core)];
-  return next;
+  // The seam's two keys keep their joint modes: each one's new handle follows its old one.
+  next.keys = structuredClone(scene.keys);
+  next.handles = structuredClone(next.handles);
+  return keepJointsAt(next, [[keys.length - 1, "in"], [0, "out"]]);
 }
 
 /** Handles for a straight Bézier segment from key p to key q: the core's linear segment. */
@@ -325,4 +328,53 @@ export function minKeys(scene) {
   let n = 1;
   while (pointsFor(scene, n) < countRule(scene).minPoints) n++;
   return scene.kind === "bezier" && scene.closed ? Math.max(n, 2) : n;
+}
+
+/** Key `j`'s two Bézier handles as [segment, which] pairs: its in and out (null at an end). */
+function jointHandles(scene, j) {
+  const n = scene.keys.length;
+  const m = scene.handles.length;
+  const out = j < m ? [j, 0] : null;
+  const before = scene.closed ? (j + n - 1) % n : j - 1;
+  const inn = before >= 0 && before < m ? [before, 1] : null;
+  return { in: inn, out };
+}
+
+/**
+ * Bring key `j`'s other handle into its joint mode, `lead` ("in" or "out") the one that
+ * stays: mirrored, the point reflected through the key; aligned, turned opposite with its
+ * length kept. In place, on a scene already cloned.
+ */
+export function keepJoint(scene, j, lead) {
+  const mode = scene.keys[j].joint ?? "free";
+  const h = jointHandles(scene, j);
+  if (mode === "free" || !h.in || !h.out) return;
+  const [ls, lw] = h[lead];
+  const [os, ow] = h[lead === "in" ? "out" : "in"];
+  const k = scene.keys[j];
+  const [px, py] = scene.handles[ls][lw];
+  const [qx, qy] = scene.handles[os][ow];
+  const [dx, dy] = [px - k.x, py - k.y];
+  const d = Math.hypot(dx, dy);
+  if (d === 0) return; // a handle on its key has no direction to oppose
+  const len = mode === "mirrored" ? d : Math.hypot(qx - k.x, qy - k.y);
+  scene.handles[os][ow] = [k.x - (dx / d) * len, k.y - (dy / d) * len];
+}
+
+/** Which of key `j`'s handles ("in" or "out") is the longer (out on a tie, or at an end). */
+export function longerHandle(scene, j) {
+  const h = jointHandles(scene, j);
+  if (!h.in || !h.out) return h.out ? "out" : "in";
+  const k = scene.keys[j];
+  const len = ([s, w]) => Math.hypot(scene.handles[s][w][0] - k.x, scene.handles[s][w][1] - k.y);
+  return len(h.in) > len(h.out) ? "in" : "out";
+}
+
+/**
+ * The joint modes kept at the keys next to a segment made anew (a closed loop's seam, an
+ * appended key's segments): each such key's new handle follows its old one. In place.
+ */
+export function keepJointsAt(scene, keys) {
+  for (const [j, lead] of keys) if (scene.keys[j]?.joint) keepJoint(scene, j, lead);
+  return scene;
 }

@@ -86,7 +86,7 @@ export function load(validate) {
   }
 }
 
-/** Keep `text` where the person can get it back: `reason` is "unreadable", "link" or
+/** Keep `text` where the person can get it back: `reason` is "unreadable", "link", "tour" or
  *  "other tab" (a scene another tab saved, about to be overwritten by this one's); `at`,
  *  when it was first kept. False when storage refused it. */
 export function keepForRecovery(text, reason, at = new Date().toISOString()) {

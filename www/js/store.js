@@ -72,8 +72,10 @@ export class Store {
     return true;
   }
 
-  /** An edit the person made, undoable. */
+  /** An edit the person made, undoable; none while a drag is in progress (a key pressed
+   *  mid-gesture): the gesture's start would be recorded after it, out of order. */
   commit(next) {
+    if (this.dragStart !== null) return false;
     return this.set(next);
   }
 

@@ -161,6 +161,8 @@ export class Timeline {
       if (b.className !== cls) b.className = cls;
       const left = `${(100 * t) / d}%`;
       if (b.style.left !== left) b.style.left = left;
+      // A timing key beyond the cycle (an imported one) has no place on it.
+      b.hidden = !(t >= 0 && t <= d);
       b.disabled = fixed;
       const label = `key time ${j + 1}: ${t.toFixed(2)} s`;
       if (b.getAttribute("aria-label") !== label) b.setAttribute("aria-label", label);

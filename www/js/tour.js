@@ -114,7 +114,7 @@ export const STEPS = [
   },
   {
     title: "Timing by hand: per-key eases and holds",
-    text: "The timing is a track in the graph editor below the stage: the fraction of the path travelled against time. Each key says how to get to the next: eased in and out, held (the object waits, then jumps: the motion is not even continuous there), bouncing in, or straight. Select a key in the graph and pick its interpolation, or pick an ease in the gallery for the selected keys.",
+    text: "The timing is a track in the graph editor below the stage: the fraction of the path travelled against time. Each key says how to get to the next: eased in and out, held (the object waits, then jumps: the motion is not even continuous there), bouncing out, or straight. Select a key in the graph and pick its interpolation, or pick an ease in the gallery for the selected keys.",
     scene: scene({
       kind: "catmull-rom",
       alpha: 0.5,

@@ -16,7 +16,18 @@ export const CHANNELS = {
 };
 
 /** A channel's description; one the playground does not know is a plain number. */
-export const channelOf = (name) => CHANNELS[name] ?? { label: name, unit: "", factor: 1, span: 1 };
+export const channelOf = (name) => (Object.hasOwn(CHANNELS, name) ? CHANNELS[name] : { label: name, unit: "", factor: 1, span: 1 });
+
+/** The scene's own track `name`, or null (never an inherited property: a channel may be
+ *  called "constructor"). */
+export const ownTrack = (scene, name) => (scene.tracks && Object.hasOwn(scene.tracks, name) ? scene.tracks[name] : null);
+
+/** A value with its unit as the graph writes it: "42 %", "27.8°", "1.2×", "0.5". */
+export function withUnit(v, name, digits = 2) {
+  const c = channelOf(name);
+  const x = (v * c.factor).toFixed(digits);
+  return c.unit === "" ? x : c.unit.startsWith("%") ? `${x} %` : `${x}${c.unit}`;
+}
 
 /** The least gap between two keys' times, in seconds: what a drag keeps between them. */
 export const KEY_GAP = 1e-3;
@@ -42,7 +53,7 @@ export function withTrack(scene, name, data) {
  * error when the timing cannot be keyed (a steps ease).
  */
 export function trackFor(scene, animation, name) {
-  const own = scene.tracks?.[name];
+  const own = ownTrack(scene, name);
   if (own) return own;
   if (name === "timing" || name === "rotation" || name === "scale") {
     const data = animation.trackData(name);
@@ -57,9 +68,11 @@ const sides = (resolved, i) => [[...resolved[i].in], [...resolved[i].out]];
 
 /**
  * Move the keys `indices` of `data` by `dt` in time and `dv` in value, each kept at least
- * KEY_GAP from its unmoved neighbours (the moved ones keep their order and spacing).
+ * KEY_GAP from its unmoved neighbours (the moved ones keep their order and spacing) and,
+ * when `within` = [t0, t1] is given, inside it (the cycle: a key beyond it would only
+ * shape the extrapolation, out of sight).
  */
-export function moveKeys(data, indices, dt, dv) {
+export function moveKeys(data, indices, dt, dv, within = null) {
   const next = clone(data);
   const keys = next.keys;
   const moved = new Set(indices);
@@ -75,6 +88,11 @@ export function moveKeys(data, indices, dt, dv) {
     const last = i + 1 === b;
     if (first && a >= 0) lo = Math.max(lo, keys[a].time + KEY_GAP - keys[i].time);
     if (last && b < keys.length) hi = Math.min(hi, keys[b].time - KEY_GAP - keys[i].time);
+  }
+  if (within) {
+    const times = [...moved].map((i) => keys[i].time);
+    lo = Math.max(lo, Math.min(0, within[0] - Math.min(...times)));
+    hi = Math.min(hi, Math.max(0, within[1] - Math.max(...times)));
   }
   const shift = Math.min(Math.max(dt, lo), hi);
   for (const i of moved) {
@@ -96,8 +114,10 @@ export function setHandle(data, resolved, i, side, [dt, dv], broken) {
   const next = clone(data);
   const k = next.keys[i];
   const [hin, hout] = sides(resolved, i);
+  // A handle keeps a length in time: dragged onto its key (or past it), it lies flat at
+  // the least length rather than keep a value offset that would make the slope huge.
   const min = KEY_GAP / 3;
-  const h = side === "in" ? [Math.min(dt, -min), dv] : [Math.max(dt, min), dv];
+  const h = side === "in" ? (dt <= -min ? [dt, dv] : [-min, 0]) : dt >= min ? [dt, dv] : [min, 0];
   const free = broken || k.handles === "free";
   let other = side === "in" ? hout : hin;
   if (!free) {
@@ -142,6 +162,21 @@ export function setHandleMode(data, resolved, indices, mode, tcb = { tension: 0,
     k.handles = mode;
     if (mode === "free" || mode === "aligned") [k.in, k.out] = sides(resolved, i);
     if (mode === "tcb") Object.assign(k, tcb);
+  }
+  return next;
+}
+
+/** The keys `indices` as tcb keys with `field` (tension, continuity or bias) set to
+ *  `value`, each keeping its other two (0 for a key that was not tcb). */
+export function setTcb(data, indices, field, value) {
+  const next = clone(data);
+  for (const i of indices) {
+    const k = next.keys[i];
+    const was = k.handles === "tcb" || (k.handles === undefined && data.handles === "tcb");
+    const tcb = { tension: 0, continuity: 0, bias: 0 };
+    if (was) for (const f of Object.keys(tcb)) tcb[f] = k[f] ?? 0;
+    for (const f of ["in", "out"]) delete k[f];
+    Object.assign(k, tcb, { handles: "tcb", [field]: value });
   }
   return next;
 }
@@ -192,23 +227,17 @@ export function deleteKeys(data, indices, least = 1) {
 export const leastKeys = (name) => (name === "timing" ? 2 : 1);
 
 /**
- * The timing through (`time`, `value`): the key at that time moved to `value`, or a new
- * monotone key there. The value stays between the neighbouring keys' (the object never goes
- * back for it): what dragging an in-between along the path does.
+ * The timing through (`time`, `value`), monotone: what dragging an in-between along the path
+ * does. The key at that moment (or a new monotone one) gets the value; keys between it and
+ * where it went that would make the object go back are dropped (the first and the last
+ * key stay, and bound the value).
  */
 export function throughMoment(data, time, value) {
-  const keys = data.keys;
-  const at = keys.findIndex((k) => Math.abs(k.time - time) < KEY_GAP);
-  const i = at >= 0 ? at : keys.findIndex((k) => k.time > time);
-  const before = keys[(at >= 0 ? at : i < 0 ? keys.length : i) - 1];
-  const after = at >= 0 ? keys[at + 1] : i < 0 ? undefined : keys[i];
-  const lo = Math.min(before?.value ?? -Infinity, after?.value ?? Infinity);
-  const hi = Math.max(before?.value ?? -Infinity, after?.value ?? Infinity);
-  const v = Math.min(Math.max(value, before && after ? lo : -Infinity), before && after ? hi : Infinity);
-  if (at >= 0) {
-    const next = clone(data);
-    next.keys[at].value = v;
-    return next;
-  }
-  return insertKey(data, time, v, "monotone").data;
+  const rest = data.keys.filter((k) => Math.abs(k.time - time) >= KEY_GAP);
+  const [first, last] = [rest[0], rest.at(-1)];
+  const inside = first && last && first.time < time && time < last.time;
+  const v = inside ? Math.min(Math.max(value, Math.min(first.value, last.value)), Math.max(first.value, last.value)) : value;
+  const up = !inside || last.value >= first.value;
+  const keys = rest.filter((k) => k === first || k === last || (k.time < time ? (up ? k.value <= v : k.value >= v) : (up ? k.value >= v : k.value <= v)));
+  return insertKey({ ...data, keys }, time, v, "monotone").data;
 }
