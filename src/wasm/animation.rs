@@ -299,14 +299,7 @@ impl JsAnimation {
             Err(MatchVelocityError::NoLength) => {
                 return refuse("the path has no length: there is no speed to match".into());
             }
-            Err(MatchVelocityError::SameMoment { joint: j }) => {
-                let rule = format!(
-                    "the motion passes joint {j} no later than joint {} (a steps ease, a stop, \
-                     or a joint never reached): no timing can key it",
-                    j - 1
-                );
-                return refuse(rule);
-            }
+            Err(MatchVelocityError::SameMoment { joint: j }) => return refuse(same_moment(j)),
         };
         let timing = super::track::track_data(&track, true);
         let o = Object::new();
@@ -318,9 +311,9 @@ impl JsAnimation {
     }
 
     /// One of the animation's tracks as spec data (`new Track(data)` reads it back): `"timing"`
-    /// (the timing track, or one made from the speed and ease with a key at each joint:
-    /// the same joint times and speeds on both sides, cubic between), `"rotation"` (2D
-    /// angles given as a track, or made one by `toTracks`), or a channel given as a track.
+    /// (the timing track, or the one `Animation::joint_timing` makes of the speed and
+    /// ease), `"rotation"` (2D angles given as a track, or made one by `toTracks`), or a
+    /// channel given as a track.
     #[wasm_bindgen(js_name = trackData, unchecked_return_type = "TrackSpec")]
     pub fn track_data(
         &self,
@@ -332,12 +325,7 @@ impl JsAnimation {
             "timing" => match a.joint_timing() {
                 Ok(t) => return Ok(super::track::track_data(&t, true)),
                 Err(MatchVelocityError::SameMoment { joint: j }) => {
-                    let rule = format!(
-                        "the motion passes joint {j} no later than joint {} (a steps ease, a stop, \
-                         or a joint never reached): no timing track can key it",
-                        j - 1
-                    );
-                    return Err(err(SpecError::new("timing", rule)));
+                    return Err(err(SpecError::new("timing", same_moment(j))));
                 }
                 Err(_) => {
                     return Err(err(SpecError::new(
@@ -380,4 +368,13 @@ impl JsAnimation {
         }
         super::track::web_animation(out, self.inner.css_timing())
     }
+}
+
+/// Why no timing track keys a motion that passes joint `j` no later than joint `j − 1`.
+fn same_moment(j: usize) -> String {
+    format!(
+        "the motion passes joint {j} no later than joint {} (a steps ease, a stop, or a joint \
+         never reached): no timing track can key it",
+        j - 1
+    )
 }

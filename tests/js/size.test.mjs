@@ -14,15 +14,16 @@
 // the glTF scale track sampler beside them; 143.0 KB with a scalar track's packed sampling
 // and sampleView (issue 16's speed); 150.6 KB with Animation.toTracks (its fitting, the
 // clone of an animation: 5 KB) and Curve.segmentBasis (issue 17's T·M·G); 151.0 KB after the
-// review fixes (orientation at vanishing speed, unwrapped CSS angles). Issue 18 is where
-// this comes back down.
+// review fixes (orientation at vanishing speed, unwrapped CSS angles); 152.6 KB with
+// Animation.trackData (a track written back as data, the timing made of the motion with its
+// refinement between joints: issue 17's graph editor). Issue 18 is where this comes back down.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, readdirSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 
 const GOAL = 40 * 1024;
-const BUDGET = 151.5 * 1024;
+const BUDGET = 153 * 1024;
 
 const pkg = new URL("../../www/pkg/", import.meta.url);
 const files = readdirSync(pkg, { recursive: true })

@@ -16,6 +16,8 @@ const M = { left: 52, right: 10, top: 10, bottom: 22 };
 const HIT = 8; // screen pixels
 const COLORS = { timing: "#2458d6", rotation: "#d08a00", scale: "#1f8a4c", opacity: "#8a3ccf" };
 const OTHER_COLORS = ["#c93a24", "#0f8b9b", "#9b6a0f", "#b0407a"];
+/** A faint track with more keys than this is drawn without them (they would be a smear). */
+const FAINT_KEYS = 300;
 /** An overshoot smaller than this share of the track's span is rounding, not marked. */
 const OVERSHOOT_SHOWN = 1e-6;
 
@@ -135,6 +137,10 @@ export class Graph {
     const source = own ?? store.animation;
     const hit = this.cache.get(name);
     if (hit && hit.source === source) return hit;
+    // While the stage is dragged (not the graph), a track made of the motion is not made
+    // again at every step (for a 1,000-key path that is 20 ms a track): it follows at the
+    // drag's end. The dashed timing, the motion itself, follows live.
+    if (hit && !own && !hit.own && store.dragStart !== null && !this.gesture) return hit;
     hit?.free();
     const data = tracks.trackFor(store.scene, store.animation, name);
     const track = new store.core.Track(data);
@@ -610,9 +616,10 @@ export class Graph {
         if (name === this.active) continue;
         try {
           this.curve(ctx, name, count, 0.35);
+          const keys = this.points(name).keys;
           ctx.globalAlpha = 0.45;
           ctx.strokeStyle = this.colorOf(name);
-          for (const k of this.points(name).keys) ctx.strokeRect(k.x - 3, k.y - 3, 6, 6);
+          if (keys.length <= FAINT_KEYS) for (const k of keys) ctx.strokeRect(k.x - 3, k.y - 3, 6, 6);
           ctx.globalAlpha = 1;
         } catch {
           // a track the core cannot key now (a steps timing) is simply not drawn faint
