@@ -67,7 +67,7 @@ export class Graph {
     els.speed.addEventListener("change", () => {
       this.speed = els.speed.checked;
       if (this.speed) this.activate("timing");
-      this.fitValues();
+      this.ranges.clear();
       this.render();
     });
     els.compare.addEventListener("change", () => this.render());
@@ -77,7 +77,7 @@ export class Graph {
       this.ranges.clear();
     });
     els.interpolation.addEventListener("change", () => this.apply("Interpolation", (d) =>
-      tracks.setInterpolation(d, this.keysToChange(d), parse(els.interpolation.value))));
+      tracks.setInterpolation(d, this.keysToChange(d), JSON.parse(els.interpolation.value))));
     els.handles.addEventListener("change", () => this.apply("Handles", (d, r) =>
       tracks.setHandleMode(d, r, this.keysToChange(d), els.handles.value)));
     for (const f of ["tension", "continuity", "bias"]) {
@@ -269,10 +269,6 @@ export class Graph {
     const r = [0, (hi || 1) * 1.15];
     this.ranges.set("speed", r);
     return r;
-  }
-
-  fitValues() {
-    this.ranges.clear();
   }
 
   /** Screen mapping for `name`'s value axis and the shared time axis. */
@@ -867,4 +863,3 @@ function interpolationName(k, data) {
   return typeof i === "string" && tracks.INTERPOLATIONS.includes(i) ? i : "ease";
 }
 
-const parse = (v) => JSON.parse(v);

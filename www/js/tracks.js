@@ -153,15 +153,15 @@ export function setSlopes(data, resolved, i, inSlope, outSlope) {
 }
 
 /** The keys `indices` with the handle mode `mode`; free and aligned take the handles as the
- *  core found them, tcb starts at 0, 0, 0. */
-export function setHandleMode(data, resolved, indices, mode, tcb = { tension: 0, continuity: 0, bias: 0 }) {
+ *  core found them, tcb starts at 0, 0, 0 (its sliders: `setTcb`). */
+export function setHandleMode(data, resolved, indices, mode) {
   const next = clone(data);
   for (const i of indices) {
     const k = next.keys[i];
     for (const f of ["in", "out", "tension", "continuity", "bias"]) delete k[f];
     k.handles = mode;
     if (mode === "free" || mode === "aligned") [k.in, k.out] = sides(resolved, i);
-    if (mode === "tcb") Object.assign(k, tcb);
+    if (mode === "tcb") Object.assign(k, { tension: 0, continuity: 0, bias: 0 });
   }
   return next;
 }
