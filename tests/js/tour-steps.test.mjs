@@ -144,3 +144,26 @@ test("auto against auto-clamped: auto overshoots its keys, auto-clamped on every
   assert.equal(await over(), 0);
   assert.deepEqual(p.errors, []);
 });
+
+test("the twist: the rotation track turns the long way round; the keys' own angles take the shorter arc", async () => {
+  const p = await step("Bad things: the twist");
+  const turn = () => p.evaluate(() => {
+    const a = window.inbetween.store.animation;
+    // The angle turned over the first stretch, sampled finely (the object's own angle).
+    let total = 0;
+    let prev = a.stateAt(0)[2];
+    for (let i = 1; i <= 200; i++) {
+      const now = a.stateAt((2 * i) / 200)[2];
+      total += now - prev;
+      prev = now;
+    }
+    return (total * 180) / Math.PI;
+  });
+  const long = await turn();
+  assert.ok(Math.abs(long - 340) < 1e-6, `the track turns ${long}°`);
+  assert.equal(await p.evaluate(() => window.inbetween.graph.active), "rotation");
+  await p.click("#graph-remove"); // Use the keys' values
+  const short = await turn();
+  assert.ok(Math.abs(short + 20) < 1, `per key: ${short}°`);
+  assert.deepEqual(p.errors, []);
+});

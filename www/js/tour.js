@@ -171,6 +171,28 @@ export const STEPS = [
     overlays: [],
     graph: { active: "scale" },
   },
+  {
+    title: "Bad things: the twist",
+    text: "Interpolating rotations naively turns the long way round. The keys here go from 10° to 350°: per key, the playground takes the shorter arc (20°, through 0°), but this rotation track interpolates the raw numbers, so the object spins 340° the other way on the first stretch, then wobbles back. In 3D the same happens when quaternions are interpolated component by component: the view below the plots shows it (naive lerp flips where slerp and the quaternion spline turn smoothly). Choose Use the keys' values in the graph to go back to the shorter arcs.",
+    scene: scene({
+      kind: "catmull-rom",
+      alpha: 0.5,
+      orient: "fixed",
+      keys: row([300, 300, 300, 300], 180, 200).map((k, i) => ({ ...k, angle: [10, 350, 10, 350][i] * (Math.PI / 180) })),
+      tracks: {
+        rotation: {
+          keys: [
+            { time: 0, value: (10 * Math.PI) / 180, interpolation: "linear" },
+            { time: 2, value: (350 * Math.PI) / 180, interpolation: "linear" },
+            { time: 4, value: (10 * Math.PI) / 180, interpolation: "linear" },
+            { time: 6, value: (350 * Math.PI) / 180 },
+          ],
+        },
+      },
+    }),
+    overlays: ["onion"],
+    graph: { active: "rotation" },
+  },
 ];
 
 /** The step index a `#tour=N` address names (N counted from 1), `NaN` for a step that is
