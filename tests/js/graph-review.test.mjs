@@ -195,3 +195,24 @@ test("review: the ease gallery with a timing track and no timing keys selected s
   assert.match(await p.textContent("#status"), /timing is a track/);
   assert.deepEqual(p.errors, []);
 });
+
+test("review 2: Shift+A selects all too; a selection of different handle modes shows (mixed) and applies nothing", async () => {
+  const p = await fresh();
+  await drag(p, await at(p, 3), [10, -10]); // the timing is a track now
+  await p.evaluate(() => {
+    const { store } = window.inbetween;
+    const t = structuredClone(store.scene.tracks.timing);
+    t.keys[2] = { time: t.keys[2].time, value: t.keys[2].value, handles: "monotone" };
+    store.commit({ ...store.scene, tracks: { timing: t } });
+  });
+  await p.focus("#graph");
+  await p.keyboard.press("Shift+A");
+  const n = (await scene(p)).tracks.timing.keys.length;
+  assert.equal(await p.evaluate(() => window.inbetween.graph.selection.size), n);
+  assert.equal(await p.inputValue("#graph-handles"), "");
+  assert.equal(await p.evaluate(() => document.getElementById("graph-handles").selectedOptions[0].textContent), "(mixed)");
+  const before = await scene(p);
+  await p.selectOption("#graph-handles", "");
+  assert.deepEqual(await scene(p), before);
+  assert.deepEqual(p.errors, []);
+});

@@ -76,9 +76,10 @@ export class Graph {
       this.time = null;
       this.ranges.clear();
     });
-    els.interpolation.addEventListener("change", () => this.apply("Interpolation", (d) =>
+    // ("" is the "(mixed)" a selection of different keys shows: nothing to apply.)
+    els.interpolation.addEventListener("change", () => els.interpolation.value && this.apply("Interpolation", (d) =>
       tracks.setInterpolation(d, this.keysToChange(d), JSON.parse(els.interpolation.value))));
-    els.handles.addEventListener("change", () => this.apply("Handles", (d, r) =>
+    els.handles.addEventListener("change", () => els.handles.value && this.apply("Handles", (d, r) =>
       tracks.setHandleMode(d, r, this.keysToChange(d), els.handles.value)));
     for (const f of ["tension", "continuity", "bias"]) {
       // The slider moved sets its own value; each key keeps its other two.
@@ -467,7 +468,7 @@ export class Graph {
     } else if (e.key === "Escape") {
       this.selection.clear();
       this.render();
-    } else if (e.key === "a" && !e.ctrlKey && !e.metaKey) {
+    } else if (e.key.toLowerCase() === "a" && !e.ctrlKey && !e.metaKey) {
       this.selection = new Set(this.entry(name).data.keys.map((_, i) => i));
       this.render();
     } else return;
@@ -553,10 +554,10 @@ export class Graph {
     const chosen = this.keysToChange(e.data).map((i) => e.data.keys[i]);
     const same = (f) => (chosen.every((k) => f(k) === f(chosen[0])) ? f(chosen[0]) : "");
     const interpolation = same((k) => JSON.stringify(interpolationOf(k, e.data)));
-    if (interpolation) choose(els.interpolation, interpolation, `ease: ${interpolation}`);
-    else els.interpolation.value = ""; // keys of different interpolations
+    // Keys of different interpolations (or handle modes) show "(mixed)".
+    choose(els.interpolation, interpolation, interpolation ? `ease: ${interpolation}` : "(mixed)");
     const mode = same((k) => k.handles ?? e.data.handles ?? "auto-clamped");
-    els.handles.value = mode;
+    choose(els.handles, mode, "(mixed)");
     els.tcb.hidden = mode !== "tcb";
     if (mode === "tcb") for (const f of ["tension", "continuity", "bias"]) els[f].value = String(same((k) => k[f] ?? 0) || 0);
     const [only] = this.selection;
@@ -674,7 +675,12 @@ export class Graph {
       ctx.lineTo(w - M.right, y);
       ctx.stroke();
       ctx.globalAlpha = 0.75;
-      ctx.fillText(`${label(v * c.factor, vs * c.factor)}${c.unit.startsWith("%") ? "%" : c.unit === "°" ? "°" : ""}`, M.left - 4, y);
+      const unit = c.unit.startsWith("%") ? "%" : c.unit === "°" ? "°" : "";
+      const text = `${label(v * c.factor, vs * c.factor)}${unit}`;
+      // Too wide for the margin (zoomed far in or out): written inside the plot instead.
+      const wide = ctx.measureText(text).width > M.left - 6;
+      ctx.textAlign = wide ? "left" : "right";
+      ctx.fillText(text, wide ? M.left + 3 : M.left - 4, y);
     }
     ctx.textAlign = "left";
     ctx.textBaseline = "top";
