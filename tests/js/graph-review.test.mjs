@@ -216,3 +216,18 @@ test("review 2: Shift+A selects all too; a selection of different handle modes s
   assert.deepEqual(await scene(p), before);
   assert.deepEqual(p.errors, []);
 });
+
+test("review 2: Escape during a graph drag calls it off; nothing is recorded", async () => {
+  const p = await fresh();
+  await p.mouse.move(...(await at(p, 3)));
+  await p.mouse.down();
+  const [x, y] = await at(p, 3);
+  await p.mouse.move(x + 20, y - 30);
+  assert.ok((await scene(p)).tracks, "mid-drag, the timing is a track");
+  await p.keyboard.press("Escape");
+  await p.mouse.move(x + 40, y - 40);
+  await p.mouse.up();
+  assert.equal((await scene(p)).tracks, null);
+  assert.equal(await p.evaluate(() => window.inbetween.store.history.past.length), 0);
+  assert.deepEqual(p.errors, []);
+});

@@ -462,6 +462,12 @@ export class Graph {
 
   key(e) {
     const name = this.active;
+    if (e.key === "Escape" && this.gesture && this.gesture.type !== "pan") {
+      // Escape calls the drag off: the track as it was before it, nothing recorded.
+      this.gesture = null;
+      this.store.cancelDrag();
+      return e.preventDefault();
+    }
     if (this.gesture || this.box) return e.preventDefault(); // the gesture first
     if (e.key === "Delete" || e.key === "Backspace") {
       this.deleteSelected();
