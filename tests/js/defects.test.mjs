@@ -517,6 +517,35 @@ test("defect 5: one 256 KB limit, enforced where written: every export and autos
 
 // 6
 
+test("defect 6, a plot: a plot that cannot draw says so on its own canvas while the stage and the other plots go on", async () => {
+  const p = await fresh();
+  await p.evaluate(() => (window.inbetween.plots.error = "forced: this plot cannot draw"));
+  await frames(p, 3);
+  const r = await p.evaluate(async () => {
+    const app = window.inbetween;
+    const f0 = app.frames;
+    const t0 = app.object.time;
+    await new Promise((done) => setTimeout(done, 300));
+    return { errors: app.drawErrors, frames: app.frames - f0, moved: app.object.time !== t0 };
+  });
+  // Each plot reports it; nothing else fails.
+  const message = "forced: this plot cannot draw";
+  assert.deepEqual(r.errors, { "blending functions plot": message, "motion plot": message, "ease plot": message });
+  assert.ok(r.frames > 5 && r.moved, `the frame loop and the object go on (${JSON.stringify(r)})`);
+  assert.equal(r.errors.stage, undefined);
+  // The message is on the plot's canvas: its pixels are not blank.
+  const inked = await p.evaluate(() => {
+    const c = document.getElementById("plot-blend");
+    const d = c.getContext("2d").getImageData(0, 0, c.width, Math.min(c.height, 30)).data;
+    let n = 0;
+    for (let i = 3; i < d.length; i += 4) n += d[i] > 0;
+    return n;
+  });
+  assert.ok(inked > 20, `the message is drawn on the plot (${inked} pixels)`);
+  await shot(p, "defect-6-plot");
+  await p.context().close();
+});
+
 test("defect 6: the frame loop survives a throwing part, reports it in drawErrors and on the stage", async () => {
   const p = await fresh({ init: recorder });
   const objectTime = () => p.evaluate(() => window.inbetween.object?.time);
@@ -864,6 +893,17 @@ test("defect 12: switching kinds keeps the curve exactly (toBezier before = afte
   const c1 = await bezierOf(p);
   const d2 = relDiff(c0, c1);
   assert.ok(d2 < 1e-9, `centripetal Catmull-Rom → Bézier must keep the shape: toBezier differs by ${d2.toExponential(2)}`);
+
+  // A B-spline → Bézier and → Hermite: its keys move to its joints, the curve stays (a
+  // B-spline is C2, so Hermite's tangents are exact too).
+  for (const to of ["bezier", "hermite"]) {
+    await p.click("#reset");
+    await p.selectOption("#kind", "bspline");
+    const b = await bezierOf(p);
+    await p.selectOption("#kind", to);
+    const d3 = relDiff(b, await bezierOf(p));
+    assert.ok(d3 < 1e-9, `B-spline → ${to} must keep the curve: toBezier differs by ${d3.toExponential(2)}`);
+  }
   assert.deepEqual(p.uncaught, []);
   await p.context().close();
 });
@@ -1057,6 +1097,34 @@ test("defect 16: the player shows its errors inside the element, readably", asyn
   assert.ok(shownQ && e2.visible, `without its wasm the player must say so inside the element, not stay blank (${JSON.stringify(e2)})`);
   assert.match(e2.text, /^inbetween could not start: /);
   await q.context().close();
+
+  // The package's JS glue cannot load (no pkg/ next to the page), in a player page and in
+  // the embed: the element still says why, inside itself.
+  for (const [page, id] of [["players.html", "a"], ["embed.html", "player"]]) {
+    const g = await playerPage(page, {
+      routes: [["**/pkg/**", (route) => route.fulfill({ status: 404, contentType: "text/plain", body: "not found" })]],
+    });
+    const shown = await waitPlayerError(g, id);
+    const e = await playerError(g, id);
+    assert.ok(shown && e.visible, `${page} without pkg/: the player must say so, not stay blank (${JSON.stringify(e)})`);
+    assert.match(e.text, /^inbetween could not start: /);
+    await g.context().close();
+  }
+
+  // A host page whose CSP forbids compiling wasm (no 'wasm-unsafe-eval').
+  const strict = `<!doctype html><meta charset="utf-8"><title>strict</title>
+<meta http-equiv="Content-Security-Policy" content="default-src 'self'; script-src 'self'">
+<script type="module" src="js/player.js"></script>
+<inbetween-player id="s" scene="scenes/loop.json"></inbetween-player>`;
+  const c = await playerPage("strict.html", {
+    routes: [[(u) => u.pathname === "/strict.html", (route) => route.fulfill({ contentType: "text/html", body: strict })]],
+  });
+  const shownC = await waitPlayerError(c, "s");
+  const e4 = await playerError(c, "s");
+  await shot(c, "defect-16-strict-csp");
+  assert.ok(shownC && e4.visible, `under a CSP without 'wasm-unsafe-eval' the player says so (${JSON.stringify(e4)})`);
+  assert.match(e4.text, /^inbetween could not start: /);
+  await c.context().close();
 
   // A broken embed hash.
   const r = await playerPage("embed.html#scene=garbage");

@@ -1,14 +1,16 @@
 // embed.html#scene=…?controls=…: one scene for an <iframe>, sized to it, with the controls
 // its author allows (`?controls=play,scrub,kind`; default play,scrub).
+// Everything but the element is imported when used: a package that cannot load is then said
+// inside the player (player.js), not a module graph that never runs.
 import "./player.js";
-import { sceneFromHash } from "./storage.js";
-import { toDocument } from "./scene.js";
-import { loadCore } from "./core.js";
 
 const player = document.getElementById("player");
 const params = new URLSearchParams(location.search);
 if (params.has("controls")) player.setAttribute("controls", params.get("controls"));
 try {
+  const [{ sceneFromHash }, { toDocument }, { loadCore }] = await Promise.all([
+    import("./storage.js"), import("./scene.js"), import("./core.js"),
+  ]);
   const core = await loadCore();
   let scene = null;
   try {
