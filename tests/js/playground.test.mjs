@@ -5,6 +5,7 @@ import { writeFileSync, mkdtempSync } from "node:fs";
 import { tmpdir } from "node:os";
 import { join } from "node:path";
 import { open, page, shot, screen, scene, freshPage, dragCost, waitFrames } from "./browser.mjs";
+import { STEPS } from "../../www/js/tour.js";
 
 let env;
 before(async () => (env = await open()));
@@ -499,7 +500,7 @@ test("the tour: Leave brings back the scene from before it, and each step has a 
   // A step that is not one changes nothing and says so.
   await p.evaluate(() => (location.hash = "#tour=99"));
   await p.waitForFunction(() => document.getElementById("status").textContent.includes("tour step"));
-  assert.equal(await p.textContent("#status"), "The link's tour step (99) is not one of 1 to 13; the scene you had is unchanged.");
+  assert.equal(await p.textContent("#status"), `The link's tour step (99) is not one of 1 to ${STEPS.length}; the scene you had is unchanged.`);
   assert.deepEqual(await scene(p), mine);
   assert.deepEqual(p.errors, []);
   await p.context().close();
