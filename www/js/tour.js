@@ -8,6 +8,9 @@ const row = (ys, x0 = 140, dx = 150) => ys.map((y, i) => key(x0 + i * dx, y));
 /** Scene fields over the default scene. */
 const scene = (over) => ({ ...defaultScene(), closed: false, orient: "path", loop: "repeat", ...over });
 
+/** The path the timing steps share: a centripetal Catmull-Rom wave of five keys. */
+const WAVE = { kind: "catmull-rom", alpha: 0.5, keys: row([420, 200, 400, 180, 380], 160, 160) };
+
 export const STEPS = [
   {
     title: "Linear in-betweens",
@@ -116,9 +119,7 @@ export const STEPS = [
     title: "Timing by hand: per-key eases and holds",
     text: "The timing is a track in the graph editor below the stage: the fraction of the path travelled against time. Each key says how to get to the next: eased in and out, held (the object waits, then jumps: the motion is not even continuous there), bouncing out, or straight. Select a key in the graph and pick its interpolation, or pick an ease in the gallery for the selected keys.",
     scene: scene({
-      kind: "catmull-rom",
-      alpha: 0.5,
-      keys: row([420, 200, 400, 180, 380], 160, 160),
+      ...WAVE,
       tracks: {
         timing: {
           keys: [
@@ -138,9 +139,7 @@ export const STEPS = [
     title: "The speed graph",
     text: "The graph editor shows the timing's slope as the speed along the path (Speed graph ticked). Drag a key's square up or down: the speed on both sides of that key changes, and with it how far apart the in-betweens are. Alt-drag one side to change it alone. Spacing is timing: close in-betweens are slow, far ones fast. With the onion skin on you can also drag one in-between along the path.",
     scene: scene({
-      kind: "catmull-rom",
-      alpha: 0.5,
-      keys: row([420, 200, 400, 180, 380], 160, 160),
+      ...WAVE,
       tracks: {
         timing: {
           keys: [
@@ -158,9 +157,7 @@ export const STEPS = [
     title: "Auto-clamped against auto",
     text: "The scale here is a track whose handles are found from the keys. With auto (Bessel's slope from both neighbours) the key at 2 s, on a flat between two equal values and a rise, gets a slope: the curve dips below 1 before it and overshoots 2 after the next key, marked with the amount. Select all the keys (A in the graph) and choose auto-clamped: a key at a flat or an extreme gets slope 0 and nothing overshoots. Monotone (PCHIP) does the same by other means.",
     scene: scene({
-      kind: "catmull-rom",
-      alpha: 0.5,
-      keys: row([420, 200, 400, 180, 380], 160, 160),
+      ...WAVE,
       tracks: {
         scale: {
           handles: "auto",
