@@ -10,6 +10,12 @@
 // method here first checks, in JS, that `this` is a live object of its class, and throws an
 // Error naming `this` otherwise; `free()` of a freed object does nothing.
 //
+// `__wbg_ptr` itself is an ordinary property anyone can write (`c.__wbg_ptr = 8`), and
+// `instanceof` can be fooled (`Object.setPrototypeOf(animation, Curve.prototype)`). So the
+// pointer wasm receives comes from a module-private WeakMap, set where the glue creates an
+// object and deleted where it frees one, holding the class with the pointer: `__wbg_ptr` is
+// left for wasm-bindgen's own bookkeeping and read by nothing that reaches wasm.
+//
 // The glue is wasm-bindgen's, at the version Cargo.lock pins (=0.2.130): each pattern must
 // match as many times as expected, or the build fails here rather than ship an unguarded
 // method.
@@ -19,13 +25,25 @@ const file = process.argv[2];
 let js = readFileSync(file, "utf8");
 
 const GUARD = `
+/** Each live object of the glue's classes: object → [its class, its pointer]. */
+const __wbgPtrs = new WeakMap();
 /** The pointer of \`self\`, a live \`C\`, or an Error naming \`this\`. */
 function __wbgLive(self, C, name) {
-    const ptr = self instanceof C ? self.__wbg_ptr : 0;
-    if (!ptr) throw new Error(\`this: must be \${/^[AEIOU]/.test(name) ? "an" : "a"} \${name} that has not been freed\`);
-    return ptr;
+    const entry = __wbgPtrs.get(self);
+    if (entry === undefined || entry[0] !== C) throw new Error(\`this: must be \${/^[AEIOU]/.test(name) ? "an" : "a"} \${name} that has not been freed\`);
+    return entry[1];
 }
 `;
+
+/** "a" or "an" before `name`. */
+const article = (name) => (/^[AEIOU]/.test(name) ? "an" : "a");
+
+/** Replace `pattern` in `text` exactly `count` times, or fail the build. */
+function replaceExactly(text, pattern, replacement, count, what) {
+  const found = (text.match(new RegExp(pattern.source, "g")) ?? []).length;
+  if (found !== count) throw new Error(`glue.mjs: ${what}: expected ${count}, found ${found}`);
+  return text.replace(new RegExp(pattern.source, "g"), replacement);
+}
 
 const classes = [...js.matchAll(/^export class (\w+) \{$/gm)].map((m) => ({ name: m[1], at: m.index }));
 if (classes.length === 0) throw new Error("glue.mjs: no exported class found");
@@ -35,15 +53,33 @@ for (let i = 0; i < classes.length; i++) {
   const { name, at } = classes[i];
   const end = i + 1 < classes.length ? classes[i + 1].at : js.length;
   let body = js.slice(at, end);
+  const what = `class ${name}`;
   const calls = (body.match(/wasm\.\w+\(this\.__wbg_ptr\b/g) ?? []).length;
+  if (calls === 0) throw new Error(`glue.mjs: ${what} has no method`);
   body = body.replace(/wasm\.(\w+)\(this\.__wbg_ptr\b/g, `wasm.$1(__wbgLive(this, ${name}, "${name}")`);
-  const free = /( *)free\(\) \{\n\s*const ptr = this\.__destroy_into_raw\(\);/;
-  if (calls === 0 || !free.test(body)) throw new Error(`glue.mjs: the glue of class ${name} is not as expected`);
-  body = body.replace(
-    free,
+  // Where the glue creates an object: its constructor, and `__wrap` for one wasm returns.
+  const created = /( *)(this|obj)\.__wbg_ptr = (ret\[0\]|ptr);\n/;
+  const made = (body.match(new RegExp(created.source, "g")) ?? []).length;
+  if (made < 1 || made > 2) throw new Error(`glue.mjs: ${what}: ${made} places create an object`);
+  body = body.replace(new RegExp(created.source, "g"), (m, indent, obj, ptr) => `${m}${indent}__wbgPtrs.set(${obj}, [${name}, ${ptr}]);\n`);
+  // Where it frees one: the entry goes first, so nothing can reach the freed pointer.
+  body = replaceExactly(
+    body,
+    /( *)const ptr = this\.__wbg_ptr;\n/,
+    (m, indent) => `${indent}const ptr = __wbgPtrs.get(this)[1];\n${indent}__wbgPtrs.delete(this);\n`,
+    1,
+    `${what}: __destroy_into_raw`,
+  );
+  body = replaceExactly(
+    body,
+    /( *)free\(\) \{\n\s*const ptr = this\.__destroy_into_raw\(\);/,
     (m, indent) =>
-      `${indent}free() {\n${indent}    if (!(this instanceof ${name})) throw new Error("this: must be ${/^[AEIOU]/.test(name) ? "an" : "a"} ${name}");\n` +
-      `${indent}    if (!this.__wbg_ptr) return;\n${indent}    const ptr = this.__destroy_into_raw();`,
+      `${indent}free() {\n` +
+      `${indent}    const entry = __wbgPtrs.get(this);\n` +
+      `${indent}    if (entry === undefined ? !(this instanceof ${name}) : entry[0] !== ${name}) throw new Error("this: must be ${article(name)} ${name}");\n` +
+      `${indent}    if (entry === undefined) return;\n${indent}    const ptr = this.__destroy_into_raw();`,
+    1,
+    `${what}: free`,
   );
   out += js.slice(last, at) + body;
   last = end;

@@ -270,6 +270,34 @@ test("a getter that frees the receiver: a named Error, and the object is freed w
   works();
 });
 
+test("a forged receiver never reaches wasm: the pointer is kept where JS cannot write it", () => {
+  const c = new Curve(PATH);
+  const a = new Animation({ path: PATH, duration: 2 });
+  const at = [...c.pointAt(0.5)];
+  // An overwritten pointer is ignored: the curve answers as itself, and frees itself.
+  for (const forged of [8, 12345, -1, 2 ** 32 - 8, a.__wbg_ptr, "8", null]) {
+    c.__wbg_ptr = forged;
+    assert.deepEqual([...c.pointAt(0.5)], at, `__wbg_ptr = ${forged}`);
+  }
+  // Another class's object dressed as a Curve, or a bare object carrying a live pointer.
+  const dressed = new Animation({ path: PATH, duration: 2 });
+  Object.setPrototypeOf(dressed, Curve.prototype);
+  const copies = [dressed, Object.assign(Object.create(Curve.prototype), { __wbg_ptr: c.__wbg_ptr })];
+  Object.defineProperty(copies[1], "__wbg_ptr", { get: () => a.__wbg_ptr });
+  for (const fake of copies) assert.match(thrown(() => fake.pointAt(0.5)), /^this: must be a Curve that has not been freed$/);
+  assert.match(thrown(() => dressed.free()), /^this: must be a Curve$/);
+  copies[1].free(); // like a freed curve's: frees nothing
+  assert.deepEqual([...c.pointAt(0.5)], at, "the curve whose pointer was copied still answers");
+  assert.deepEqual([...a.stateAt(0)], [...a.stateAt(0)], "the animation was not freed as a curve");
+  c.free();
+  assert.match(thrown(() => c.pointAt(0.5)), /^this: must be a Curve that has not been freed$/);
+  c.__wbg_ptr = 8;
+  assert.match(thrown(() => c.pointAt(0.5)), /^this: must be a Curve that has not been freed$/);
+  c.free(); // a freed curve with a forged pointer frees nothing
+  a.free();
+  works();
+});
+
 test("a freed or foreign receiver is a named Error, checked in JS: calls on it cannot wear wasm down", () => {
   const dead = new Curve(PATH);
   dead.free();

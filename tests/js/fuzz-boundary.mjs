@@ -128,6 +128,20 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     dead[cls] = make(cls, 0);
     dead[cls].free();
   }
+  // Forged receivers: another class's live object dressed in this class's prototype, and bare
+  // objects of this prototype carrying a live pointer, another class's or this class's own.
+  const forged = {};
+  const dressed = [];
+  for (const [cls] of classes) {
+    const proto = core[cls].prototype;
+    const others = classes.map(([c]) => c).filter((c) => c !== cls);
+    forged[cls] = [fixtures[cls][0], ...others.map((o) => fixtures[o][0])].map((f) => Object.assign(Object.create(proto), { __wbg_ptr: f.__wbg_ptr }));
+    for (const o of others) {
+      const d = make(o, 0);
+      dressed.push([o, d]);
+      forged[cls].push(Object.setPrototypeOf(d, proto));
+    }
+  }
 
   /** The call under way: its receiver, for getters that free it or call into it. */
   const ctx = { receiver: null, hostile: false };
@@ -528,8 +542,10 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     const dim = self instanceof Curve || self instanceof Track ? self.dim : self instanceof Animation ? self.positionAt(0).length : 0;
     // Now and then a receiver that is not one: freed, of another class, or a plain object.
     const other = classes.map(([c]) => c).find((c) => c !== t.cls);
-    const foreign = self && chance(0.03) ? pick([dead[t.cls], other ? pick(fixtures[other]) : {}, { __wbg_ptr: 8 }, {}]) : null;
+    const foreign = self && chance(0.03) ? pick([dead[t.cls], other ? pick(fixtures[other]) : {}, { __wbg_ptr: 8 }, {}, ...forged[t.cls]]) : null;
     if (foreign) self = foreign;
+    // A live receiver whose `__wbg_ptr` was overwritten still answers as itself.
+    else if (self && chance(0.02)) self.__wbg_ptr = pick([0, 8, -1, 2 ** 32 - 8, "8", pick(Object.values(fixtures).flat()).__wbg_ptr]);
     ctx.receiver = self;
     stats.calls[t.name] = (stats.calls[t.name] ?? 0) + 1;
     stats.cases++;
@@ -571,6 +587,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
   const ok = works();
   for (const list of Object.values(fixtures)) for (const f of list) f.free();
   for (const d of Object.values(dead)) d.free(); // freeing twice does nothing
+  for (const [cls, d] of dressed) core[cls].prototype.free.call(d);
   if (!ok) failures.push("the module does not work after the run");
   return { ...stats, targets: targets.map((t) => t.name), memory: { before, warm, after }, failures };
 }
