@@ -97,6 +97,7 @@ pub use analysis::{Overshoot, TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE};
 pub(crate) use stretch::ease_second;
 pub use stretch::{EASE_EXTREMA_SAMPLES, TIME_ACCURACY};
 
+use crate::curve::ROUNDING_FLOOR;
 use crate::ease::{Ease, Family, Mode, MAX_STEPS};
 use crate::spring::Spring;
 use glam::DVec4;
@@ -515,6 +516,8 @@ pub struct Track {
     /// The track's slope at its first and last key, from inside (0 where infinite).
     end_slopes: [DVec4; 2],
     scale: f64,
+    /// The largest magnitude of a key or inner control value (see [`Track::resolution`]).
+    magnitude: f64,
 }
 
 /// Where a time falls: on the keys (at local time `t`, `cycles` periods away, time-reversed
@@ -653,8 +656,9 @@ impl Track {
             cycle_change,
             end_slopes,
             scale: 1.0,
+            magnitude: 0.0,
         };
-        track.scale = track.compute_scale();
+        (track.scale, track.magnitude) = track.compute_scale();
         track
     }
 
@@ -781,10 +785,25 @@ impl Track {
         self.scale
     }
 
-    fn compute_scale(&self) -> f64 {
+    /// The finest difference f64 resolves at this track's values: [`ROUNDING_FLOOR`] times
+    /// the largest magnitude of a key or inner control value, and at least the smallest
+    /// positive normal `f64`.
+    pub fn resolution(&self) -> f64 {
+        (ROUNDING_FLOOR * self.magnitude).max(f64::MIN_POSITIVE)
+    }
+
+    /// `relative · value_scale()`, floored at [`Track::resolution`]: the tolerance the
+    /// exports resample against, which a track whose values barely differ must also have.
+    pub fn relative_tolerance(&self, relative: f64) -> f64 {
+        (relative * self.scale).max(self.resolution())
+    }
+
+    /// [`Track::value_scale`] and the largest magnitude of a key or inner control value.
+    fn compute_scale(&self) -> (f64, f64) {
         let mut lo = DVec4::INFINITY;
         let mut hi = DVec4::NEG_INFINITY;
         let mut big = 0.0f64;
+        let mut magnitude = 0.0f64;
         for (i, k) in self.keys.iter().enumerate() {
             let v = DVec4::from_array(k.value);
             lo = lo.min(v);
@@ -795,19 +814,21 @@ impl Track {
                 for p in [v + self.handles[i][1].dv, b + self.handles[i + 1][0].dv] {
                     lo = lo.min(p);
                     hi = hi.max(p);
+                    magnitude = magnitude.max(p.abs().max_element());
                 }
             }
         }
         let extent = (hi - lo).to_array()[..self.dim]
             .iter()
             .fold(0.0f64, |a, &b| a.max(b));
-        if extent > 0.0 && extent.is_finite() {
+        let scale = if extent > 0.0 && extent.is_finite() {
             extent
         } else if big > 0.0 && big.is_finite() {
             big
         } else {
             1.0
-        }
+        };
+        (scale, magnitude.max(big))
     }
 
     /// Where `t` falls (see [`Place`]).

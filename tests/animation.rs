@@ -540,6 +540,32 @@ fn exports_of_a_degenerate_path_stay_small() {
     }
 }
 
+/// A track whose values differ by less than f64 resolves (1 and 1 + 1e-14, or by a
+/// subnormal) is resampled against a tolerance floored at its values' resolution, not
+/// 0.5 % of its tiny extent: the 64 pieces a resampled window always has, not 2¹⁸.
+#[test]
+fn exports_of_a_nearly_constant_track_stay_small() {
+    for (a, b) in [
+        ("1", "1.00000000000001"),
+        ("-1e90", "-1.0000000000000001e90"),
+        ("0", "1e-310"),
+    ] {
+        let keys = format!(
+            r#"{{"keys":[{{"time":-0.5,"value":{a},"interpolation":"elastic-out"}},{{"time":0.5,"value":{b}}}],"after":"cycle"}}"#
+        );
+        let spec = format!(
+            r#"{{"path":{{"kind":"linear","points":[[0,0,0],[10,0,0]]}},"duration":1,"channels":{{"opacity":{keys},"scale":{keys}}}}}"#
+        );
+        let anim = anim(&spec).unwrap();
+        let css = anim.to_css_keyframes("k").unwrap();
+        let frames = css.lines().filter(|l| l.contains("% {")).count();
+        // The path's 2 keyframes, and 65 for each channel (either is resampled).
+        assert!(frames <= 2 + 2 * 65, "{a} → {b}: {frames} CSS keyframes");
+        let gltf = anim.to_gltf().unwrap();
+        assert!(gltf.len() < 4000, "{a} → {b}: {} bytes of glTF", gltf.len());
+    }
+}
+
 /// glTF stores float32: coordinates beyond its range (±3.4e38, while paths accept ±1e100)
 /// are an error naming the path, not ±Infinity in the buffer.
 #[test]

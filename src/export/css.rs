@@ -265,11 +265,12 @@ impl Track {
     }
 
     /// Linear keyframes over `[w0, w1]`, placed by halving (at least 64 pieces, 18 deep at
-    /// most) until the chords stay within [`CSS_TRACK_TOLERANCE`] of the value scale
-    /// (checked at 16 points of each piece): for a window the keys do not fit.
+    /// most) until the chords stay within [`CSS_TRACK_TOLERANCE`] of the value scale,
+    /// floored at [`Track::resolution`] (checked at 16 points of each piece): for a window
+    /// the keys do not fit.
     fn resampled_keyframes(&self, w0: f64, w1: f64) -> Vec<CssKeyframe> {
         let v = |t: f64| value(self, t);
-        let tol = 0.9 * CSS_TRACK_TOLERANCE * self.value_scale();
+        let tol = 0.9 * self.relative_tolerance(CSS_TRACK_TOLERANCE);
         let strays = &mut |a: f64, b: f64| {
             let (va, vb) = (v(a), v(b));
             b - a > (w1 - w0) / 64.0

@@ -7,8 +7,9 @@
 //! (`Q′(0)/Δ` out of a key, `Q′(1)/Δ` into the next). Everything else is sampled for a
 //! `LINEAR` sampler at times placed by halving until the straight moves stay within
 //! [`GLTF_TOLERANCE`] of the path's size (floored at its
-//! [`crate::Curve::resolution`]). Rotations are always sampled, 32 per segment
-//! (glTF slerps between them). Numbers are f32, as glTF requires: about 6e-8 relative.
+//! [`crate::Curve::resolution`]). Rotations are always sampled, 32 per segment and at most
+//! 2²⁰ in all (glTF slerps between them). Numbers are f32, as glTF requires: about 6e-8
+//! relative.
 //!
 //! A `scale` channel that is a track of its own (a number, uniform, or 3 components) is
 //! the node's scale, with a sampler of its own (`track_sampler`): `STEP` when every
@@ -17,8 +18,8 @@
 //! every found handle), all exact (tangents the slopes per second); otherwise, or where
 //! keys lie outside the cycle or extrapolation other than constant shows in it (glTF holds
 //! a sampler's ends), sampled for `LINEAR` by halving until the straight pieces stay within
-//! [`GLTF_TOLERANCE`] of the track's value range. Other channels have no glTF target and
-//! are left out.
+//! [`GLTF_TOLERANCE`] of the track's value range, floored at its [`Track::resolution`].
+//! Other channels have no glTF target and are left out.
 
 use crate::animation::Animation;
 use crate::ease::Ease;
@@ -31,6 +32,13 @@ use std::fmt::{self, Write};
 
 /// The largest distance, relative to the path's size, of a sampled (`LINEAR`) translation.
 pub const GLTF_TOLERANCE: f64 = 1e-4;
+
+/// Rotation samples per segment of the path, evenly spaced in time.
+const ROTATION_SAMPLES_PER_SEGMENT: usize = 32;
+/// The most rotation samples in all (fewer per segment beyond 32,768 segments): 20 bytes
+/// each in the buffer; without it a path-oriented path of 700,000 points ran wasm32 out of
+/// memory.
+const MAX_ROTATION_SAMPLES: usize = 1 << 20;
 
 /// RFC 4648 base64 of `bytes`.
 fn base64(bytes: &[u8]) -> String {
@@ -168,8 +176,9 @@ impl Animation {
                 "LINEAR",
             )
         };
-        let rot_times: Vec<f64> = (0..=32 * m)
-            .map(|k| self.duration() * k as f64 / (32 * m) as f64)
+        let n = (ROTATION_SAMPLES_PER_SEGMENT * m).min(MAX_ROTATION_SAMPLES);
+        let rot_times: Vec<f64> = (0..=n)
+            .map(|k| self.duration() * k as f64 / n as f64)
             .collect();
         let rotation = self.turns(&rot_times).then(|| {
             let mut s = Vec::new();
@@ -361,7 +370,7 @@ pub(crate) fn track_sampler(track: &Track, duration: f64) -> (Vec<f64>, Vec<f64>
     let extent = (0..track.dim())
         .map(|j| range.max[j] - range.min[j])
         .fold(0.0f64, f64::max);
-    let tol = GLTF_TOLERANCE * if extent > 0.0 { extent } else { 1.0 };
+    let tol = (GLTF_TOLERANCE * extent).max(track.resolution());
     let value = |t: f64| glam::DVec3::from_array(vec3(track.value_at(t)));
     let mut times = vec![0.0];
     halve_until(
