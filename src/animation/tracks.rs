@@ -85,7 +85,7 @@ impl fmt::Display for ToTracksError {
         }
         write!(
             f,
-            " would need more than {MAX_TRACK_KEYS} track keys to stay within 1e-6 of the channel"
+            " would need more than {MAX_TRACK_KEYS} track keys (one at each joint, and more to stay within 1e-6 of the channel)"
         )
     }
 }
@@ -126,16 +126,20 @@ impl Animation {
         if sources.is_empty() {
             return Ok(out);
         }
+        // The first channel past the limit: they share their keys, so the first.
+        let too_many = || {
+            ToTracksError::TooManyKeys(match sources[0] {
+                Source::Angles => None,
+                Source::Channel(i, _) => Some(self.channels[i].name.clone()),
+            })
+        };
         let keys = if self.is_keyed() && self.ease == Ease::Linear {
+            if self.path.segment_count() >= MAX_TRACK_KEYS {
+                return Err(too_many());
+            }
             self.exact_keys(&sources)
         } else {
-            self.fitted_keys(&sources).ok_or_else(|| {
-                // The first channel past the limit: they share their keys, so the first.
-                ToTracksError::TooManyKeys(match sources[0] {
-                    Source::Angles => None,
-                    Source::Channel(i, _) => Some(self.channels[i].name.clone()),
-                })
-            })?
+            self.fitted_keys(&sources).ok_or_else(too_many)?
         };
         let c = Extrapolation::Constant;
         for (source, keys) in sources.iter().zip(keys) {
@@ -615,6 +619,28 @@ mod tests {
         let start = std::time::Instant::now();
         let _ = a.to_tracks();
         assert!(start.elapsed().as_secs_f64() < 5.0, "took {:?}", start.elapsed());
+    }
+
+    #[test]
+    fn no_track_has_more_keys_than_a_spec_may() {
+        // Keyed linear timing keys each joint: a path of MAX_TRACK_KEYS points fits, one
+        // more does not (the track could not be read back through `trackData`).
+        for (n, fits) in [(MAX_TRACK_KEYS, true), (MAX_TRACK_KEYS + 1, false)] {
+            let pts: Vec<(f64, f64)> = (0..n).map(|i| (i as f64, (i % 7) as f64)).collect();
+            let values: Vec<f64> = (0..n).map(|i| (i % 3) as f64).collect();
+            let b = with_values(line(&pts, false), Timing::new(1.0), &values).to_tracks();
+            match b {
+                Ok(b) => {
+                    assert!(fits, "{n} points made a track");
+                    let keys = b.track_channels().next().unwrap().2.keys().len();
+                    assert_eq!(keys, n);
+                }
+                Err(e) => {
+                    assert!(!fits, "{n} points: {e}");
+                    assert!(e.to_string().starts_with("channel \"c\" would need more than 131072 track keys"), "{e}");
+                }
+            }
+        }
     }
 
     #[test]

@@ -83,7 +83,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
   const { Curve, Animation, Track } = core;
   const BIG = Array.from({ length: 1 << 14 }, (_, i) => [i, (i * 7) % 13]);
   const failures = [];
-  const stats = { cases: 0, errors: 0, answers: 0, getters: 0, calls: {} };
+  const stats = { cases: 0, errors: 0, answers: 0, checked: 0, getters: 0, calls: {} };
 
   // --- The things to call, found from the package itself. ---
   const classes = Object.entries(core).filter(([, v]) => typeof v === "function" && v.prototype && typeof v.prototype.free === "function");
@@ -498,6 +498,81 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     return "";
   }
 
+  // --- Answers against an independent computation in JS. ---
+  /** A curve's Bézier form (toBezier) and its scale, computed once per curve. */
+  const bezierOf = new WeakMap();
+  function bezier(c) {
+    if (!bezierOf.has(c)) {
+      const points = c.toBezier();
+      const scale = Math.max(1, ...points.map(Math.abs));
+      bezierOf.set(c, { points, m: c.segmentCount, dim: c.dim, closed: c.closed, scale });
+    }
+    return bezierOf.get(c);
+  }
+  /** Q(u) by de Casteljau's construction on the Bézier form: u clamped or wrapped. */
+  function bezierPoint(b, u) {
+    u = b.closed ? u - Math.floor(u) : Math.min(1, Math.max(0, u));
+    const i = Math.min(Math.floor(u * b.m), b.m - 1);
+    const t = u * b.m - i;
+    const out = [];
+    for (let j = 0; j < b.dim; j++) {
+      let p = [0, 1, 2, 3].map((k) => b.points[(3 * i + k) * b.dim + j]);
+      while (p.length > 1) p = p.slice(1).map((x, k) => p[k] + (x - p[k]) * t);
+      out.push(p[0]);
+    }
+    return out;
+  }
+  const apart = (a, b) => Math.hypot(...a.map((x, j) => x - b[j]));
+  /** A point argument read without running page code: a typed array, else none. */
+  const plainPoint = (p, dim) => (ArrayBuffer.isView(p) && !(p instanceof DataView) && p.length === dim ? [...p].map(Number) : null);
+
+  /**
+   * How an answer (of the right shape) disagrees with the same quantity computed in JS from
+   * the curve's Bézier form: `pointAt` with de Casteljau's point, `sample`'s ends with the
+   * curve's ends, `nearest`'s distance with the distance to its point and with the nearest of
+   * 1,025 points along the curve, `length` with the polygons below and above it. Only for a
+   * live curve given plain arguments (a getter may have freed it, a Proxy lie on a re-read).
+   */
+  function disagrees(t, r, self, dim, args) {
+    if (ctx.hostile || !(self instanceof Curve)) return "";
+    let b;
+    try {
+      b = bezier(self);
+    } catch {
+      return ""; // freed during the call
+    }
+    const tol = 1e-12 * b.scale;
+    if (["Curve.pointAt", "Curve.sample", "Curve.length"].includes(t.name) || (t.name === "Curve.nearest" && plainPoint(args[0], dim))) stats.checked++;
+    switch (t.name) {
+      case "Curve.pointAt": {
+        const d = apart([...r], bezierPoint(b, args[0]));
+        return d <= tol ? "" : `pointAt(${args[0]}) is ${d} from de Casteljau's point`;
+      }
+      case "Curve.sample": {
+        const ends = [apart([...r.subarray(0, dim)], bezierPoint(b, 0)), apart([...r.subarray(r.length - dim)], bezierPoint(b, 1))];
+        return Math.max(...ends) <= tol ? "" : `sample's ends are ${ends} from the curve's`;
+      }
+      case "Curve.nearest": {
+        const p = plainPoint(args[0], dim);
+        if (!p) return "";
+        const big = 1e-9 * Math.max(b.scale, ...p.map(Math.abs));
+        const own = apart(bezierPoint(b, r.u), p);
+        if (Math.abs(own - r.distance) > big) return `nearest: distance ${r.distance}, but its point is ${own} away`;
+        let best = Infinity;
+        for (let k = 0; k <= 1024; k++) best = Math.min(best, apart(bezierPoint(b, k / 1024), p));
+        return r.distance <= best + big ? "" : `nearest: distance ${r.distance}, but a sampled point is ${best} away`;
+      }
+      case "Curve.length": {
+        let chords = 0;
+        let hull = 0;
+        for (let k = 0; k < 1024; k++) chords += apart(bezierPoint(b, k / 1024), bezierPoint(b, (k + 1) / 1024));
+        for (let k = 0; k + 1 < b.points.length / dim; k++) hull += apart([...b.points.subarray(k * dim, (k + 1) * dim)], [...b.points.subarray((k + 1) * dim, (k + 2) * dim)]);
+        return r >= chords - tol && r <= hull + tol ? "" : `length ${r} outside [${chords}, ${hull}], the inscribed and control polygons`;
+      }
+    }
+    return "";
+  }
+
   function named(e) {
     if (!(e instanceof Error) || e.constructor !== Error) return false;
     const m = /^([^.[:\s]+)[^:]*: \S/.exec(e.message);
@@ -565,7 +640,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
       if (!named(error)) fail(i, t, args, `threw ${error?.constructor?.name}: ${String(error?.message ?? error).slice(0, 200)}`);
     } else {
       stats.answers++;
-      const why = wrong(t, r, self, dim, args);
+      const why = wrong(t, r, self, dim, args) || disagrees(t, r, self, dim, args);
       if (why) fail(i, t, args, `answered wrongly: ${why}`);
       if (t.construct || t.name === "Animation.toTracks") r.free();
     }

@@ -19,7 +19,7 @@ const SLACK = 2 * 65536;
 
 function report(where, r) {
   const mb = (n) => `${(n / 2 ** 20).toFixed(1)} MiB`;
-  console.log(`${where}: ${r.cases} cases (seed ${SEED}), ${r.errors} named errors, ${r.answers} answers, ${r.getters} hostile getters run, ${r.targets.length} exports and members; wasm memory ${mb(r.memory.before)} → ${mb(r.memory.warm)} after the warm-up → ${mb(r.memory.after)}`);
+  console.log(`${where}: ${r.cases} cases (seed ${SEED}), ${r.errors} named errors, ${r.answers} answers (${r.checked} against a computation in JS), ${r.getters} hostile getters run, ${r.targets.length} exports and members; wasm memory ${mb(r.memory.before)} → ${mb(r.memory.warm)} after the warm-up → ${mb(r.memory.after)}`);
 }
 
 function check(r, cases) {

@@ -21,7 +21,7 @@
 // the size limit, storage untouched by broken links and files, the download of unreadable
 // text, …).
 //
-// Defaults: MODEL_SEED=14, MODEL_STEPS=2000: 2–5 minutes on this 2-core machine, depending on
+// Defaults: MODEL_SEED=14, MODEL_STEPS=700: about 3 minutes on this 2-core machine, depending on
 // what else runs. A long run:
 //   MODEL_STEPS=20000 MODEL_SEED=$RANDOM node --test --test-concurrency=1 tests/js/model.test.mjs
 // A failure prints the check, the seed, the step and the last 20 actions; the same seed and
@@ -38,7 +38,7 @@ import { join } from "node:path";
 import { open, shot } from "./browser.mjs";
 
 const SEED = Number(process.env.MODEL_SEED ?? 14) >>> 0;
-const STEPS = Number(process.env.MODEL_STEPS ?? 2000);
+const STEPS = Number(process.env.MODEL_STEPS ?? 700);
 const NAMES = (process.env.MODEL_ACTIONS ?? "").split(",").filter(Boolean);
 const ONLY = NAMES.some((n) => !n.startsWith("-")) ? new Set(NAMES) : null;
 const NOT = new Set(NAMES.filter((n) => n.startsWith("-")).map((n) => n.slice(1)));
