@@ -180,15 +180,24 @@ test("6: stale views can only ever write into memory nobody reads", () => {
   for (let n = 4; n <= 5000; n *= 2) {
     stale.push(a.statesView(Array.from({ length: n }, (_, i) => i / n)));
   }
+  // Views taken after the arena's last growth: these stay attached to wasm memory.
+  stale.push(a.stateView(0.7), a.statesView([0, 0.5, 1]));
   a.free();
   const reference = new Curve(PATH);
   const expected = [...reference.pointAt(0.3)];
+  // The views the last calls gave are still attached (memory has not grown since): the
+  // writes below reach wasm memory, into the arena nothing else uses.
+  const attached = () => stale.filter((v) => v.length > 0).length;
+  assert.ok(attached() >= 3, `${attached()} of ${stale.length} stale views attached`);
   const curves = [];
+  let written = 0;
   for (let k = 0; k < 200; k++) {
+    written += attached();
     for (const v of stale) if (v.length) v.fill(1e300);
     curves.push(new Curve(PATH));
     for (const v of stale) if (v.length) v.fill(NaN);
   }
+  assert.ok(written >= 200, `only ${written} writes through stale views`);
   for (const c of curves) {
     assert.deepEqual([...c.pointAt(0.3)], expected);
     c.free();

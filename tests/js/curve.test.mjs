@@ -95,6 +95,33 @@ test("nearest picks the closest curve point", () => {
   assert.throws(() => c.nearest([1, NaN]), /point\[1\]: must be a finite number/);
 });
 
+test("issue 15, defect 7: nearest is exact on the reported cubics, through the JS API", () => {
+  // The reported misses, with the least distances computed exactly (rational control points;
+  // the f64 ones are within 7.1e-15 of them, which moves the distance by as much).
+  const cases = [
+    [[[0, 0], [0, 0], [50, 70], [100, 100]], [0.1, 0.15], 0.02658462191547587, 0.006249246886865606],
+    [[[0, 0], [200 / 3, 200 / 3], [205 / 3, 200 / 3], [5, 0]], [51, 49], 0.5640589690379806, 0.2915437325849137],
+  ];
+  for (const [points, p, u, d] of cases) {
+    const c = new Curve({ kind: "bezier", points });
+    const r = c.nearest(p);
+    assert.ok(Math.abs(r.distance - d) <= 1e-12, `${points}: ${r.distance} vs ${d}`);
+    assert.ok(Math.abs(r.u - u) <= 1e-7, `${points}: u ${r.u} vs ${u}`);
+    // 100,001 points on the curve: each at distance 0 within the stated bound,
+    // d² ≤ 2⁻³⁸ S² (S ≤ the control polygon's box diagonal, 142 here) plus the rounding of p.
+    const bound = Math.sqrt(2 ** -38) * 142 + 8 * Number.EPSILON * 142;
+    const on = c.sample(100_001);
+    let worst = 0;
+    for (let k = 0; k < on.length; k += 2) worst = Math.max(worst, c.nearest(on.subarray(k, k + 2)).distance);
+    assert.ok(worst <= bound, `${points}: a point on the curve at ${worst} > ${bound}`);
+    c.free();
+  }
+  // Catmull-Rom with tension 1: zero speed at every key.
+  const cr = new Curve({ kind: "catmull-rom", points: KEYS, tension: 1 });
+  for (const k of KEYS) assert.ok(cr.nearest(k).distance <= 1e-12, `key ${k}`);
+  cr.free();
+});
+
 test("building and freeing 100,000 Curves keeps wasm memory bounded", async () => {
   const { wasm } = await import("./core.mjs");
   const spec = { kind: "natural", points: KEYS, closed: true };
