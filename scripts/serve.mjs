@@ -6,9 +6,9 @@ import sirv from "sirv";
 
 const root = fileURLToPath(new URL("../www", import.meta.url));
 
-/** Start the server; resolves to { url, close() }. */
-export function serve(port = 0, host = "127.0.0.1") {
-  const handler = sirv(root, { dev: true, etag: true });
+/** Start the server (of www/, or of `dir`); resolves to { url, close() }. */
+export function serve(port = 0, host = "127.0.0.1", dir = root) {
+  const handler = sirv(dir, { dev: true, etag: true });
   const server = http.createServer((req, res) =>
     handler(req, res, () => {
       res.statusCode = 404;
