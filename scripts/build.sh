@@ -3,7 +3,7 @@
 # wasm-opt from the binaryen npm package (see README, "Download size", for why -O1).
 set -euo pipefail
 cd "$(dirname "$0")/.."
-cargo build --release --target wasm32-unknown-unknown --lib
+cargo build --release --target wasm32-unknown-unknown --lib --features js
 rm -rf www/pkg/snippets  # wasm-bindgen adds snippets but never removes a stale one
 wasm-bindgen --target web --out-dir www/pkg --out-name inbetween \
   --remove-name-section --remove-producers-section \

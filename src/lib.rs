@@ -77,23 +77,24 @@
 //! # Ok::<(), inbetween::SpecError>(())
 //! ```
 //!
-//! The pure core knows nothing of JavaScript; `wasm` (only on `wasm32`) is the binding.
+//! The pure core knows nothing of JavaScript; `wasm` (only on `wasm32`, with the `js`
+//! feature) is the binding.
 
 // `f64::clamp` is disallowed (clippy.toml: it adds std's float formatting to the wasm), so
 // the clamps are written out as `max`/`min`.
 #![allow(clippy::manual_clamp)]
 #![warn(missing_docs)]
 
-/// The layers' modules: public natively, for their documentation (the mathematics, with
-/// its sources, lives in their module docs) beside the flat re-exports below; private in
-/// the wasm32 build, which nothing outside uses, where public modules measured 0.4 KB more
-/// of the gzipped download.
+/// The layers' modules: public, for their documentation (the mathematics, with its
+/// sources, lives in their module docs) beside the flat re-exports below; private in the
+/// build of the JS binding (wasm32 with `js`), which nothing outside uses, where public
+/// modules measured 0.4 KB more of the gzipped download.
 macro_rules! layers {
     ($($m:ident),*) => {
         $(
-            #[cfg(not(target_arch = "wasm32"))]
+            #[cfg(not(all(target_arch = "wasm32", feature = "js")))]
             pub mod $m;
-            #[cfg(target_arch = "wasm32")]
+            #[cfg(all(target_arch = "wasm32", feature = "js"))]
             mod $m;
         )*
     };
@@ -115,7 +116,7 @@ layers!(
 );
 mod export;
 
-#[cfg(target_arch = "wasm32")]
+#[cfg(all(target_arch = "wasm32", feature = "js"))]
 pub mod wasm;
 
 pub use animation::{

@@ -74,7 +74,7 @@ pub(crate) fn finite(field: &str, x: f64) -> Result<f64, SpecError> {
 }
 
 /// A count argument given as a JS number: an integer in `[lo, hi]` (read by the binding).
-#[cfg_attr(not(target_arch = "wasm32"), allow(dead_code))]
+#[cfg_attr(not(all(target_arch = "wasm32", feature = "js")), allow(dead_code))]
 pub(crate) fn count(field: &str, x: f64, lo: usize, hi: usize) -> Result<usize, SpecError> {
     if x.fract() != 0.0 || !(lo as f64..=hi as f64).contains(&x) {
         return Err(SpecError::new(
