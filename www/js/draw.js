@@ -100,10 +100,10 @@ export function drawHandles(ctx, scene, view, colors) {
 }
 
 /** Keys as dots, the selected one ringed, each with its rotation knob (none when a track
- *  keys the rotation). */
-export function drawKeys(ctx, scene, view, selected, colors) {
+ *  keys the rotation, or when `knobs` is false). */
+export function drawKeys(ctx, scene, view, selected, colors, { knobs = true } = {}) {
   const px = 1 / view.scale;
-  const knobs = !scene.tracks?.rotation; // a rotation track keys the angles in time instead
+  knobs &&= !scene.tracks?.rotation; // a rotation track keys the angles in time instead
   scene.keys.forEach((k, i) => {
     ctx.fillStyle = colors.key;
     if (knobs) {

@@ -1,27 +1,44 @@
 // <inbetween-player scene="scene.json" controls="play,scrub,kind">: one scene, animated, with
-// only the controls its author allows. player.js loads this module (so that a page whose
+// only the controls its author allows, the overlays of the playground it asks for, and keys
+// a student may drag when `editable`. player.js loads this module (so that a page whose
 // inbetween files cannot load still shows why); every player on a page shares the one wasm
-// module that core.js loads.
+// module that core.js loads. Its attributes are read by player-options.js.
 import { loadCore } from "./core.js";
-import { View } from "./view.js";
-import { strokeCurve, drawKeys, drawObjectAt } from "./draw.js";
-import { fromDocument, buildScene, withKind, KIND_NAMES } from "./scene.js";
+import { View, WORLD } from "./view.js";
+import { strokeCurve, drawKeys, drawHandles, drawObjectAt } from "./draw.js";
+import { fromDocument, toDocument, buildScene, withKind, KIND_NAMES } from "./scene.js";
+import { moveKey } from "./edits.js";
+import { Overlays } from "./overlays.js";
+import { STEPS } from "./tour.js";
 import { phase } from "./timeline.js";
+import { ATTRIBUTES, CONTROLS, FLAGS, readOptions } from "./player-options.js";
 
-export const CONTROLS = ["play", "scrub", "kind"];
+export { CONTROLS };
+
+/** How near (CSS px) a press must be to a key to grab it, with a mouse and with a finger. */
+const REACH = { mouse: 12, touch: 22 };
 
 const STYLE = `
-  :host { display: block; position: relative; min-height: 160px; aspect-ratio: 8 / 5; font: 14px system-ui, sans-serif; }
-  .wrap { position: absolute; inset: 0; display: flex; flex-direction: column; }
-  canvas { flex: 1; min-height: 0; width: 100%; display: block; }
+  :host { display: block; position: relative; min-height: 160px; aspect-ratio: 8 / 5; font: 14px system-ui, sans-serif;
+    --bg: transparent; --fg: #1d2433; --curve: #2458d6; --key: #c93a24; --object: #0b7f57; --handle: #6b7280; color: var(--fg); }
+  :host([theme=dark]) { --bg: #141821; --fg: #e6e9ef; --curve: #7ea2ff; --key: #ff7a63; --object: #3fd19a; --handle: #9aa3b2; }
+  @media (prefers-color-scheme: dark) {
+    :host(:not([theme=light]):not([theme=dark])) { --fg: #e6e9ef; --curve: #7ea2ff; --key: #ff7a63; --object: #3fd19a; --handle: #9aa3b2; }
+  }
+  :host([theme=light]) { --bg: #ffffff; }
+  .wrap { position: absolute; inset: 0; display: flex; flex-direction: column; background: var(--bg); }
+  canvas { flex: 1; min-height: 0; width: 100%; display: block; touch-action: none; }
+  :host([editable]) canvas { cursor: grab; }
   .bar { display: flex; gap: 0.5rem; align-items: center; padding: 0.3rem; }
   .bar[hidden], [hidden] { display: none; }
   input[type=range] { flex: 1; }
+  .step { margin: 0; padding: 0.4rem 0.5rem; max-height: 40%; overflow: auto; line-height: 1.35; }
+  .step b { display: block; }
   .error { color: #c93a24; padding: 0.5rem; white-space: pre-line; }
 `;
 
 export class InbetweenPlayer extends HTMLElement {
-  static observedAttributes = ["scene", "controls"];
+  static observedAttributes = ATTRIBUTES;
 
   constructor() {
     super();
@@ -38,11 +55,13 @@ export class InbetweenPlayer extends HTMLElement {
     };
     root.append(
       el("div", { class: "wrap" },
+        el("p", { class: "step", part: "step", hidden: "" }, el("b"), el("span")),
         el("canvas", { part: "stage" }),
         el("div", { class: "bar", part: "controls" },
           el("button", { type: "button", "data-control": "play" }, "Pause"),
           el("input", { type: "range", "data-control": "scrub", min: "0", max: "1", step: "0.001", "aria-label": "time" }),
-          el("select", { "data-control": "kind", "aria-label": "kind" })),
+          el("select", { "data-control": "kind", "aria-label": "kind" }),
+          el("button", { type: "button", class: "reset", hidden: "" }, "Reset")),
         el("p", { class: "error", hidden: "" })),
     );
     this.$ = (sel) => root.querySelector(sel);
@@ -53,20 +72,26 @@ export class InbetweenPlayer extends HTMLElement {
     }
     this.playing = true;
     this.time = 0;
-    this.$("[data-control=play]").addEventListener("click", () => (this.playing = !this.playing));
+    this.options = readOptions((name) => this.getAttribute(name));
+    this.$("[data-control=play]").addEventListener("click", () => (this.playing ? this.pause() : this.play()));
     this.$("[data-control=scrub]").addEventListener("input", (e) => {
-      this.playing = false;
-      this.time = Number(e.target.value) * (this.scene?.duration ?? 1);
+      this.pause();
+      this.seek(Number(e.target.value) * (this.scene?.duration ?? 1));
     });
     this.$("select").addEventListener("change", (e) => {
       try {
-        this.setScene(withKind(this.scene, e.target.value, this.core));
+        this.edit(withKind(this.scene, e.target.value, this.core));
       } catch (err) {
         this.fail("scene", `kind ${e.target.value}: ${err.message}`);
       }
       this.$("select").value = this.scene?.kind ?? "";
     });
-    /** The messages shown inside the player, by source: controls, scene, start. */
+    this.$(".reset").addEventListener("click", () => this.original && this.edit(this.original));
+    const canvas = this.$("canvas");
+    canvas.addEventListener("pointerdown", (e) => this.press(e));
+    canvas.addEventListener("pointermove", (e) => this.dragTo(e));
+    for (const end of ["pointerup", "pointercancel"]) canvas.addEventListener(end, () => (this.dragging = null));
+    /** The messages shown inside the player, by source: an attribute, scene, start. */
     this.errors = {};
     /** Counts scene requests: only the latest may land. */
     this.requests = 0;
@@ -79,8 +104,10 @@ export class InbetweenPlayer extends HTMLElement {
       return this.fail("start", `inbetween could not start: ${e.message}`);
     }
     this.view = new View(this.$("canvas"));
-    this.applyControls();
-    if (!this.scene && this.getAttribute("scene")) await this.loadUrl(this.getAttribute("scene"));
+    // The overlays read `scene`, `curve`, `animation`, `time` and `core` of the player.
+    this.overlays ??= new Overlays(this);
+    this.applyOptions("connect");
+    if (!this.scene && this.options.step === null && this.getAttribute("scene")) await this.loadUrl(this.getAttribute("scene"));
     if (this.frameLoop) return; // moved in the document: one loop is enough
     this.frameLoop = true;
     let last = performance.now();
@@ -89,7 +116,7 @@ export class InbetweenPlayer extends HTMLElement {
         this.frameLoop = false;
         return;
       }
-      if (this.playing) this.time += (now - last) / 1000;
+      if (this.playing && this.scene) this.seek(this.time + (now - last) / 1000);
       last = now;
       this.draw();
       requestAnimationFrame(frame);
@@ -99,8 +126,44 @@ export class InbetweenPlayer extends HTMLElement {
 
   attributeChangedCallback(name, old, value) {
     if (!this.core || old === value) return;
-    if (name === "controls") this.applyControls();
-    if (name === "scene" && value) this.loadUrl(value);
+    if (name === "scene" && value) return this.loadUrl(value);
+    this.applyOptions(name);
+  }
+
+  /**
+   * Read the attributes again and apply them. `changed` names the attribute that changed
+   * (or is "connect"): the state a person changes while watching (playing or paused, the
+   * time, the scene) is set only by the attribute that says so, when it changes.
+   */
+  applyOptions(changed = null) {
+    const o = (this.options = readOptions((name) => this.getAttribute(name)));
+    for (const [name, message] of Object.entries(o.errors)) this.fail(name, message);
+    for (const el of this.shadowRoot.querySelectorAll("[data-control]")) {
+      el.hidden = !o.controls.includes(el.dataset.control) || (el.dataset.control === "scrub" && o.hide.includes("timeline"));
+    }
+    this.$(".reset").hidden = !o.editable;
+    // No controls for a scene that is not there.
+    this.$(".bar").hidden = !this.scene || [...this.$(".bar").children].every((c) => c.hidden);
+    const both = o.width !== null && o.height !== null;
+    this.style.width = o.width === null ? "" : `${o.width}px`;
+    this.style.height = o.height === null ? "" : `${o.height}px`;
+    this.style.aspectRatio = both ? "auto" : "";
+    const step = o.step === null ? null : STEPS[o.step - 1];
+    this.$(".step").hidden = !step;
+    if (step) {
+      this.$(".step b").textContent = `${o.step}. ${step.title}`;
+      this.$(".step span").textContent = step.text;
+    }
+    if (this.overlays) {
+      const on = step && !this.hasAttribute("overlays") ? step.overlays : o.overlays;
+      for (const name of Object.keys(this.overlays.show.on)) this.overlays.show.on[name] = on.includes(name);
+      if (step?.ghost) this.overlays.show.ghost = step.ghost;
+    }
+    if (changed === "connect") this.playing = o.playing; // no event: nothing has played yet
+    if (FLAGS.includes(changed)) (o.playing ? this.play() : this.pause());
+    if (step && (changed === "connect" || changed === "tour-step")) this.setScene(structuredClone(step.scene));
+    if (changed === "loop" && this.original) this.show({ ...this.scene, loop: this.original.loop });
+    if (o.t !== null && (changed === "connect" || changed === "t")) this.seek(o.t);
   }
 
   /** Show (or, with null, clear) the error of `source` inside the player, as text. */
@@ -112,15 +175,30 @@ export class InbetweenPlayer extends HTMLElement {
     p.hidden = !shown.length;
   }
 
-  /** The `controls` attribute: a comma-separated subset of CONTROLS (default: play,scrub). */
-  applyControls() {
-    const raw = this.getAttribute("controls") ?? "play,scrub";
-    const wanted = raw.split(",").map((s) => s.trim()).filter(Boolean);
-    const unknown = wanted.filter((c) => !CONTROLS.includes(c));
-    this.fail("controls", unknown.length ? `controls: unknown ${unknown.join(", ")}; expected some of ${CONTROLS.join(", ")}` : null);
-    for (const el of this.shadowRoot.querySelectorAll("[data-control]")) el.hidden = !wanted.includes(el.dataset.control);
-    // No controls for a scene that is not there.
-    this.$(".bar").hidden = !this.scene || !wanted.some((c) => CONTROLS.includes(c));
+  /** Play from the time shown: a `play` event when it was paused. */
+  play() {
+    if (this.playing) return;
+    this.playing = true;
+    this.dispatchEvent(new Event("play"));
+  }
+
+  /** Pause: a `pause` event when it was playing. */
+  pause() {
+    if (!this.playing) return;
+    this.playing = false;
+    this.dispatchEvent(new Event("pause"));
+  }
+
+  /** Go to time `t` (seconds, ≥ 0): a `timeupdate` event when the time changes. A scene that
+   *  plays once stops at its end. */
+  seek(t) {
+    if (!Number.isFinite(t) || t < 0) return;
+    const end = this.scene?.loop === "once" ? this.scene.duration : Infinity;
+    const time = Math.min(t, end);
+    if (this.playing && time >= end) this.pause();
+    if (time === this.time) return;
+    this.time = time;
+    this.dispatchEvent(new CustomEvent("timeupdate", { detail: { time } }));
   }
 
   /** Fetch a scene document and show it, unless a later request has been made meanwhile. */
@@ -154,20 +232,66 @@ export class InbetweenPlayer extends HTMLElement {
     const validate = (spec) => new this.core.Animation(spec).free();
     try {
       this.setScene(fromDocument(doc, validate));
+      if (this.options.t !== null) this.seek(this.options.t);
     } catch (e) {
       this.fail("scene", e.message);
     }
   }
 
-  /** Show `scene`; throws (and keeps the one shown) when the core rejects it. */
+  /** Show `scene` (with the `loop` attribute's mode over its own); throws (and keeps the one
+   *  shown) when the core rejects it. What a person's edits start from, and Reset returns to. */
   setScene(scene) {
-    const { animation, curve } = buildScene(this.core, scene);
+    this.show(scene);
+    this.original = scene;
+  }
+
+  /** Show `scene`, the player's own edit of the one set: a `change` event with its document. */
+  edit(scene) {
+    this.show(scene);
+    this.dispatchEvent(new CustomEvent("change", { detail: { scene: toDocument(this.scene) } }));
+  }
+
+  show(scene) {
+    const loop = this.options.loop;
+    const shown = loop && scene.loop !== loop ? { ...scene, loop } : scene;
+    const { animation, curve } = buildScene(this.core, shown);
     this.animation?.free();
     this.curve?.free();
-    Object.assign(this, { scene, animation, curve });
-    this.$("select").value = scene.kind;
+    Object.assign(this, { scene: shown, animation, curve });
+    this.$("select").value = shown.kind;
     this.fail("scene", null);
-    this.applyControls();
+    this.applyOptions();
+  }
+
+  /** With `editable`: a press on a key grabs it (the nearest within reach). */
+  press(e) {
+    if (!this.options.editable || !this.scene || !this.view) return;
+    const reach = e.pointerType === "touch" ? REACH.touch : REACH.mouse;
+    const r = this.$("canvas").getBoundingClientRect();
+    const [sx, sy] = [e.clientX - r.left, e.clientY - r.top];
+    let best = null;
+    this.scene.keys.forEach((k, i) => {
+      const [kx, ky] = this.view.toScreen(k.x, k.y);
+      const d = Math.hypot(kx - sx, ky - sy);
+      if (d <= reach && (!best || d < best.d)) best = { i, d };
+    });
+    if (!best) return;
+    e.preventDefault();
+    this.$("canvas").setPointerCapture?.(e.pointerId);
+    this.dragging = { key: best.i };
+  }
+
+  /** A grabbed key follows the pointer, kept on the board. */
+  dragTo(e) {
+    if (!this.dragging) return;
+    const r = this.$("canvas").getBoundingClientRect();
+    const [x, y] = this.view.toWorld(e.clientX - r.left, e.clientY - r.top);
+    const clamp = (v, hi) => Math.min(Math.max(v, 0), hi);
+    try {
+      this.edit(moveKey(this.scene, this.dragging.key, clamp(x, WORLD.width), clamp(y, WORLD.height)));
+    } catch (err) {
+      this.fail("scene", err.message);
+    }
   }
 
   draw() {
@@ -175,15 +299,33 @@ export class InbetweenPlayer extends HTMLElement {
     if (!view || !scene) return;
     const css = getComputedStyle(this);
     const color = (name, fallback) => css.getPropertyValue(name).trim() || fallback;
-    const colors = { curve: color("--curve", "#2458d6"), key: color("--key", "#c93a24"), select: "#d98a00" };
+    const colors = {
+      curve: color("--curve", "#2458d6"), key: color("--key", "#c93a24"), select: "#d98a00",
+      object: color("--object", "#0b7f57"), handle: color("--handle", "#6b7280"), fg: color("--fg", "#1d2433"), bg: color("--bg", "#fff"),
+    };
+    const hide = this.options.hide;
+    // Each overlay on its own: one that cannot draw says why, and the rest still draw.
+    const piece = (name, f) => {
+      view.ctx.save();
+      try {
+        f();
+        if (this.errors[name]) this.fail(name, null);
+      } catch (e) {
+        this.fail(name, `${name}: ${e.message}`);
+      }
+      view.ctx.restore();
+    };
     view.resize();
     view.begin();
+    this.overlays.draw(view.ctx, view, colors, "under", piece);
+    if (!hide.includes("handles")) drawHandles(view.ctx, scene, view, colors);
     strokeCurve(view.ctx, this.curve, view, { style: colors.curve });
-    drawKeys(view.ctx, scene, view, -1, colors);
-    const { x, y } = drawObjectAt(view.ctx, this.animation, this.time, view, color("--object", "#0b7f57"));
+    this.overlays.draw(view.ctx, view, colors, "over", piece);
+    if (!hide.includes("keys")) drawKeys(view.ctx, scene, view, -1, colors, { knobs: !hide.includes("knobs") });
+    const { x, y } = drawObjectAt(view.ctx, this.animation, this.time, view, colors.object);
     this.state = { x, y, time: this.time };
     const scrub = this.$("[data-control=scrub]");
-    if (this.playing) scrub.value = String(phase(scene, this.time) / scene.duration);
+    if (this.shadowRoot.activeElement !== scrub) scrub.value = String(phase(scene, this.time) / scene.duration);
     this.$("[data-control=play]").textContent = this.playing ? "Pause" : "Play";
   }
 }
