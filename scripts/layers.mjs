@@ -19,7 +19,7 @@ export const LAYERS = [
   ["geom"],
   ["kinds"],
   ["curve", "arclen", "subdivision"],
-  ["ease", "rotation", "track", "spring", "animation", "motion"],
+  ["ease", "rotation", "track", "spring", "animation", "motion", "task"],
   ["spec"],
   ["export"],
   ["wasm"],

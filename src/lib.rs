@@ -112,6 +112,7 @@ layers!(
     spec,
     spring,
     subdivision,
+    task,
     track
 );
 mod export;
@@ -149,6 +150,7 @@ pub use spring::Spring;
 pub use subdivision::{
     FlattenError, Leaf, MAX_DEPTH as MAX_FLATTEN_DEPTH, MAX_FLATTEN_POINTS, MIN_RELATIVE_TOLERANCE,
 };
+pub use task::{Condition, Outcome, Task, TASK_SAMPLES};
 pub use track::{
     Extrapolation, Handle, HandleMode, Interpolation, Key, Overshoot, Track, TrackError,
     TrackJoint, ValueRange, EASE_CURVATURE_TOLERANCE, EASE_EXTREMA_SAMPLES,

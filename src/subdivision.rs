@@ -488,7 +488,7 @@ fn max_abs_cubic(c: [f64; 4]) -> f64 {
 }
 
 /// `(min, max)` of the Bernstein cubic `c` over `[0, 1]`.
-fn extremes_cubic(c: [f64; 4]) -> (f64, f64) {
+pub(crate) fn extremes_cubic(c: [f64; 4]) -> (f64, f64) {
     let ends = (c[0].min(c[3]), c[0].max(c[3]));
     critical_points(c)
         .iter()

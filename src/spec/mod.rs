@@ -9,6 +9,7 @@ pub mod curve;
 pub(crate) mod data;
 pub(crate) mod ease;
 pub mod error;
+pub mod task;
 pub mod track;
 
 pub use animation::{AnimationSpec, ChannelSpec, Value};

@@ -378,3 +378,36 @@ fn same_moment(j: usize) -> String {
         j - 1
     )
 }
+
+/// An exercise's conditions measured on an animation: `checkTask(task, animation)`, both
+/// specs as a scene document holds them (`doc.task`, `doc.animation`). `{ pass, results }`,
+/// `results[i]` `{ pass, measured, time?, class? }` for `task.conditions[i]` (see
+/// `Condition` in the Rust docs for what each measures); errors name the spec's field.
+#[wasm_bindgen(js_name = checkTask, unchecked_return_type = "TaskResult")]
+pub fn check_task(
+    #[wasm_bindgen(unchecked_param_type = "TaskSpec")] task: &JsValue,
+    #[wasm_bindgen(unchecked_param_type = "AnimationSpec")] animation: &JsValue,
+) -> Result<Object, JsError> {
+    let task = crate::spec::task::task_from_data(args::data(task, "task")?).map_err(err)?;
+    let spec = AnimationSpec::from_data(args::data(animation, "animation")?)
+        .map_err(|e| err(e.within("animation")))?;
+    let a = Animation::new(&spec).map_err(|e| err(e.within("animation")))?;
+    let outcomes = task.check(&a);
+    let results = Array::new();
+    for o in &outcomes {
+        let r = Object::new();
+        set(&r, "pass", o.pass);
+        set(&r, "measured", o.measured);
+        if let Some(t) = o.time {
+            set(&r, "time", t);
+        }
+        if let Some(c) = o.class {
+            set(&r, "class", c.name());
+        }
+        results.push(&r);
+    }
+    let out = Object::new();
+    set(&out, "pass", outcomes.iter().all(|o| o.pass));
+    set(&out, "results", results);
+    Ok(out)
+}

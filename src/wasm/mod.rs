@@ -174,6 +174,27 @@ export interface TrackJoint {
   curvature: number;
   class: "C2" | "C1" | "G1" | "C0" | "none";
 }
+/** One measurable condition of an exercise (exactly one leading field). */
+export type TaskCondition =
+  | { passes: number[]; between: [number, number]; within: number }
+  | { arrives: "still"; within?: number }
+  | { overshoot: "none"; within?: number }
+  | { continuity: "C0" | "G1" | "C1" | "C2" }
+  | { inside: number[] }
+  | { length: [number, number] }
+  | { speed: "constant"; within: number };
+/** An exercise: every condition must hold. */
+export interface TaskSpec {
+  id?: string;
+  title?: string;
+  text?: string;
+  conditions: TaskCondition[];
+}
+/** What `checkTask` measured: one result per condition, in order. */
+export interface TaskResult {
+  pass: boolean;
+  results: { pass: boolean; measured: number; time?: number; class?: "C2" | "C1" | "G1" | "C0" | "none" }[];
+}
 "#;
 
 // The limits of the bulk calls. No call returns more than 2^24 numbers (128 MiB of f64), or
