@@ -28,9 +28,9 @@ pub const MAX_CONDITIONS: usize = 64;
 /// The fields that lead a condition, and what each must be.
 const LEADS: [&str; 7] = ["passes", "arrives", "overshoot", "continuity", "inside", "length", "speed"];
 
-/// A task read from data.
+/// A task read from data; every error's field starts with `task` (`task.conditions[2]`).
 pub fn task_from_data(d: Data) -> Result<Task, SpecError> {
-    read(d).map_err(|e| e.or_whole("task"))
+    read(d).map_err(|e| e.within("task"))
 }
 
 fn read(d: Data) -> Result<Task, SpecError> {
@@ -198,19 +198,19 @@ mod tests {
     #[test]
     fn each_error_names_its_field() {
         let cases = [
-            (r#"{}"#, "conditions: missing field `conditions`"),
-            (r#"{ "conditions": [] }"#, "conditions: must have 1 to 64 conditions, got 0"),
-            (r#"{ "conditions": [{ "passes": [1, 2] }] }"#, "conditions[0]: missing field `between`"),
-            (r#"{ "conditions": [{ "passes": [1, 2], "between": [2, 1], "within": 1 }] }"#, "conditions[0].between: must be [t0, t1] with t0 ≤ t1"),
-            (r#"{ "conditions": [{ "passes": [1, "x"], "between": [0, 1], "within": 1 }] }"#, "conditions[0].passes[1]: invalid type: string \"x\", expected a number"),
-            (r#"{ "conditions": [{ "length": [0, 9], "speed": "constant" }] }"#, "conditions[0]: must have exactly one of `passes`, `arrives`, `overshoot`, `continuity`, `inside`, `length`, `speed`, got 2"),
-            (r#"{ "conditions": [{ "arrives": "fast" }] }"#, "conditions[0].arrives: invalid type: string \"fast\", expected \"still\""),
-            (r#"{ "conditions": [{ "continuity": "C3" }] }"#, "conditions[0].continuity: unknown variant `C3`, expected one of `C0`, `G1`, `C1`, `C2`"),
-            (r#"{ "conditions": [{ "inside": [10, 0, 0, 10] }] }"#, "conditions[0].inside: must be the least corner, then the greatest"),
-            (r#"{ "conditions": [{ "speed": "constant", "within": -1 }] }"#, "conditions[0].within: must be a finite number ≥ 0"),
-            (r#"{ "conditions": [{ "length": [0, 9], "within": 1 }] }"#, "conditions[0].within: is not read by a `length` condition"),
-            (r#"{ "title": 5, "conditions": [{ "length": [0, 9] }] }"#, "title: invalid type: number 5, expected a string"),
-            (r#"{ "conditions": [{ "colour": "red" }] }"#, "conditions[0]: must have exactly one of `passes`, `arrives`, `overshoot`, `continuity`, `inside`, `length`, `speed`, got 0"),
+            (r#"{}"#, "task.conditions: missing field `conditions`"),
+            (r#"{ "conditions": [] }"#, "task.conditions: must have 1 to 64 conditions, got 0"),
+            (r#"{ "conditions": [{ "passes": [1, 2] }] }"#, "task.conditions[0]: missing field `between`"),
+            (r#"{ "conditions": [{ "passes": [1, 2], "between": [2, 1], "within": 1 }] }"#, "task.conditions[0].between: must be [t0, t1] with t0 ≤ t1"),
+            (r#"{ "conditions": [{ "passes": [1, "x"], "between": [0, 1], "within": 1 }] }"#, "task.conditions[0].passes[1]: invalid type: string \"x\", expected a number"),
+            (r#"{ "conditions": [{ "length": [0, 9], "speed": "constant" }] }"#, "task.conditions[0]: must have exactly one of `passes`, `arrives`, `overshoot`, `continuity`, `inside`, `length`, `speed`, got 2"),
+            (r#"{ "conditions": [{ "arrives": "fast" }] }"#, "task.conditions[0].arrives: invalid type: string \"fast\", expected \"still\""),
+            (r#"{ "conditions": [{ "continuity": "C3" }] }"#, "task.conditions[0].continuity: unknown variant `C3`, expected one of `C0`, `G1`, `C1`, `C2`"),
+            (r#"{ "conditions": [{ "inside": [10, 0, 0, 10] }] }"#, "task.conditions[0].inside: must be the least corner, then the greatest"),
+            (r#"{ "conditions": [{ "speed": "constant", "within": -1 }] }"#, "task.conditions[0].within: must be a finite number ≥ 0"),
+            (r#"{ "conditions": [{ "length": [0, 9], "within": 1 }] }"#, "task.conditions[0].within: is not read by a `length` condition"),
+            (r#"{ "title": 5, "conditions": [{ "length": [0, 9] }] }"#, "task.title: invalid type: number 5, expected a string"),
+            (r#"{ "conditions": [{ "colour": "red" }] }"#, "task.conditions[0]: must have exactly one of `passes`, `arrives`, `overshoot`, `continuity`, `inside`, `length`, `speed`, got 0"),
         ];
         for (json, want) in cases {
             assert_eq!(read(json).unwrap_err(), want, "{json}");

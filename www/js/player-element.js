@@ -12,6 +12,8 @@ import { Overlays } from "./overlays.js";
 import { STEPS } from "./tour.js";
 import { phase } from "./timeline.js";
 import { ATTRIBUTES, CONTROLS, FLAGS, readOptions } from "./player-options.js";
+import { checkScene, describe, measured } from "./task.js";
+import { shareUrl } from "./storage.js";
 
 export { CONTROLS };
 
@@ -35,6 +37,12 @@ const STYLE = `
   .step { margin: 0; padding: 0.4rem 0.5rem; max-height: 40%; overflow: auto; line-height: 1.35; }
   .step b { display: block; }
   .error { color: #c93a24; padding: 0.5rem; white-space: pre-line; }
+  .task { padding: 0.4rem 0.5rem; line-height: 1.35; max-height: 45%; overflow: auto; }
+  .task p, .task ul { margin: 0.2rem 0; }
+  .task ul { padding-left: 1.2rem; }
+  .task li.pass::marker { content: "✓ "; color: #0b7f57; }
+  .task li.fail::marker { content: "✗ "; color: #c93a24; }
+  .task .verdict { font-weight: 600; }
 `;
 
 export class InbetweenPlayer extends HTMLElement {
@@ -56,6 +64,9 @@ export class InbetweenPlayer extends HTMLElement {
     root.append(
       el("div", { class: "wrap" },
         el("p", { class: "step", part: "step", hidden: "" }, el("b"), el("span")),
+        el("section", { class: "task", part: "task", hidden: "", "aria-live": "polite" },
+          el("b", { class: "task-title" }), el("p", { class: "task-text" }), el("ul"),
+          el("p", { class: "verdict" }, el("span"), " ", el("a", { class: "attempt", target: "_blank", rel: "noopener" }, "Link to this attempt"))),
         el("canvas", { part: "stage" }),
         el("div", { class: "bar", part: "controls" },
           el("button", { type: "button", "data-control": "play" }, "Pause"),
@@ -261,6 +272,40 @@ export class InbetweenPlayer extends HTMLElement {
     this.$("select").value = shown.kind;
     this.fail("scene", null);
     this.applyOptions();
+    this.checkTask();
+  }
+
+  /** The scene's task, if it has one, checked by the core: each condition with what was
+   *  measured, the verdict, and a link that carries this attempt (embed.html, editable). */
+  checkTask() {
+    const section = this.$(".task");
+    const task = this.scene?.task;
+    section.hidden = !task;
+    this.taskResult = null;
+    if (!task) return this.fail("task", null);
+    let result;
+    try {
+      result = checkScene(this.core, this.scene);
+    } catch (e) {
+      section.hidden = true;
+      return this.fail("task", e.message);
+    }
+    this.fail("task", null);
+    this.taskResult = result;
+    this.$(".task-title").textContent = task.title ?? "Task";
+    this.$(".task-text").textContent = task.text ?? "";
+    this.$(".task-text").hidden = !task.text;
+    const items = task.conditions.map((c, i) => {
+      const li = document.createElement("li");
+      const r = result.results[i];
+      li.className = r.pass ? "pass" : "fail";
+      li.textContent = `${describe(c)}: ${measured(c, r)}`;
+      return li;
+    });
+    this.$(".task ul").replaceChildren(...items);
+    const passed = result.results.filter((r) => r.pass).length;
+    this.$(".verdict span").textContent = result.pass ? "Solved." : `${passed} of ${items.length} hold.`;
+    this.$(".attempt").href = shareUrl(this.scene, new URL("../embed.html?editable", import.meta.url));
   }
 
   /** With `editable`: a press on a key grabs it (the nearest within reach). */

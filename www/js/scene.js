@@ -160,6 +160,8 @@ export function buildScene(core, scene) {
 export function toDocument(scene) {
   const doc = { format: FORMAT, version: VERSION, animation: animationSpec(scene) };
   if (scene.title) doc.title = scene.title;
+  // An exercise the scene carries (task.js; the core checks it).
+  if (scene.task) doc.task = structuredClone(scene.task);
   // A Bézier's joints: how its two handles move together at each key (JOINT_MODES).
   if (scene.kind === "bezier" && scene.keys.some((k) => (k.joint ?? "free") !== "free")) {
     doc.joints = scene.keys.map((k) => k.joint ?? "free");
@@ -204,6 +206,10 @@ export function fromDocument(doc, validate) {
   if (doc.format !== FORMAT) throw new Error(`format: must be "${FORMAT}"`);
   if (doc.version !== VERSION) throw new Error(`version: must be ${VERSION}, got ${JSON.stringify(doc.version)}`);
   if (doc.title !== undefined && typeof doc.title !== "string") throw new Error("title: must be a string");
+  const task = doc.task;
+  if (task !== undefined && (typeof task !== "object" || task === null || Array.isArray(task) || !Array.isArray(task.conditions))) {
+    throw new Error("task: must be a task object { conditions: [ … ], title?, text? }");
+  }
   const joints = doc.joints;
   const a = doc.animation;
   validate(a); // throws the core's message for anything out of range
@@ -234,6 +240,7 @@ export function fromDocument(doc, validate) {
     orient: a.orient ?? "fixed",
     title: doc.title ?? "",
     tracks,
+    ...(task !== undefined && { task: structuredClone(task) }),
   };
   if (joints !== undefined) {
     const rule = `one of ${JOINT_MODES.map((m) => `"${m}"`).join(", ")} per key of a bezier path (${scene.keys.length})`;

@@ -1,0 +1,82 @@
+#!/usr/bin/env node
+// Grade a folder of submitted scenes against a folder of exercises:
+//
+//   node bin/grade.mjs <tasks/> <submissions/> [--csv grades.csv]
+//
+// Each exercise is a scene document with a `task` (its `id` names it); each submission a
+// scene document (a file the playground exported, or the scene of an attempt's link) whose
+// `task.id` says which exercise it answers. The teacher's task is checked, never the copy a
+// submission carries, against the submission's animation, by the core (checkTask). Prints a
+// table, writes the CSV (default grades.csv in the current folder), and exits 0; a file that
+// cannot be read is a row that says why, not a stop.
+import { readdirSync, readFileSync, writeFileSync } from "node:fs";
+import { basename, join } from "node:path";
+import { checkTask } from "./library.mjs";
+
+/** The scene documents in `dir`: `[{ file, doc }]` or `[{ file, error }]`, by file name. */
+function documents(dir) {
+  return readdirSync(dir, { withFileTypes: true })
+    .filter((e) => e.isFile() && e.name.endsWith(".json"))
+    .map((e) => e.name)
+    .sort()
+    .map((file) => {
+      try {
+        const doc = JSON.parse(readFileSync(join(dir, file), "utf8"));
+        if (typeof doc !== "object" || doc === null || doc.format !== "inbetween-scene") throw new Error("not an inbetween scene document");
+        return { file, doc };
+      } catch (e) {
+        return { file, error: e.message };
+      }
+    });
+}
+
+/** One row per submission: `{ file, task, pass, passed, of, details }`. */
+export function grade(tasksDir, submissionsDir) {
+  const tasks = new Map();
+  for (const { file, doc, error } of documents(tasksDir)) {
+    if (error) throw new Error(`${join(tasksDir, file)}: ${error}`);
+    if (typeof doc.task?.id !== "string") throw new Error(`${join(tasksDir, file)}: task.id: must be a string naming the exercise`);
+    tasks.set(doc.task.id, doc.task);
+  }
+  return documents(submissionsDir).map(({ file, doc, error }) => {
+    const id = doc?.task?.id;
+    const row = { file, task: typeof id === "string" ? id : "", pass: false, passed: 0, of: 0, details: "" };
+    if (error) return { ...row, details: error };
+    const task = tasks.get(id);
+    if (!task) return { ...row, details: typeof id === "string" ? `no exercise "${id}" in ${tasksDir}` : "task.id: missing (which exercise does it answer?)" };
+    try {
+      const r = checkTask(task, doc.animation);
+      const details = r.results.map((x, i) => `${x.pass ? "ok" : "FAIL"} ${Object.keys(task.conditions[i])[0]} ${x.class ?? Number(x.measured.toPrecision(4))}`).join("; ");
+      return { ...row, pass: r.pass, passed: r.results.filter((x) => x.pass).length, of: r.results.length, details };
+    } catch (e) {
+      return { ...row, of: task.conditions.length, details: e.message };
+    }
+  });
+}
+
+const csvField = (v) => (/[",\n]/.test(String(v)) ? `"${String(v).replace(/"/g, '""')}"` : String(v));
+export const toCsv = (rows) => ["file,task,pass,passed,of,details", ...rows.map((r) => [r.file, r.task, r.pass, r.passed, r.of, r.details].map(csvField).join(","))].join("\n") + "\n";
+
+if (process.argv[1] && basename(process.argv[1]) === "grade.mjs") {
+  const args = process.argv.slice(2);
+  const at = args.indexOf("--csv");
+  const csv = at >= 0 ? args.splice(at, 2)[1] : "grades.csv";
+  if (args.length !== 2 || !csv) {
+    console.error("usage: node bin/grade.mjs <tasks/> <submissions/> [--csv grades.csv]");
+    process.exit(2);
+  }
+  let rows;
+  try {
+    rows = grade(args[0], args[1]);
+  } catch (e) {
+    console.error(`grade: ${e.message}`);
+    process.exit(2);
+  }
+  const w = Math.max(10, ...rows.map((r) => r.file.length));
+  const t = Math.max(4, ...rows.map((r) => r.task.length));
+  console.log(`${"submission".padEnd(w)}  ${"task".padEnd(t)}  result  details`);
+  for (const r of rows) console.log(`${r.file.padEnd(w)}  ${r.task.padEnd(t)}  ${(r.pass ? "pass" : "fail").padEnd(4)} ${`${r.passed}/${r.of}`.padStart(3)}  ${r.details}`);
+  const passed = rows.filter((r) => r.pass).length;
+  console.log(`${passed} of ${rows.length} pass; written ${csv}`);
+  writeFileSync(csv, toCsv(rows));
+}
