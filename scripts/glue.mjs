@@ -47,6 +47,11 @@ function replaceExactly(text, pattern, replacement, count, what) {
 
 const classes = [...js.matchAll(/^export class (\w+) \{$/gm)].map((m) => ({ name: m[1], at: m.index }));
 if (classes.length === 0) throw new Error("glue.mjs: no exported class found");
+// Module-level helpers that replace the glue's public `static __wrap(ptr)` (which made any
+// number a live object: `Animation.__wrap(8)`) and `__destroy_into_raw()` (which dropped an
+// object's registration without freeing it), so that page code can reach neither. Freeing
+// writes nothing to the object, so a frozen one frees too.
+let helpers = "";
 let out = "";
 let last = 0;
 for (let i = 0; i < classes.length; i++) {
@@ -57,18 +62,47 @@ for (let i = 0; i < classes.length; i++) {
   const calls = (body.match(/wasm\.\w+\(this\.__wbg_ptr\b/g) ?? []).length;
   if (calls === 0) throw new Error(`glue.mjs: ${what} has no method`);
   body = body.replace(/wasm\.(\w+)\(this\.__wbg_ptr\b/g, `wasm.$1(__wbgLive(this, ${name}, "${name}")`);
-  // Where the glue creates an object: its constructor, and `__wrap` for one wasm returns.
-  const created = /( *)(this|obj)\.__wbg_ptr = (ret\[0\]|ptr);\n/;
-  const made = (body.match(new RegExp(created.source, "g")) ?? []).length;
-  if (made < 1 || made > 2) throw new Error(`glue.mjs: ${what}: ${made} places create an object`);
-  body = body.replace(new RegExp(created.source, "g"), (m, indent, obj, ptr) => `${m}${indent}__wbgPtrs.set(${obj}, [${name}, ${ptr}]);\n`);
-  // Where it frees one: the entry goes first, so nothing can reach the freed pointer.
+  const wrap = new RegExp(
+    `( *)static __wrap\\(ptr\\) \\{\\n\\s*const obj = Object\\.create\\(${name}\\.prototype\\);\\n\\s*obj\\.__wbg_ptr = ptr;\\n` +
+      `\\s*${name}Finalization\\.register\\(obj, obj\\.__wbg_ptr, obj\\);\\n\\s*return obj;\\n\\1\\}\\n`,
+  );
+  if (wrap.test(body)) {
+    body = body.replace(wrap, "");
+    helpers += `
+/** ${article(name)[0].toUpperCase() + article(name).slice(1)} ${name} for the pointer wasm returned. */
+function __wbgWrap${name}(ptr) {
+    const obj = Object.create(${name}.prototype);
+    obj.__wbg_ptr = ptr;
+    __wbgPtrs.set(obj, [${name}, ptr]);
+    ${name}Finalization.register(obj, ptr, obj);
+    return obj;
+}
+`;
+  } else if (/__wrap/.test(body)) throw new Error(`glue.mjs: ${what}: __wrap is not as expected`);
   body = replaceExactly(
     body,
-    /( *)const ptr = this\.__wbg_ptr;\n/,
-    (m, indent) => `${indent}const ptr = __wbgPtrs.get(this)[1];\n${indent}__wbgPtrs.delete(this);\n`,
+    new RegExp(`( *)__destroy_into_raw\\(\\) \\{\\n\\s*const ptr = this\\.__wbg_ptr;\\n\\s*this\\.__wbg_ptr = 0;\\n\\s*${name}Finalization\\.unregister\\(this\\);\\n\\s*return ptr;\\n\\1\\}\\n`),
+    "",
     1,
     `${what}: __destroy_into_raw`,
+  );
+  helpers += `
+/** The pointer of \`self\`, a live ${name}, now no longer live (its entry goes first, so
+ *  nothing can reach the freed pointer; nothing is written to \`self\`). */
+function __wbgDestroy${name}(self) {
+    const ptr = __wbgPtrs.get(self)[1];
+    __wbgPtrs.delete(self);
+    ${name}Finalization.unregister(self);
+    return ptr;
+}
+`;
+  // Where the glue creates an object: its constructor.
+  body = replaceExactly(
+    body,
+    /( *)this\.__wbg_ptr = ret\[0\];\n/,
+    (m, indent) => `${m}${indent}__wbgPtrs.set(this, [${name}, this.__wbg_ptr]);\n`,
+    1,
+    `${what}: constructor`,
   );
   body = replaceExactly(
     body,
@@ -77,7 +111,7 @@ for (let i = 0; i < classes.length; i++) {
       `${indent}free() {\n` +
       `${indent}    const entry = __wbgPtrs.get(this);\n` +
       `${indent}    if (entry === undefined ? !(this instanceof ${name}) : entry[0] !== ${name}) throw new Error("this: must be ${article(name)} ${name}");\n` +
-      `${indent}    if (entry === undefined) return;\n${indent}    const ptr = this.__destroy_into_raw();`,
+      `${indent}    if (entry === undefined) return;\n${indent}    const ptr = __wbgDestroy${name}(this);`,
     1,
     `${what}: free`,
   );
@@ -85,9 +119,10 @@ for (let i = 0; i < classes.length; i++) {
   last = end;
 }
 out += js.slice(last);
-if (/wasm\.\w+\(this\.__wbg_ptr\b/.test(out)) throw new Error("glue.mjs: a method outside a class passes this.__wbg_ptr");
+for (const { name } of classes) out = out.replaceAll(`${name}.__wrap(`, `__wbgWrap${name}(`);
+if (/wasm\.\w+\(this\.__wbg_ptr\b|__wrap\b|__destroy_into_raw/.test(out)) throw new Error("glue.mjs: an unguarded pointer, __wrap or __destroy_into_raw is left");
 // After the imports.
 const imports = [...out.matchAll(/^import .*;$/gm)];
 const after = imports.length ? imports[imports.length - 1].index + imports[imports.length - 1][0].length : 0;
-out = out.slice(0, after) + "\n" + GUARD + out.slice(after);
+out = out.slice(0, after) + "\n" + GUARD + helpers + out.slice(after);
 writeFileSync(file, out);

@@ -307,6 +307,31 @@ test("a forged receiver never reaches wasm: the pointer is kept where JS cannot 
   works();
 });
 
+test("review 25: the glue's own helpers are not reachable, and a frozen object frees", () => {
+  // Animation.__wrap(n) made any number a live Animation; __destroy_into_raw() forgot one.
+  for (const C of [Curve, Animation, core.Track]) {
+    assert.equal(C.__wrap, undefined, `${C.name}.__wrap`);
+    assert.equal(C.prototype.__destroy_into_raw, undefined, `${C.name}.prototype.__destroy_into_raw`);
+  }
+  const a = new Animation({ path: PATH, duration: 2 });
+  const t = a.toTracks(); // the glue still wraps what wasm returns
+  assert.deepEqual([...t.positionAt(1)], [...a.positionAt(1)]);
+  t.free();
+  a.free();
+  // free() of a frozen (or sealed, or read-only-pointer) object frees it, now.
+  const before = memory();
+  for (let k = 0; k < 50; k++) {
+    const c = new Curve({ kind: "linear", points: Array.from({ length: 20000 }, (_, i) => [i, i]) });
+    if (k % 3 === 0) Object.freeze(c);
+    else if (k % 3 === 1) Object.seal(c);
+    else Object.defineProperty(c, "__wbg_ptr", { writable: false });
+    c.free();
+    assert.match(thrown(() => c.pointAt(0.5)), /^this: must be a Curve that has not been freed$/);
+  }
+  assert.ok(memory() - before <= 8 * 2 ** 20, `wasm memory grew by ${(memory() - before) / 2 ** 20} MiB`);
+  works();
+});
+
 test("a freed or foreign receiver is a named Error, checked in JS: calls on it cannot wear wasm down", () => {
   const dead = new Curve(PATH);
   dead.free();

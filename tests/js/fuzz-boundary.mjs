@@ -27,7 +27,7 @@ const NAMES = new Set([
   "u", "t", "s", "tau", "order", "count", "epsilon", "tolerance", "distances", "point",
   "times", "fps", "name", "keys", "mode", "q", "toSvgPath", "this",
   "t0", "t1", "interpolation", "handles", "before", "after", "joint", "timing", "property",
-  "segment", "animation",
+  "segment", "animation", "task",
 ]);
 
 const KINDS = ["linear", "hermite", "bezier", "bspline", "catmull-rom", "natural"];
@@ -398,6 +398,14 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
     "Animation.matchVelocity": () => [mostly(0.7, () => int(5))],
     "Animation.trackData": () => [mostly(0.8, () => pick(["timing", "rotation", "scale", "opacity", "glide"]))],
     "Animation.toTracks": () => [],
+    checkTask: () => [
+      mostly(0.7, () => ({ conditions: Array.from({ length: 1 + int(3) }, () => pick([
+        { passes: point(), between: [mostly(0.8, () => random()), mostly(0.8, () => 1 + random())], within: mostly(0.8, positive) },
+        { arrives: "still", within: mostly(0.5, positive) }, { overshoot: "none" }, { continuity: mostly(0.8, () => pick(["C0", "G1", "C1", "C2"])) },
+        { inside: mostly(0.8, () => [-10, -10, 300, 200]) }, { length: mostly(0.8, () => [0, 400]) }, { speed: "constant", within: mostly(0.8, () => 0.01) },
+      ])) })),
+      mostly(0.7, () => pick(animationSpecs)),
+    ],
   };
   const argsFor = (t) => {
     const shaped = ARGS[t.name];
@@ -437,6 +445,7 @@ export function fuzz({ core, wasmMemory, cases = 3000, seed = 1, warmup = 0.25, 
       case "interpolateQuaternions": return n(4) || (Math.abs(Math.hypot(...r) - 1) < 1e-9 ? "" : "not a unit quaternion");
       case "rotationAxes": return n(9);
       case "easeNames": return Array.isArray(r) && r.every((s) => typeof s === "string") ? "" : "not names";
+      case "checkTask": return typeof r.pass === "boolean" && Array.isArray(r.results) && r.results.every((x) => typeof x.pass === "boolean" && finite(x.measured)) && r.pass === r.results.every((x) => x.pass) ? "" : "not { pass, results }";
     }
     if (self instanceof Curve) {
       switch (key) {
