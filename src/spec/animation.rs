@@ -184,6 +184,11 @@ impl AnimationSpec {
                 let mut out = Vec::with_capacity(fields.len());
                 for (name, values) in fields {
                     let field = format!("channels.{name}");
+                    if out.iter().any(|(n, _)| *n == name) {
+                        // JSON may repeat a name; JS cannot, but two names that differ only
+                        // in lone surrogates read the same (each one as U+FFFD).
+                        return Err(SpecError::new(field, "a channel of this name is given twice"));
+                    }
                     let values = ChannelSpec::read(&field, values)?;
                     out.push((name, values.unwrap_or(ChannelSpec::PerPoint(Vec::new()))));
                 }

@@ -149,11 +149,13 @@ export function encode(value) {
     tape = grown;
   }
 
-  /** A string's length onto the tape (room made by the caller), the string into the text. */
+  /** A string's length onto the tape (room made by the caller), the string into the text,
+   *  its lone surrogates made U+FFFD first (one unit each): joined, a lone half at the end
+   *  of one string and one at the start of the next would read as a pair. */
   function str(s) {
     units += s.length;
     if (units > MAX_TEXT) throw TOO_LONG;
-    parts.push(s);
+    parts.push(s.toWellFormed());
     tape[n++] = s.length;
   }
 

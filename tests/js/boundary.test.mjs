@@ -332,6 +332,19 @@ test("review 25: the glue's own helpers are not reachable, and a frozen object f
   works();
 });
 
+test("review 25: lone surrogates in one string never pair with the next string's", () => {
+  // Two lone halves in neighbouring strings were read as one character (U+10000), and every
+  // string after them shifted by one: a valid spec's `path` read as `athk`.
+  const line = { kind: "linear", points: [[0, 0], [1, 0]] };
+  const a = new Animation({ channels: { "\uD800": [1, 2], "x\uD800": [5, 6], "\uDC00z": [3, 4] }, path: line, duration: 1 });
+  assert.deepEqual(Object.keys(a.channelsAt(0.5)), ["\uFFFD", "x\uFFFD", "\uFFFDz"]);
+  // Names that read the same are one name given twice.
+  assert.match(thrown(() => new Animation({ channels: { "\uD800": [1, 2], "\uDC00": [3, 4] }, path: line, duration: 1 })), /^channels\.\uFFFD: a channel of this name is given twice$/);
+  a.free();
+  assert.match(thrown(() => new Animation({ channels: { "a\uDBFF": [1, 2] }, path: { kind: "\uDC00linear", points: [[0, 0], [1, 0]] }, duration: 1 })), /^path\.kind: unknown variant `\uFFFDlinear`/);
+  works();
+});
+
 test("a freed or foreign receiver is a named Error, checked in JS: calls on it cannot wear wasm down", () => {
   const dead = new Curve(PATH);
   dead.free();
