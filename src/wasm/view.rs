@@ -4,12 +4,13 @@
 //! A view is valid until the next call into inbetween, which may overwrite it (the next view
 //! call) or detach it (a call that grows wasm memory). A view held longer, and written into,
 //! must not corrupt anything: so the arena is only ever used for views, never freed and
-//! never shrunk. When a call needs more room it is grown geometrically, to at least twice
-//! its size, and the outgrown buffer is leaked on purpose rather than freed, so no later
-//! allocation can reuse the memory an old view still points at. The outgrown buffers add up
-//! to less than the arena itself: at most twice the largest view ever made, which
-//! [`super::MAX_VIEW_TIMES`] bounds.
+//! never shrunk. When a call needs more room it is grown geometrically, to twice its size
+//! but never past the largest view there can be ([`MAX_VIEW_NUMBERS`]), and the outgrown
+//! buffer is leaked on purpose rather than freed, so no later allocation can reuse the
+//! memory an old view still points at. The outgrown buffers add up to less than the arena
+//! itself, so all of them together stay within twice [`MAX_VIEW_NUMBERS`] (7 MiB).
 
+use super::MAX_VIEW_NUMBERS;
 use js_sys::Float64Array;
 use std::cell::UnsafeCell;
 
@@ -32,7 +33,8 @@ pub fn view(len: usize, fill: impl FnOnce(&mut [f64])) -> Float64Array {
     // SAFETY: one thread, and no re-entry (above): this is the only reference.
     let arena = unsafe { &mut *ARENA.0.get() };
     if arena.len() < len {
-        let grown = len.max(2 * arena.len()).max(MIN_LEN);
+        // Doubling, but never past the largest view there can be.
+        let grown = len.max((2 * arena.len()).min(MAX_VIEW_NUMBERS)).max(MIN_LEN);
         // Leaked, not freed: a stale view may still point at it (see the module's docs).
         std::mem::forget(std::mem::replace(arena, vec![0.0; grown]));
     }

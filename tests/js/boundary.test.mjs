@@ -345,6 +345,19 @@ test("review 25: lone surrogates in one string never pair with the next string's
   works();
 });
 
+test("review 25: the view arena stays within twice the largest view there can be (7 MiB)", () => {
+  // One view of 2^16 − 1 states, then one of 2^16: the arena doubled past the limit, and
+  // the buffers came to three times the largest view.
+  const a = new Animation({ path: { kind: "linear", points: [[0, 0, 0], [10, 0, 5]] }, duration: 2, orient: "path" });
+  const before = memory();
+  for (const n of [(1 << 16) - 1, 1 << 16, 1 << 15, 1 << 16]) assert.equal(a.statesView(new Float64Array(n)).length, 7 * n);
+  // 7 MiB of views at most, 0.5 MiB for each of the two largest copies of the times read
+  // in, and the allocator's rounding to 64 KiB pages (measured: 8.19 MiB; 11.63 before).
+  const grew = memory() - before;
+  assert.ok(grew <= 8 * 2 ** 20 + 4 * 65536, `wasm memory grew by ${(grew / 2 ** 20).toFixed(2)} MiB`);
+  a.free();
+});
+
 test("a freed or foreign receiver is a named Error, checked in JS: calls on it cannot wear wasm down", () => {
   const dead = new Curve(PATH);
   dead.free();
