@@ -597,6 +597,51 @@ fn gltf_refuses_what_float32_cannot_hold() {
     let e = fast.to_gltf().unwrap_err();
     assert_eq!(e.field, "path");
     assert!(e.rule.contains("per second"), "{e}");
+    // A scale track beyond float32, in its values or its slopes (found in review 25: written
+    // as Infinity into the buffer).
+    let line = r#"{"kind":"linear","points":[[0,0],[100,0]]}"#;
+    for scale in [
+        r#"{"interpolation":"linear","keys":[{"time":0,"value":1},{"time":1,"value":1e39}]}"#,
+        r#"{"handles":"auto","keys":[{"time":0,"value":0},{"time":1e-9,"value":1e30},{"time":1,"value":2e30}]}"#,
+    ] {
+        let a = anim(&format!(
+            r#"{{"path":{line},"duration":1,"channels":{{"scale":{scale}}}}}"#
+        ))
+        .unwrap();
+        let e = a.to_gltf().unwrap_err();
+        assert_eq!(e.field, "channels.scale", "{e}");
+        assert!(e.rule.contains("beyond ±3.4e38"), "{e}");
+    }
+}
+
+/// glTF's sampler input times are float32 and must increase strictly: times a spec tells
+/// apart that float32 does not are an error naming them (review 25: written as equal).
+#[test]
+fn gltf_refuses_times_float32_cannot_tell_apart() {
+    let path = r#"{"kind":"catmull-rom","points":[[0,0],[100,60],[200,0],[300,60]]}"#;
+    for (spec, field) in [
+        (
+            format!(r#"{{"path":{path},"duration":1,"keyTimes":[0,0.5,0.500000002,1]}}"#),
+            "keyTimes",
+        ),
+        (
+            format!(r#"{{"path":{path},"duration":1e9,"keyTimes":[0,999999998,999999999,1e9]}}"#),
+            "keyTimes",
+        ),
+        (
+            format!(
+                r#"{{"path":{path},"duration":2,"channels":{{"scale":{{"interpolation":"linear","keys":[{{"time":1,"value":1}},{{"time":1.000000001,"value":2}},{{"time":2,"value":1}}]}}}}}}"#
+            ),
+            "channels.scale",
+        ),
+    ] {
+        let e = anim(&spec).unwrap().to_gltf().unwrap_err();
+        assert_eq!(e.field, field, "{spec}: {e}");
+        assert!(e.rule.contains("one time in glTF's float32"), "{e}");
+    }
+    // Far enough apart for float32, the same animations export.
+    let ok = format!(r#"{{"path":{path},"duration":1,"keyTimes":[0,0.5,0.5001,1]}}"#);
+    assert!(anim(&ok).unwrap().to_gltf().is_ok());
 }
 
 /// At each joint time the object has reached its joint (`u = j/m`, or past it), and a

@@ -59,6 +59,34 @@ fn base64(bytes: &[u8]) -> String {
     out
 }
 
+/// `times` as glTF's float32 sampler input, which must increase strictly: or an error naming
+/// `field` where two times f64 tells apart round to one float32.
+fn input_times(times: &[f64], field: &str) -> Result<Vec<f32>, SpecError> {
+    let t32: Vec<f32> = times.iter().map(|&t| t as f32).collect();
+    match t32.windows(2).position(|w| w[1] <= w[0]) {
+        None => Ok(t32),
+        Some(i) => {
+            let rule = format!(
+                "times {} and {} s are one time in glTF's float32 (about 6e-8 relative): move them apart",
+                Num(times[i]),
+                Num(times[i + 1])
+            );
+            Err(SpecError::new(field, rule))
+        }
+    }
+}
+
+/// `values` as float32, or an error naming `field` for one beyond its range (±3.4e38).
+fn output_values(values: &[f64], field: &str, what: &str) -> Result<Vec<f32>, SpecError> {
+    let v32: Vec<f32> = values.iter().map(|&v| v as f32).collect();
+    if v32.iter().all(|v| v.is_finite()) {
+        Ok(v32)
+    } else {
+        let rule = format!("{what} beyond ±3.4e38 cannot be written as glTF float32");
+        Err(SpecError::new(field, rule))
+    }
+}
+
 /// One accessor's worth of f32 data in the buffer.
 struct Block {
     offset: usize,
@@ -152,7 +180,7 @@ impl Animation {
                 }
                 out.extend(v3(a).into_iter().chain(v3(v)).chain(v3(b)));
             }
-            let times: Vec<f32> = kt.iter().map(|&t| t as f32).collect();
+            let times = input_times(kt, "keyTimes")?;
             (
                 buf.push(&times, "SCALAR", 1, true),
                 buf.push(&out, "VEC3", 3, false),
@@ -169,7 +197,7 @@ impl Animation {
                 }
                 values.extend(v3(p));
             }
-            let t32: Vec<f32> = times.iter().map(|&t| t as f32).collect();
+            let t32 = input_times(&times, "duration")?;
             (
                 buf.push(&t32, "SCALAR", 1, true),
                 buf.push(&values, "VEC3", 3, false),
@@ -180,6 +208,7 @@ impl Animation {
         let rot_times: Vec<f64> = (0..=n)
             .map(|k| self.duration() * k as f64 / n as f64)
             .collect();
+        let rot_t32 = input_times(&rot_times, "duration")?;
         let rotation = self.turns(&rot_times).then(|| {
             let mut s = Vec::new();
             let mut prev = DQuat::IDENTITY;
@@ -200,26 +229,29 @@ impl Animation {
                     [q.x as f32, q.y as f32, q.z as f32, q.w as f32]
                 })
                 .collect();
-            let t32: Vec<f32> = rot_times.iter().map(|&t| t as f32).collect();
             (
-                buf.push(&t32, "SCALAR", 1, true),
+                buf.push(&rot_t32, "SCALAR", 1, true),
                 buf.push(&q, "VEC4", 4, false),
             )
         });
 
-        let scale = self
+        let scale = match self
             .track_channels()
             .find(|(name, scalar, t)| *name == "scale" && (*scalar || t.dim() == 3))
-            .map(|(_, _, track)| {
+        {
+            None => None,
+            Some((_, _, track)) => {
                 let (times, values, interpolation) = track_sampler(track, self.duration());
-                let t32: Vec<f32> = times.iter().map(|&t| t as f32).collect();
-                let v32: Vec<f32> = values.iter().map(|&v| v as f32).collect();
-                (
+                let field = "channels.scale";
+                let t32 = input_times(&times, field)?;
+                let v32 = output_values(&values, field, "values or slopes (per second)")?;
+                Some((
                     buf.push(&t32, "SCALAR", 1, true),
                     buf.push(&v32, "VEC3", 3, false),
                     interpolation,
-                )
-            });
+                ))
+            }
+        };
 
         let mut j = Json(String::with_capacity(buf.bytes.len() * 4 / 3 + 1024));
         j.raw(r#"{"asset":{"version":"2.0","generator":"inbetween"},"scene":0,"#);

@@ -34,7 +34,9 @@ pub fn view(len: usize, fill: impl FnOnce(&mut [f64])) -> Float64Array {
     let arena = unsafe { &mut *ARENA.0.get() };
     if arena.len() < len {
         // Doubling, but never past the largest view there can be.
-        let grown = len.max((2 * arena.len()).min(MAX_VIEW_NUMBERS)).max(MIN_LEN);
+        let grown = len
+            .max((2 * arena.len()).min(MAX_VIEW_NUMBERS))
+            .max(MIN_LEN);
         // Leaked, not freed: a stale view may still point at it (see the module's docs).
         std::mem::forget(std::mem::replace(arena, vec![0.0; grown]));
     }
