@@ -341,8 +341,9 @@ enum Rotations {
     Quats(Vec<DQuat>),
 }
 
-/// A timing track: numbers, and no handle of zero length in time with a value offset (a
-/// vertical tangent: infinite speed).
+/// A timing track: numbers, and no handle with a value offset whose length in time is none,
+/// or rounds to none at its key's time, or gives a slope beyond f64 (a vertical tangent:
+/// infinite speed).
 fn timing_track(t: &TrackSpec) -> Result<Track, SpecError> {
     if !t.scalar {
         let rule = "must be numbers: fractions of the path's length";
@@ -350,7 +351,8 @@ fn timing_track(t: &TrackSpec) -> Result<Track, SpecError> {
     }
     for (i, k) in t.track.resolved_keys().iter().enumerate() {
         for (name, h) in [("in", k.in_handle), ("out", k.out_handle)] {
-            if h.dt == 0.0 && h.dv[0] != 0.0 {
+            let none = k.time + h.dt == k.time || !(h.dv[0] / h.dt).is_finite();
+            if none && h.dv[0] != 0.0 {
                 let rule = "a handle of no length in time would make the speed infinite";
                 return Err(SpecError::new(format!("timing.keys[{i}].{name}"), rule));
             }

@@ -379,6 +379,10 @@ test("timing: where the object is, as a fraction of the length against time", ()
     [{ path: LINE, duration: 2, timing: { keys: [{ time: 0, value: [0] }] } }, /^Error: timing\.keys\[0\]\.value: must be numbers/],
     [{ path: LINE, duration: 2, timing: { keys: [{ time: 0, value: 0, handles: "free", in: [0, 0], out: [0, 1] }, { time: 1, value: 1 }] } }, /^Error: timing\.keys\[0\]\.out: a handle of no length in time/],
     [{ path: LINE, duration: 2, timing: { keys: [] } }, /^Error: timing\.keys: a track needs at least one key/],
+    // Review 25: handles that round to no length at their key's time, or whose slope
+    // overflows, were taken, and the speed was Infinity.
+    [{ path: LINE, duration: 2, timing: { keys: [{ time: 0, value: 0 }, { time: 1, value: 0.5, handles: "free", in: [-1e-20, 0.1], out: [0.5, 0.2] }, { time: 2, value: 1 }] } }, /^Error: timing\.keys\[1\]\.in: a handle of no length in time/],
+    [{ path: LINE, duration: 2, timing: { keys: [{ time: 0, value: 0, handles: "free", in: [-1, 0], out: [1e-310, 0.5] }, { time: 2, value: 1 }] } }, /^Error: timing\.keys\[0\]\.out: a handle of no length in time/],
   ]) {
     assert.throws(() => new Animation(spec), message, JSON.stringify(spec));
   }
