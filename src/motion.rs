@@ -353,7 +353,40 @@ impl Animation {
             }
         });
         let len = path.length();
-        let side = |(i, lt): (usize, f64), [r1, r2]: [f64; 2]| {
+        // At constant speed a segment of no length takes no time, and a point where the
+        // segment stands still (Q′ = 0) has its curvature only as a limit: the side is the
+        // nearest moving point, past such segments (a repeated key), or 2⁻²⁰ inside the
+        // segment from where it stands still (review 25: the acceleration was ∞ or NaN).
+        let moving = |(mut i, mut lt): (usize, f64), toward_end: bool| {
+            // No longer than the finest distance f64 resolves at the path's coordinates.
+            let still = |k: usize| segs[k].bez.polygon_length() <= path.resolution();
+            for _ in 0..m {
+                let next = match (toward_end, path.is_closed()) {
+                    (true, _) if i + 1 < m => i + 1,
+                    (true, true) => 0,
+                    (false, _) if i > 0 => i - 1,
+                    (false, true) => m - 1,
+                    _ => break,
+                };
+                if !still(i) {
+                    break;
+                }
+                (i, lt) = (next, if toward_end { 0.0 } else { 1.0 });
+            }
+            if still(i) {
+                return None; // nothing moves on this side before the path's end
+            }
+            if segs[i].deriv(lt) == DVec3::ZERO {
+                let inside = 1.0 / (1u64 << 20) as f64;
+                lt = if lt >= 0.5 { lt - inside } else { lt + inside };
+            }
+            Some((i, lt))
+        };
+        let side = |(i, lt): (usize, f64), [r1, r2]: [f64; 2], toward_end: bool| {
+            let (i, lt) = match keyed {
+                true => (i, lt),
+                false => moving((i, lt), toward_end)?,
+            };
             let s = &segs[i];
             let (q1, q2) = (s.deriv(lt), s.deriv2(lt));
             if keyed {
@@ -365,7 +398,7 @@ impl Animation {
                     v: q1 * l1,
                     a: q2 * l1 * l1 + q1 * l2,
                 };
-                return (side, q1.length() * l1);
+                return Some((side, q1.length() * l1));
             }
             let (s1, s2) = (r1 * len, r2 * len);
             let speed = q1.length();
@@ -384,9 +417,13 @@ impl Animation {
             } else {
                 kappa_n * s1 * s1 + t * s2
             };
-            (Side { v: t * s1, a }, s1)
+            Some((Side { v: t * s1, a }, s1))
         };
-        let ((l, sl), (r, sr)) = (side(left, rates[0]), side(right, rates[1]));
+        // A side where nothing moves (the path's end beyond segments of no length) is the
+        // other side: no jump.
+        let still = (Side { v: DVec3::ZERO, a: DVec3::ZERO }, 0.0);
+        let (l, r) = (side(left, rates[0], false), side(right, rates[1], true));
+        let ((l, sl), (r, sr)) = (l.or(r).unwrap_or(still), r.or(l).unwrap_or(still));
         (l, r, [sl, sr])
     }
 }

@@ -561,8 +561,11 @@ fn exports_of_a_nearly_constant_track_stay_small() {
         let frames = css.lines().filter(|l| l.contains("% {")).count();
         // The path's 2 keyframes, and 65 for each channel (either is resampled).
         assert!(frames <= 2 + 2 * 65, "{a} → {b}: {frames} CSS keyframes");
-        let gltf = anim.to_gltf().unwrap();
-        assert!(gltf.len() < 4000, "{a} → {b}: {} bytes of glTF", gltf.len());
+        match anim.to_gltf() {
+            Ok(gltf) => assert!(gltf.len() < 4000, "{a} → {b}: {} bytes of glTF", gltf.len()),
+            // A scale of 1e90 is beyond glTF's float32.
+            Err(e) => assert!(a.contains("e90") && e.field == "channels.scale", "{e}"),
+        }
     }
 }
 
@@ -764,4 +767,41 @@ fn path_orientation_at_a_clamped_b_splines_ends_follows_the_motion() {
         angle(6.0),
         angle(6.0 - 1e-6)
     );
+}
+
+/// A repeated key at constant speed: the segment of no length takes no time, so the motion's
+/// continuity there is that of the segments around it, every number finite (review 25:
+/// the acceleration was ∞ or NaN, and a NaN was classed C1).
+#[test]
+fn motion_continuity_is_finite_at_repeated_keys() {
+    let cases = [
+        (
+            r#"{"kind":"linear","points":[[0,0],[100,0],[100,0],[100,100]]}"#,
+            "C0",
+        ),
+        (
+            r#"{"kind":"catmull-rom","alpha":0.5,"points":[[0,0],[0,0],[0,0],[1,1],[1,1]]}"#,
+            "",
+        ),
+        (
+            r#"{"kind":"catmull-rom","tension":1,"points":[[0,0],[100,50],[200,0],[300,80]]}"#,
+            "",
+        ),
+    ];
+    for (path, corner) in cases {
+        for speed in ["keyed", "constant"] {
+            let a = anim(&format!(
+                r#"{{"path":{path},"duration":2,"speed":"{speed}"}}"#
+            ))
+            .unwrap();
+            for j in a.motion_continuity() {
+                for x in [j.position, j.velocity, j.acceleration] {
+                    assert!(x.is_finite(), "{path} {speed}: {j:?}");
+                }
+                if !corner.is_empty() && speed == "constant" && j.joint == Some(1) {
+                    assert_eq!(j.class.name(), corner, "{path}: {j:?}");
+                }
+            }
+        }
+    }
 }
