@@ -63,14 +63,17 @@ impl Acc {
 /// `|a − b|` over the components, with equal infinities counting as no jump.
 fn jump(a: DVec4, b: DVec4) -> f64 {
     let (a, b) = (a.to_array(), b.to_array());
-    let mut s = 0.0;
-    for j in 0..4 {
-        if a[j] != b[j] {
-            let d = a[j] - b[j];
-            s += d * d;
-        }
+    norm((0..4).map(|j| if a[j] != b[j] { a[j] - b[j] } else { 0.0 }))
+}
+
+/// The Euclidean length of `v`, scaled by its largest component first so that no square
+/// overflows (a jump of 1e200 is 1e200, not ∞) or underflows.
+fn norm(v: impl Iterator<Item = f64> + Clone) -> f64 {
+    let big = v.clone().fold(0.0f64, |m, x| if x.abs() > m || x.is_nan() { x.abs() } else { m });
+    if big == 0.0 || !big.is_finite() {
+        return big;
     }
-    s.sqrt()
+    big * v.map(|x| (x / big) * (x / big)).sum::<f64>().sqrt()
 }
 
 /// The unit tangent of the graph `(t, v(t))` for the slope `d`: `(1, d) / |(1, d)|`, and
@@ -329,7 +332,8 @@ impl Track {
                 };
                 let (value_jump, slope_jump, curvature_jump) =
                     (jump(l.v, r.v), jump(l.d, r.d), jump(l.d2, r.d2));
-                let big = |a: DVec4, b: DVec4, floor: f64| a.length().max(b.length()).max(floor);
+                let length = |v: DVec4| norm(v.to_array().into_iter());
+                let big = |a: DVec4, b: DVec4, floor: f64| length(a).max(length(b)).max(floor);
                 let class = if value_jump > tol * s || value_jump.is_nan() {
                     Continuity::None
                 } else if slope_jump <= tol * big(l.d, r.d, s / h)

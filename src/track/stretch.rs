@@ -414,7 +414,7 @@ impl Stretch {
                 Jet {
                     v: self.value(tau, s),
                     d: ds * k,
-                    d2: (6.0 * c3 * s + 2.0 * c2) * (k * k),
+                    d2: (6.0 * c3 * s + 2.0 * c2) * k * k,
                 }
             }
             Shape::Bezier => {
@@ -443,7 +443,7 @@ impl Stretch {
                 for j in 0..4 {
                     let (r1, r2) = ratio(xd, [y1[j], y2[j], y3[j]], side);
                     d[j] = r1 * k;
-                    d2[j] = r2 * (k * k);
+                    d2[j] = r2 * k * k;
                 }
                 Jet {
                     v: self.value(tau, s),

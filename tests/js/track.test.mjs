@@ -567,3 +567,28 @@ test("trackData: an animation's tracks as data that Track reads back; the timing
   assert.throws(() => steps.trackData("timing"), /^Error: timing: the motion passes joint 2 no later than joint 1 \(a steps ease/);
   for (const x of [a, turned, tracked, steps]) x.free();
 });
+
+test("review 25: continuity at extreme scales: jumps are finite where they are, and the class is the same as at ordinary scales", () => {
+  const { Track } = core;
+  const classes = (t) => t.continuity().map((j) => j.class);
+  const finiteJumps = (t) => t.continuity().every((j) => [j.value, j.slope, j.curvature].every(Number.isFinite));
+  // A slope of 1e200 into a hold: a corner (C0), as at 1e10.
+  const steep = new Track({ keys: [{ time: 0, value: 0, interpolation: "linear" }, { time: 1e-100, value: 1e100, interpolation: "hold" }, { time: 1, value: 1e100 }] });
+  const mild = new Track({ keys: [{ time: 0, value: 0, interpolation: "linear" }, { time: 1e-10, value: 1, interpolation: "hold" }, { time: 1, value: 1 }] });
+  assert.deepEqual(classes(steep), classes(mild));
+  assert.ok(finiteJumps(steep));
+  assert.equal(steep.continuity()[1].slope, 1e200);
+  // A second derivative of 1.2e201 against one of 1.2e21.
+  const sharp = new Track({ keys: [{ time: 0, value: -1e100 }, { time: 1e-50, value: 1e100 }] });
+  const soft = new Track({ keys: [{ time: 0, value: -1 }, { time: 1e-10, value: 1 }] });
+  assert.deepEqual(classes(sharp), classes(soft));
+  assert.ok(finiteJumps(sharp));
+  // Holds whose keys are 1e-200 apart: every derivative 0, not NaN.
+  for (const gap of [1e-200, 1e-160, 1e-150]) {
+    const t = new Track({ interpolation: "hold", keys: [{ time: 0, value: 0 }, { time: gap, value: 1 }, { time: 1, value: 0 }] });
+    assert.ok(finiteJumps(t), `gap ${gap}: ${JSON.stringify(t.continuity())}`);
+    assert.deepEqual(classes(t), ["C2", "none", "none"], `gap ${gap}`);
+    t.free();
+  }
+  for (const t of [steep, mild, sharp, soft]) t.free();
+});
