@@ -206,3 +206,22 @@ test("toTracks: the playground's per-key angles and scales as tracks, the same m
     }
   }
 });
+
+test("review 25: the timing track of keyed speed (trackData) stays within 1e-4 of the path's length, for eases that wiggle, bounce and overshoot", () => {
+  for (const ease of ["elastic-out", "elastic-in-out", "bounce-out", "back-out"]) {
+    for (const n of [2, 6]) {
+      const path = { kind: "catmull-rom", points: Array.from({ length: n }, (_, i) => [100 * i, i % 2 ? 50 : 0]) };
+      const a = new core.Animation({ path, duration: 3, ease });
+      const b = new core.Animation({ path, duration: 3, timing: a.trackData("timing") });
+      let worst = 0;
+      for (let i = 0; i <= 12000; i++) {
+        const t = (3 * i) / 12000;
+        const [p, q] = [a.positionAt(t), b.positionAt(t)];
+        worst = Math.max(worst, Math.hypot(p[0] - q[0], p[1] - q[1]) / a.pathLength);
+      }
+      assert.ok(worst <= 1e-4, `${ease}, ${n} keys: ${worst}`);
+      a.free();
+      b.free();
+    }
+  }
+});
