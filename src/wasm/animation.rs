@@ -284,6 +284,9 @@ impl JsAnimation {
             format!("an integer in [1, {}]", m.saturating_sub(1))
         };
         let refuse = |rule: String| Err(err(SpecError::new("joint", rule)));
+        if m < 2 && !closed {
+            return refuse("names an inner joint, and a path of one segment has none".into());
+        }
         let joint = match args::count(joint, "joint", 0, m) {
             Ok(j) => j,
             Err(_) => {

@@ -439,6 +439,10 @@ test("motionContinuity: the motion in time at every joint, and matchVelocity eve
   }
   assert.throws(() => uneven.matchVelocity(0), /^Error: joint: must be an integer in \[1, 1\] \(an inner joint\), got 0/);
   assert.throws(() => uneven.matchVelocity(1.5), /^Error: joint: must be an integer/);
+  // Review 25: a path of one segment said "an integer in [1, 0]".
+  const one = new Animation({ path: { kind: "linear", points: [[0, 0], [10, 0]] }, duration: 1 });
+  assert.throws(() => one.matchVelocity(1), /^Error: joint: names an inner joint, and a path of one segment has none$/);
+  one.free();
   fixed.free();
   uneven.free();
 });
