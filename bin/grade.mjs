@@ -9,8 +9,9 @@
 // submission carries, against the submission's animation, by the core (checkTask). Prints a
 // table, writes the CSV (default grades.csv in the current folder), and exits 0; a file that
 // cannot be read is a row that says why, not a stop.
-import { readdirSync, readFileSync, writeFileSync } from "node:fs";
-import { basename, join } from "node:path";
+import { readdirSync, readFileSync, realpathSync, writeFileSync } from "node:fs";
+import { join } from "node:path";
+import { pathToFileURL } from "node:url";
 import { checkTask } from "./library.mjs";
 
 /** The scene documents in `dir`: `[{ file, doc }]` or `[{ file, error }]`, by file name. */
@@ -57,7 +58,8 @@ export function grade(tasksDir, submissionsDir) {
 const csvField = (v) => (/[",\n]/.test(String(v)) ? `"${String(v).replace(/"/g, '""')}"` : String(v));
 export const toCsv = (rows) => ["file,task,pass,passed,of,details", ...rows.map((r) => [r.file, r.task, r.pass, r.passed, r.of, r.details].map(csvField).join(","))].join("\n") + "\n";
 
-if (process.argv[1] && basename(process.argv[1]) === "grade.mjs") {
+// Run as a command (also through npm's `inbetween-grade` link), not when imported.
+if (process.argv[1] && import.meta.url === pathToFileURL(realpathSync(process.argv[1])).href) {
   const args = process.argv.slice(2);
   const at = args.indexOf("--csv");
   const csv = at >= 0 ? args.splice(at, 2)[1] : "grades.csv";

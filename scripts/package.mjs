@@ -8,7 +8,10 @@
 //   bundled.js     the library through a bundler (the "browser" condition): the wasm inlined
 //                  (base64), so no bundler needs an asset rule for it
 //   player.browser.js  <inbetween-player> for bundlers: bundled.js, then the element
-//   js/            <inbetween-player> as plain files (player.js and what it imports)
+//   js/            <inbetween-player> as plain files (player.js, embed.js and what they import)
+//   embed.html     the player for an <iframe>, where a task's attempt links lead
+//   scenes/, exercises/  example scenes, and three exercises with their solutions
+//   bin/grade.mjs  `inbetween-grade <tasks/> <submissions/>`: grade a folder of attempts
 //   pkg/           the wasm-bindgen package (inbetween.js, inbetween_bg.wasm, types)
 //   player.d.ts    the element's types
 //
@@ -43,8 +46,16 @@ rmSync(dist, { recursive: true, force: true });
 mkdirSync(dist, { recursive: true });
 cpSync(join(www, "pkg"), join(dist, "pkg"), { recursive: true });
 const player = join(www, "js", "player.js");
-const modules = [...closure(player)].filter((f) => f.startsWith(join(www, "js")));
+const roots = [player, join(www, "js", "embed.js")];
+const modules = new Set(roots.flatMap((r) => [...closure(r)]).filter((f) => f.startsWith(join(www, "js"))));
 for (const f of modules) cpSync(f, join(dist, relative(www, f)));
+// embed.html (the iframe form, and where a task's "Link to this attempt" leads), the example
+// scenes and the exercises with their solutions.
+for (const f of ["embed.html", "embed.css", "scenes", "exercises"]) cpSync(join(www, f), join(dist, f), { recursive: true });
+// The grading command, on the package's own Node entry.
+mkdirSync(join(dist, "bin"));
+cpSync(join(root, "bin", "grade.mjs"), join(dist, "bin", "grade.mjs"));
+writeFileSync(join(dist, "bin", "library.mjs"), `// The library for the command-line tools: the package's Node entry.\nexport * from "../node.js";\n`);
 
 const wasm = readFileSync(join(www, "pkg", "inbetween_bg.wasm"));
 writeFileSync(
@@ -122,7 +133,8 @@ const pkg = {
     "./package.json": "./package.json",
   },
   types,
-  files: ["*.js", "*.d.ts", "js/", "pkg/", "README.md"],
+  bin: { "inbetween-grade": "./bin/grade.mjs" },
+  files: ["*.js", "*.d.ts", "js/", "pkg/", "bin/", "scenes/", "exercises/", "embed.html", "embed.css", "README.md"],
   engines: { node: ">=20" },
 };
 writeFileSync(join(dist, "package.json"), JSON.stringify(pkg, null, 2) + "\n");

@@ -63,7 +63,7 @@ test("the tarball holds the library, the player, the wasm and the types, and not
   for (const f of ["package.json", "README.md", "node.js", "index.js", "bundled.js", "player.d.ts", "js/player.js", "js/player-element.js", "js/core.js", "pkg/inbetween.js", "pkg/inbetween_bg.wasm", "pkg/inbetween.d.ts"]) {
     assert.ok(files.includes(f), `${f} is in the package`);
   }
-  assert.deepEqual(files.filter((f) => !/^(js\/\w[\w-]*\.js|pkg\/.*|[\w.]+\.(js|d\.ts|json|md))$/.test(f)), [], "no stray files");
+  assert.deepEqual(files.filter((f) => !/^(js\/\w[\w-]*\.js|pkg\/.*|bin\/\w+\.mjs|scenes\/[\w-]+\.json|exercises\/(solutions\/)?[\w-]+\.json|embed\.(html|css)|[\w.]+\.(js|d\.ts|json|md))$/.test(f)), [], "no stray files");
   const pkg = JSON.parse(execFileSync("tar", ["xzf", tarball, "-O", "package/package.json"], { encoding: "utf8" }));
   assert.equal(pkg.name, "inbetween");
   assert.equal(pkg.version, /^version = "([^"]+)"/m.exec(readFileSync(join(ROOT, "Cargo.toml"), "utf8"))[1], "the crate's version");
@@ -88,6 +88,11 @@ test("(a) in Node: import { Curve } from \"inbetween\" answers at once, with no 
   const types = readFileSync(join(dir, "node_modules", "inbetween", pkg.exports["."].types), "utf8");
   assert.match(types, /export class Curve/);
   assert.match(readFileSync(join(dir, "node_modules", "inbetween", pkg.exports["./player"].types), "utf8"), /"inbetween-player": InbetweenPlayer/);
+  // The grading command, through npm's link, on the package's own exercises and solutions.
+  const ex = join(dir, "node_modules", "inbetween", "exercises");
+  const out = execFileSync(join(dir, "node_modules", ".bin", "inbetween-grade"), [ex, join(ex, "solutions"), "--csv", join(dir, "g.csv")], { cwd: dir, encoding: "utf8" });
+  assert.match(out, /^3 of 3 pass; written /m);
+  assert.equal(readFileSync(join(dir, "g.csv"), "utf8").trim().split("\n").length, 4);
 });
 
 test("(b) through a bundler (esbuild): one file each, library and player, no wasm to serve", async () => {
