@@ -144,6 +144,7 @@ pub use rotation::UNIT_TOLERANCE;
 pub use rotation::{wrap_angle, QuatMode, QuatSpline};
 pub use spec::data::Data;
 pub use spec::error::SpecError;
+pub use spec::task::{check_scene, task_from_data};
 pub use spec::track::TrackSpec;
 pub use spec::{AnimationSpec, ChannelSpec, CurveSpec, Value, MAX_POINTS};
 pub use spring::Spring;

@@ -18,8 +18,10 @@
 use super::curve::coordinate;
 use super::data::{self, Data, Fields};
 use super::error::SpecError;
+use super::AnimationSpec;
+use crate::animation::Animation;
 use crate::curve::Continuity;
-use crate::task::{Condition, Task};
+use crate::task::{Condition, Outcome, Task};
 use glam::DVec3;
 
 /// The most conditions a task may have.
@@ -31,6 +33,30 @@ const LEADS: [&str; 7] = ["passes", "arrives", "overshoot", "continuity", "insid
 /// A task read from data; every error's field starts with `task` (`task.conditions[2]`).
 pub fn task_from_data(d: Data) -> Result<Task, SpecError> {
     read(d).map_err(|e| e.within("task"))
+}
+
+/// A scene document's own check, for graders and tests (a wasm-bindgen test, a Rust tool):
+/// the JSON text of `{ animation, task, … }` as the playground exports it, its `task`
+/// checked on its `animation`. With `task` given, that task is checked instead of the
+/// document's own (a teacher's, on a student's scene). Errors name the field
+/// (`animation.path.points`, `task.conditions[0]`).
+pub fn check_scene(json: &str, task: Option<&Task>) -> Result<(Task, Vec<Outcome>), SpecError> {
+    let mut doc = match Data::from_json(json)? {
+        Data::Object(fields) => fields,
+        d => return Err(data::invalid("scene", &d, "a scene document object")),
+    };
+    let mut take = |name: &str| match doc.iter().position(|(k, _)| k == name) {
+        Some(i) => Ok(doc.swap_remove(i).1),
+        None => Err(SpecError::new(name, "missing: a scene document has one")),
+    };
+    let animation = AnimationSpec::from_data(take("animation")?).map_err(|e| e.within("animation"))?;
+    let a = Animation::new(&animation).map_err(|e| e.within("animation"))?;
+    let task = match task {
+        Some(t) => t.clone(),
+        None => task_from_data(take("task")?)?,
+    };
+    let outcomes = task.check(&a);
+    Ok((task, outcomes))
 }
 
 fn read(d: Data) -> Result<Task, SpecError> {
