@@ -244,7 +244,7 @@ test("theme: light and dark set the colours; auto follows the reader's scheme", 
   await dark.context().close();
 });
 
-test("width and height size the player; without them it fills its container at 8:5, and follows it", async () => {
+test("width and height size the player; without them it fills its container's width with a stage of 8:5, and follows it", async () => {
   const p = await course({ width: 700 });
   const sized = await add(p, { scene: "scenes/loop.json", width: "400", height: "300" });
   const fluid = await add(p, { scene: "scenes/loop.json" });
@@ -255,8 +255,15 @@ test("width and height size the player; without them it fills its container at 8
     const css = getComputedStyle(m);
     return m.clientWidth - parseFloat(css.paddingLeft) - parseFloat(css.paddingRight);
   });
-  const [w, h] = await box(fluid);
-  assert.ok(Math.abs(w - main) <= 2 && Math.abs(h - (w * 5) / 8) <= 2, `${w}×${h} in ${main}`);
+  const [w] = await box(fluid);
+  const stage = await player(p, fluid, (el) => { const r = el.shadowRoot.querySelector("canvas").getBoundingClientRect(); return [r.width, r.height]; });
+  assert.ok(Math.abs(w - main) <= 2 && Math.abs(stage[1] - (stage[0] * 5) / 8) <= 2, `${w} in ${main}, stage ${stage}`);
+  // Texts above the stage (a tour step, a task) add to the height rather than squeeze it.
+  await player(p, fluid, (el) => el.setAttribute("tour-step", "1"));
+  const after = await player(p, fluid, (el) => { const r = el.shadowRoot.querySelector("canvas").getBoundingClientRect(); return [r.width, r.height]; });
+  assert.ok(Math.abs(after[1] - stage[1]) <= 1, `stage ${stage} → ${after}`);
+  assert.ok((await box(fluid))[1] > stage[1] + 40, "the player grew");
+  await player(p, fluid, (el) => el.removeAttribute("tour-step"));
   await p.setViewportSize({ width: 420, height: 800 });
   await frames(p);
   const [w2] = await box(fluid);

@@ -21,23 +21,30 @@ export { CONTROLS };
 const REACH = { mouse: 12, touch: 22 };
 
 const STYLE = `
-  :host { display: block; position: relative; min-height: 160px; aspect-ratio: 8 / 5; font: 14px system-ui, sans-serif;
+  :host { display: block; position: relative; font: 14px system-ui, sans-serif;
     --bg: transparent; --fg: #1d2433; --curve: #2458d6; --key: #c93a24; --object: #0b7f57; --handle: #6b7280; color: var(--fg); }
   :host([theme=dark]) { --bg: #141821; --fg: #e6e9ef; --curve: #7ea2ff; --key: #ff7a63; --object: #3fd19a; --handle: #9aa3b2; }
   @media (prefers-color-scheme: dark) {
     :host(:not([theme=light]):not([theme=dark])) { --fg: #e6e9ef; --curve: #7ea2ff; --key: #ff7a63; --object: #3fd19a; --handle: #9aa3b2; }
   }
   :host([theme=light]) { --bg: #ffffff; }
-  .wrap { position: absolute; inset: 0; display: flex; flex-direction: column; background: var(--bg); }
-  canvas { flex: 1; min-height: 0; width: 100%; display: block; touch-action: none; }
+  /* Fluid (the default): the stage is 8:5 of the width, the texts above it and the bar below
+     add to the height. Filling a box the page sizes (fill, or a height): the stage takes what
+     the rest leaves. */
+  .wrap { display: flex; flex-direction: column; background: var(--bg); }
+  .stage { position: relative; aspect-ratio: 8 / 5; min-height: 120px; }
+  :host([fill]) .wrap, :host([height]) .wrap { position: absolute; inset: 0; }
+  :host([fill]) .stage, :host([height]) .stage { aspect-ratio: auto; flex: 1; min-height: 0; }
+  :host([fill]) .step, :host([height]) .step, :host([fill]) .task, :host([height]) .task { max-height: 40%; overflow: auto; }
+  canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block; touch-action: none; }
   :host([editable]) canvas { cursor: grab; }
   .bar { display: flex; gap: 0.5rem; align-items: center; padding: 0.3rem; }
   .bar[hidden], [hidden] { display: none; }
   input[type=range] { flex: 1; }
-  .step { margin: 0; padding: 0.4rem 0.5rem; max-height: 40%; overflow: auto; line-height: 1.35; }
+  .step { margin: 0; padding: 0.4rem 0.5rem; line-height: 1.35; }
   .step b { display: block; }
   .error { color: #c93a24; padding: 0.5rem; white-space: pre-line; }
-  .task { padding: 0.4rem 0.5rem; line-height: 1.35; max-height: 45%; overflow: auto; }
+  .task { padding: 0.4rem 0.5rem; line-height: 1.35; }
   .task p, .task ul { margin: 0.2rem 0; }
   .task ul { padding-left: 1.2rem; }
   .task li.pass::marker { content: "✓ "; color: #0b7f57; }
@@ -67,7 +74,7 @@ export class InbetweenPlayer extends HTMLElement {
         el("section", { class: "task", part: "task", hidden: "", "aria-live": "polite" },
           el("b", { class: "task-title" }), el("p", { class: "task-text" }), el("ul"),
           el("p", { class: "verdict" }, el("span"), " ", el("a", { class: "attempt", target: "_blank", rel: "noopener" }, "Link to this attempt"))),
-        el("canvas", { part: "stage" }),
+        el("div", { class: "stage" }, el("canvas", { part: "stage" })),
         el("div", { class: "bar", part: "controls" },
           el("button", { type: "button", "data-control": "play" }, "Pause"),
           el("input", { type: "range", "data-control": "scrub", min: "0", max: "1", step: "0.001", "aria-label": "time" }),
@@ -155,10 +162,8 @@ export class InbetweenPlayer extends HTMLElement {
     this.$(".reset").hidden = !o.editable;
     // No controls for a scene that is not there.
     this.$(".bar").hidden = !this.scene || [...this.$(".bar").children].every((c) => c.hidden);
-    const both = o.width !== null && o.height !== null;
     this.style.width = o.width === null ? "" : `${o.width}px`;
     this.style.height = o.height === null ? "" : `${o.height}px`;
-    this.style.aspectRatio = both ? "auto" : "";
     const step = o.step === null ? null : STEPS[o.step - 1];
     this.$(".step").hidden = !step;
     if (step) {

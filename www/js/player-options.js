@@ -12,9 +12,9 @@ export const THEMES = ["light", "dark", "auto"];
 const OVERLAY_ALIASES = { curvature: "frenet" };
 
 /** Every attribute the element reads, as `observedAttributes`. */
-export const ATTRIBUTES = ["scene", "controls", "overlays", "autoplay", "paused", "loop", "t", "editable", "hide", "tour-step", "theme", "width", "height"];
+export const ATTRIBUTES = ["scene", "controls", "overlays", "autoplay", "paused", "loop", "t", "editable", "hide", "tour-step", "theme", "width", "height", "fill"];
 /** The attributes that are on by being there (`paused`, `paused=""`). */
-export const FLAGS = ["autoplay", "paused", "editable"];
+export const FLAGS = ["autoplay", "paused", "editable", "fill"];
 
 /** `raw`, a comma-separated list of names out of `allowed`: `{ value, error }`. */
 function list(name, raw, allowed, aliases = {}) {
