@@ -86,7 +86,8 @@ impl Animation {
             // Where the object is just before and at the moment: the progress itself may
             // jump (a hold, steps, a cycle of the timing track).
             let (before, after) = self.side_times(x);
-            let below = f64::from_bits(before.to_bits() - 1).max(0.0);
+            // The float just below `before` (0 at 0: the bits of 0.0 have none below).
+            let below = if before > 0.0 { f64::from_bits(before.to_bits() - 1) } else { 0.0 };
             let dp = self.position_at(below).distance(self.position_at(after));
             let (dv, da) = (l.v.distance(r.v), l.a.distance(r.a));
             let size = path.size();
