@@ -16,14 +16,17 @@
 // clone of an animation: 5 KB) and Curve.segmentBasis (issue 17's T·M·G); 151.0 KB after the
 // review fixes (orientation at vanishing speed, unwrapped CSS angles); 152.6 KB with
 // Animation.trackData (a track written back as data, the timing made of the motion with its
-// refinement between joints: issue 17's graph editor). Issue 18 is where this comes back down.
+// refinement between joints: issue 17's graph editor); 154.1 KB after issue 15's last fixes
+// (glTF's float32 checks, a track's resolution, the view arena's cap); 162.0 KB with
+// checkTask (issue 20's exercises: the task reader and its conditions, 7.9 KB, most of it
+// the reader's messages). Issue 18 is where this comes back down.
 import { test } from "node:test";
 import assert from "node:assert/strict";
 import { readFileSync, readdirSync } from "node:fs";
 import { gzipSync } from "node:zlib";
 
 const GOAL = 40 * 1024;
-const BUDGET = 153 * 1024;
+const BUDGET = 163 * 1024;
 
 const pkg = new URL("../../www/pkg/", import.meta.url);
 const files = readdirSync(pkg, { recursive: true })
