@@ -106,10 +106,22 @@ await import("./js/player.js");
 
 writeFileSync(
   join(dist, "player.d.ts"),
-  `/** <inbetween-player scene="scene.json" controls="play,scrub,kind">: registered on import. */
+  `/** <inbetween-player scene="scene.json" controls="play,scrub,kind">: registered on import
+ * (await customElements.whenDefined("inbetween-player") before calling its methods). */
 export declare class InbetweenPlayer extends HTMLElement {
-  /** Show a scene document ({ format: "inbetween-scene", version, animation }). */
+  /** Show a scene document ({ format: "inbetween-scene", version, animation, task? }). */
   load(doc: unknown): Promise<void>;
+  /** Play from the time shown (a run of loop "once" that has ended starts again). */
+  play(): void;
+  pause(): void;
+  /** Go to time t, in seconds within [0, 1e9]. */
+  seek(t: number): void;
+  readonly playing: boolean;
+  readonly time: number;
+  addEventListener(type: "play" | "pause", listener: (e: Event) => void, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: "timeupdate", listener: (e: CustomEvent<{ time: number }>) => void, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: "change", listener: (e: CustomEvent<{ scene: unknown }>) => void, options?: boolean | AddEventListenerOptions): void;
+  addEventListener(type: string, listener: EventListenerOrEventListenerObject, options?: boolean | AddEventListenerOptions): void;
 }
 declare global {
   interface HTMLElementTagNameMap {

@@ -15,7 +15,7 @@
 //! Times are seconds within the first cycle, `[0, duration]`; distances are in the path's
 //! units.
 
-use crate::animation::Animation;
+use crate::animation::{Animation, LoopMode};
 use crate::curve::Continuity;
 use crate::subdivision::extremes_cubic;
 use glam::DVec3;
@@ -120,12 +120,15 @@ impl Condition {
         let d = a.duration();
         match *self {
             Condition::Passes { point, t0, t1, within } => {
+                // A window outside the cycle holds no moment of it: the condition fails
+                // there, measured over the part of the window inside.
+                let outside = t1 < 0.0 || t0 > d;
                 let (t0, t1) = (t0.max(0.0).min(d), t1.max(0.0).min(d));
                 let dist = |t: f64| a.position_at(t).distance(point);
                 let (time, measured) = least(dist, t0, t1);
                 Outcome {
                     time: Some(time),
-                    ..Outcome::of(measured <= within, measured)
+                    ..Outcome::of(measured <= within && !outside, measured)
                 }
             }
             Condition::ArrivesStill { within } => {
@@ -141,9 +144,16 @@ impl Condition {
             }
             Condition::Continuity { class } => {
                 let weakest = a.motion_continuity().into_iter().min_by_key(|j| j.class);
-                let found = weakest.map_or(Continuity::C2, |j| j.class);
+                let (mut found, mut time) = weakest.map_or((Continuity::C2, None), |j| (j.class, Some(j.time)));
+                // Where the cycle repeats, an open path's object jumps back to the start, and
+                // pingpong turns it round: that moment counts too.
+                if let Some(wrap) = wrap_class(a) {
+                    if wrap < found {
+                        (found, time) = (wrap, Some(d));
+                    }
+                }
                 Outcome {
-                    time: weakest.map(|j| j.time),
+                    time,
                     class: Some(found),
                     ..Outcome::of(found >= class, 0.0)
                 }
@@ -151,7 +161,8 @@ impl Condition {
             Condition::Inside { min, max } => {
                 let (lo, hi) = path_box(a);
                 let dims = a.path().dim();
-                let out = (0..dims)
+                // A 2D box says nothing of z: on a 3D path only x and y are checked.
+                let out = (0..dims.min(self.box_dims()))
                     .map(|j| (min[j] - lo[j]).max(hi[j] - max[j]))
                     .fold(0.0f64, f64::max);
                 Outcome::of(out <= 0.0, out)
@@ -169,11 +180,44 @@ impl Condition {
                     .iter()
                     .fold((f64::INFINITY, 0.0f64), |(lo, hi), &s| (lo.min(s), hi.max(s)));
                 let mean = speeds.iter().sum::<f64>() / speeds.len() as f64;
-                let measured = if mean > 0.0 { (hi - lo) / mean } else { 0.0 };
-                Outcome::of(measured <= within, measured)
+                // An object that never moves (or only jumps, a steps ease) has no speed to
+                // keep: it varies by all of its mean, 100 %.
+                let measured = if mean > 0.0 { (hi - lo) / mean } else { 1.0 };
+                Outcome::of(measured <= within && mean > 0.0, measured)
             }
         }
     }
+}
+
+impl Condition {
+    /// The dimensions a box condition checks: 2 for a 2D box (`z` of both corners 0), else 3.
+    fn box_dims(&self) -> usize {
+        match self {
+            Condition::Inside { min, max } if min.z == 0.0 && max.z == 0.0 => 2,
+            _ => 3,
+        }
+    }
+}
+
+/// The motion's class where one cycle meets the next, when that moment is not a joint
+/// [`Animation::motion_continuity`] already reports: an open path repeating jumps back
+/// (none, unless it ends where it starts, then as a corner, C0); playing pingpong it turns
+/// round (C0, unless it arrives still). `None` for a single run, or a closed path.
+fn wrap_class(a: &Animation) -> Option<Continuity> {
+    if a.path().is_closed() || a.looping() == LoopMode::Once {
+        return None;
+    }
+    let d = a.duration();
+    let still = a.speed_at(end_of_cycle(d)) <= 1e-9 * a.path().size().max(f64::MIN_POSITIVE);
+    let repeat = a.looping() == LoopMode::Repeat;
+    let back = a.position_at(end_of_cycle(d)).distance(a.position_at(0.0));
+    Some(if repeat && back > 1e-9 * a.path().size() {
+        Continuity::None
+    } else if still && !repeat {
+        Continuity::C2
+    } else {
+        Continuity::C0
+    })
 }
 
 /// A moment just inside the end of a cycle of `d` seconds (at `d` itself a repeating
@@ -332,6 +376,22 @@ mod tests {
         // The linear path through the same keys does not.
         let flat = Animation::from_path(line(&pts), Timing::new(3.0));
         assert!(Condition::NoOvershoot { within: 0.0 }.check(&flat).pass);
+        // Nothing moving, or a window outside the cycle, never passes (review 25).
+        let still = Animation::from_path(line(&[(5.0, 5.0), (5.0, 5.0)]), Timing { speed: Speed::Constant, ..Timing::new(1.0) });
+        let o = Condition::ConstantSpeed { within: 0.5 }.check(&still);
+        assert!(!o.pass && o.measured == 1.0, "{o:?}");
+        let p = |t0, t1| Condition::Passes { point: DVec3::new(5.0, 5.0, 0.0), t0, t1, within: 1.0 };
+        assert!(p(0.0, 1.0).check(&still).pass);
+        assert!(!p(-10.0, -5.0).check(&still).pass && !p(2.0, 3.0).check(&still).pass);
+        // An open path repeating jumps back: not C1 there; playing pingpong it turns round.
+        let once = Animation::from_path(line(&[(0.0, 0.0), (100.0, 0.0)]), Timing::new(1.0));
+        let c1 = Condition::Continuity { class: Continuity::C1 };
+        assert!(c1.check(&once).pass);
+        for looping in [crate::animation::LoopMode::Repeat, crate::animation::LoopMode::Pingpong] {
+            let a = Animation::from_path(line(&[(0.0, 0.0), (100.0, 0.0)]), Timing { looping, ..Timing::new(1.0) });
+            let o = c1.check(&a);
+            assert!(!o.pass && o.time == Some(1.0), "{looping:?}: {o:?}");
+        }
         // C1 in time: Catmull-Rom at keyed speed is, the polyline is not.
         let c1 = Condition::Continuity { class: Continuity::C1 };
         assert!(c1.check(&a).pass, "{:?}", c1.check(&a));

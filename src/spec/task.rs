@@ -164,7 +164,8 @@ fn condition(d: Data) -> Result<Condition, SpecError> {
         }
         "continuity" => {
             let classes = [("C0", Continuity::C0), ("G1", Continuity::G1), ("C1", Continuity::C1), ("C2", Continuity::C2)];
-            let class = data::choice("continuity", f.take("continuity"), &classes)?.unwrap_or(Continuity::C0);
+            let class = data::choice("continuity", f.take("continuity"), &classes)?
+                .ok_or_else(|| SpecError::new("continuity", "must be one of `C0`, `G1`, `C1`, `C2`"))?;
             no(&mut f, "between")?;
             no(&mut f, "within")?;
             Condition::Continuity { class }
@@ -236,6 +237,7 @@ mod tests {
             (r#"{ "conditions": [{ "speed": "constant", "within": -1 }] }"#, "task.conditions[0].within: must be a finite number ≥ 0"),
             (r#"{ "conditions": [{ "length": [0, 9], "within": 1 }] }"#, "task.conditions[0].within: is not read by a `length` condition"),
             (r#"{ "title": 5, "conditions": [{ "length": [0, 9] }] }"#, "task.title: invalid type: number 5, expected a string"),
+            (r#"{ "conditions": [{ "continuity": null }] }"#, "task.conditions[0].continuity: must be one of `C0`, `G1`, `C1`, `C2`"),
             (r#"{ "conditions": [{ "colour": "red" }] }"#, "task.conditions[0]: must have exactly one of `passes`, `arrives`, `overshoot`, `continuity`, `inside`, `length`, `speed`, got 0"),
         ];
         for (json, want) in cases {

@@ -392,8 +392,13 @@ pub fn check_task(
     #[wasm_bindgen(unchecked_param_type = "AnimationSpec")] animation: &JsValue,
 ) -> Result<Object, JsError> {
     let task = crate::spec::task::task_from_data(args::data(task, "task")?).map_err(err)?;
+    // Errors about the spec object itself name `animation` (the reader calls it `spec`).
+    let within = |e: SpecError| match e.field.as_str() {
+        "spec" => SpecError::new("animation", e.rule),
+        _ => e.within("animation"),
+    };
     let spec = AnimationSpec::from_data(args::data(animation, "animation")?)
-        .map_err(|e| err(e.within("animation")))?;
+        .map_err(|e| err(within(e)))?;
     let a = Animation::new(&spec).map_err(|e| err(e.within("animation")))?;
     let outcomes = task.check(&a);
     let results = Array::new();

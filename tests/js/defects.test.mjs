@@ -651,9 +651,9 @@ test("defect 7: a control change the core rejects is reported and the control sh
   await q.evaluate((d) => document.getElementById("b").load(d),
     doc({ path: { kind: "natural", points: [[100, 300], [480, 120], [860, 400]], clamped: false }, duration: 3, loop: "repeat" }));
   await q.waitForFunction(() => document.getElementById("b").scene?.keys.length === 3);
-  await q.locator("#b select").selectOption("bspline");
+  await q.locator("#b select[data-control=kind]").selectOption("bspline");
   await q.waitForTimeout(200);
-  const menu = await q.locator("#b select").inputValue();
+  const menu = await q.locator("#b select[data-control=kind]").inputValue();
   const err = await playerError(q, "b");
   await shot(q, "defect-7-player-kind");
   assert.equal(menu, "natural", `the player's kind menu must show the kind in force (natural), it shows ${menu}`);

@@ -46,7 +46,7 @@ test("two players on one page run independently on one wasm module", async () =>
   // The kind control switches the kind and keeps the keys.
   const keys = await p.evaluate(() => document.getElementById("b").scene.keys.length);
   await p.evaluate(() => {
-    const s = document.getElementById("b").shadowRoot.querySelector("select");
+    const s = document.getElementById("b").shadowRoot.querySelector("[data-control=kind]");
     s.value = "bspline";
     s.dispatchEvent(new Event("change"));
   });
@@ -62,7 +62,7 @@ test("a player validates its attributes and shows errors as text", async () => {
   await p.waitForFunction(() => document.getElementById("a").state);
   await p.evaluate(() => document.getElementById("a").setAttribute("controls", "play,<b>x</b>"));
   const err = await p.evaluate(() => document.getElementById("a").shadowRoot.querySelector(".error").textContent);
-  assert.match(err, /^controls: unknown <b>x<\/b>; expected some of play, scrub, kind$/);
+  assert.match(err, /^controls: unknown <b>x<\/b>; expected some of play, scrub, kind, speed$/);
   assert.equal(await p.evaluate(() => document.getElementById("a").shadowRoot.querySelectorAll(".error *").length), 0);
   await p.evaluate(() => document.getElementById("b").setAttribute("scene", "scenes/missing.json"));
   await p.waitForFunction(() => !document.getElementById("b").shadowRoot.querySelector(".error").hidden);

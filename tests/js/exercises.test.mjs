@@ -62,7 +62,7 @@ test("bin/grade.mjs grades a folder of submissions: a table, a CSV, and a row fo
     assert.equal(csv[0], "file,task,pass,passed,of,details");
     const rows = Object.fromEntries(csv.slice(1).map((l) => [l.split(",")[0], l]));
     for (const name of NAMES) assert.match(rows[`${name}.json`], new RegExp(`^${name}\\.json,${name},true,`));
-    assert.match(rows["late.json"], /^late\.json,no-overshoot,false,1,2,FAIL overshoot 17\.78/);
+    assert.match(rows["late.json"], /^late\.json,no-overshoot,false,2,4,FAIL overshoot 17\.78; FAIL continuity C0/);
     assert.match(rows["cheat.json"], /^cheat\.json,constant-speed,false,1,2,FAIL speed/);
     assert.match(rows["broken.json"], /^broken\.json,,false,0,0,"?.*JSON/);
     assert.match(rows["other.json"], /^other\.json,nope,false,0,0,"no exercise ""nope"" in /);
@@ -98,9 +98,9 @@ test("a player shows a scene's task, checks it as a key is dragged, and links th
   });
   const before = await panel();
   assert.equal(before.title, "No overshoot");
-  assert.deepEqual(before.items.map((i) => i[0]), ["fail", "pass"]);
+  assert.deepEqual(before.items.map((i) => i[0]), ["fail", "fail", "pass", "pass"]);
   assert.match(before.items[0][1], /^no stretch overshoots by more than 0\.01: overshoots by 17\.78$/);
-  assert.equal(before.verdict, "1 of 2 hold.");
+  assert.equal(before.verdict, "2 of 4 hold.");
   // Drag the third key halfway down the step: the bulge changes, and the check with it.
   const [from, to] = await p.evaluate(() => {
     const el = document.getElementById("x");
@@ -117,7 +117,7 @@ test("a player shows a scene's task, checks it as a key is dragged, and links th
   assert.notDeepEqual(after.items, before.items, "checked again after the drag");
   const moved = await p.evaluate(() => document.getElementById("x").scene.keys[2].y);
   assert.ok(Math.abs(moved - 300) < 1, `the key at y = ${moved}`);
-  assert.match(after.link, /embed\.html\?editable#scene=/);
+  assert.match(after.link, /embed\.html\?editable&controls=play%2Cscrub#scene=/);
   // The link opens the attempt, with its task, in embed.html.
   const q = await ctx.newPage();
   await q.goto(after.link);

@@ -291,3 +291,71 @@ test("embed.html takes every attribute as a query parameter of the same name", a
   assert.deepEqual(errors, []);
   await ctx.close();
 });
+
+test("review 25: play after a single run restarts it; flags other than paused leave playing alone; removing tour-step loads the scene; the author's style, the person's loop and one change per drag", async () => {
+  const p = await course();
+  // A run of loop once that has ended starts again on play().
+  const once = await add(p, { scene: "scenes/loop.json", loop: "once", paused: "" });
+  const d = await player(p, once, (el) => el.scene.duration);
+  await player(p, once, (el, d) => el.seek(d), d);
+  await player(p, once, (el) => el.play());
+  await p.waitForTimeout(200);
+  const r = await player(p, once, (el) => ({ time: el.time, playing: el.playing }));
+  assert.ok(r.playing && r.time > 0 && r.time < 1, JSON.stringify(r));
+  // Adding editable (or autoplay) does not restart a paused player.
+  await player(p, once, (el) => { el.pause(); el.setAttribute("editable", ""); el.setAttribute("autoplay", ""); });
+  assert.equal(await player(p, once, (el) => el.playing), false);
+  // The person's scene keeps its own loop: the attribute only plays it so.
+  await player(p, once, (el) => el.shadowRoot.querySelector(".reset").click());
+  assert.equal((await events(p, once, "change")).at(-1).detail.scene.animation.loop, "repeat");
+  // Removing tour-step shows the scene attribute's scene.
+  const step = await add(p, { "tour-step": "3", scene: "scenes/wave.json" });
+  assert.equal(await player(p, step, (el) => el.scene.keys.length), 2);
+  await player(p, step, (el) => el.removeAttribute("tour-step"));
+  await p.waitForFunction((id) => document.getElementById(id).scene.keys.length === 5, step);
+  // An author's own inline size stays.
+  const styled = await p.evaluate(() => {
+    const el = document.createElement("inbetween-player");
+    el.style.width = "250px";
+    el.setAttribute("scene", "scenes/loop.json");
+    document.querySelector("main").append(el);
+    el.setAttribute("theme", "dark");
+    return el.style.width;
+  });
+  assert.equal(styled, "250px");
+  // A scene that cannot be fetched is an error naming the scene.
+  const bad = await add(p, { scene: "http://[::1" });
+  assert.match(await error(p, bad), /^scene: http:\/\/\[::1/);
+  // One change per drag, none for a right-button press, and Escape puts the key back.
+  const ed = await add(p, { scene: "scenes/wave.json", paused: "", editable: "" });
+  await p.evaluate((id) => document.getElementById(id).scrollIntoView(), ed);
+  const at = await player(p, ed, (el) => { const r = el.shadowRoot.querySelector("canvas").getBoundingClientRect(); const [sx, sy] = el.view.toScreen(el.scene.keys[1].x, el.scene.keys[1].y); return [r.left + sx, r.top + sy]; });
+  const before = await player(p, ed, (el) => ({ ...el.scene.keys[1] }));
+  await p.mouse.move(...at);
+  await p.mouse.down({ button: "right" });
+  await p.mouse.move(at[0] + 30, at[1] + 30, { steps: 3 });
+  await p.mouse.up({ button: "right" });
+  assert.deepEqual(await player(p, ed, (el) => ({ ...el.scene.keys[1] })), before, "a right-button drag moves nothing");
+  await p.mouse.move(...at);
+  await p.mouse.down();
+  await p.mouse.move(at[0] + 30, at[1] + 20, { steps: 6 });
+  await p.mouse.up();
+  assert.equal((await events(p, ed, "change")).length, 1, "one change for one drag");
+  await p.mouse.move(at[0] + 30, at[1] + 20);
+  await p.mouse.down();
+  await p.mouse.move(at[0] + 60, at[1] + 40, { steps: 3 });
+  await player(p, ed, (el) => el.focus?.());
+  await p.keyboard.press("Escape");
+  await p.mouse.up();
+  assert.equal((await events(p, ed, "change")).length, 1, "a drag called off is no change");
+  // touch-action: none only where keys can be dragged, so a page still scrolls over the rest.
+  assert.deepEqual(await p.evaluate(() => [...document.querySelectorAll("inbetween-player")].map((el) => [el.hasAttribute("editable"), getComputedStyle(el.shadowRoot.querySelector("canvas")).touchAction]).map(([e, t]) => e === (t === "none"))).then((v) => v.every(Boolean)), true);
+  // The speed control: constant speed solves the constant-speed exercise in the player.
+  const ex = await add(p, { scene: "exercises/constant-speed.json", controls: "play,scrub,kind,speed", paused: "" });
+  await p.waitForFunction((id) => document.getElementById(id).taskResult, ex);
+  assert.equal(await player(p, ex, (el) => el.taskResult.pass), false);
+  await player(p, ex, (el) => { const s = el.shadowRoot.querySelector("[data-control=speed]"); s.value = "constant"; s.dispatchEvent(new Event("change")); });
+  assert.equal(await player(p, ex, (el) => el.taskResult.pass), true);
+  assert.deepEqual(p.errors, []);
+  await p.context().close();
+});

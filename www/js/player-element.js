@@ -4,7 +4,7 @@
 // inbetween files cannot load still shows why); every player on a page shares the one wasm
 // module that core.js loads. Its attributes are read by player-options.js.
 import { loadCore } from "./core.js";
-import { View, WORLD } from "./view.js";
+import { View, WORLD, isOnBoard } from "./view.js";
 import { strokeCurve, drawKeys, drawHandles, drawObjectAt } from "./draw.js";
 import { fromDocument, toDocument, buildScene, withKind, KIND_NAMES } from "./scene.js";
 import { moveKey } from "./edits.js";
@@ -13,7 +13,7 @@ import { STEPS } from "./tour.js";
 import { phase } from "./timeline.js";
 import { ATTRIBUTES, CONTROLS, FLAGS, readOptions } from "./player-options.js";
 import { checkScene, describe, measured } from "./task.js";
-import { shareUrl } from "./storage.js";
+import { shareUrl, sceneTooLarge } from "./storage.js";
 
 export { CONTROLS };
 
@@ -25,7 +25,7 @@ const STYLE = `
     --bg: transparent; --fg: #1d2433; --curve: #2458d6; --key: #c93a24; --object: #0b7f57; --handle: #6b7280; color: var(--fg); }
   :host([theme=dark]) { --bg: #141821; --fg: #e6e9ef; --curve: #7ea2ff; --key: #ff7a63; --object: #3fd19a; --handle: #9aa3b2; }
   @media (prefers-color-scheme: dark) {
-    :host(:not([theme=light]):not([theme=dark])) { --fg: #e6e9ef; --curve: #7ea2ff; --key: #ff7a63; --object: #3fd19a; --handle: #9aa3b2; }
+    :host(:not([theme=light]):not([theme=dark])) { --bg: #141821; --fg: #e6e9ef; --curve: #7ea2ff; --key: #ff7a63; --object: #3fd19a; --handle: #9aa3b2; }
   }
   :host([theme=light]) { --bg: #ffffff; }
   /* Fluid (the default): the stage is 8:5 of the width, the texts above it and the bar below
@@ -35,9 +35,9 @@ const STYLE = `
   .stage { position: relative; aspect-ratio: 8 / 5; min-height: 120px; }
   :host([fill]) .wrap, :host([height]) .wrap { position: absolute; inset: 0; }
   :host([fill]) .stage, :host([height]) .stage { aspect-ratio: auto; flex: 1; min-height: 0; }
-  :host([fill]) .step, :host([height]) .step, :host([fill]) .task, :host([height]) .task { max-height: 40%; overflow: auto; }
-  canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block; touch-action: none; }
-  :host([editable]) canvas { cursor: grab; }
+  :host([fill]) .step, :host([height]) .step, :host([fill]) .task, :host([height]) .task, :host([fill]) .error, :host([height]) .error { max-height: 40%; overflow: auto; }
+  canvas { position: absolute; inset: 0; width: 100%; height: 100%; display: block; }
+  :host([editable]) canvas { cursor: grab; touch-action: none; }
   .bar { display: flex; gap: 0.5rem; align-items: center; padding: 0.3rem; }
   .bar[hidden], [hidden] { display: none; }
   input[type=range] { flex: 1; }
@@ -79,6 +79,7 @@ export class InbetweenPlayer extends HTMLElement {
           el("button", { type: "button", "data-control": "play" }, "Pause"),
           el("input", { type: "range", "data-control": "scrub", min: "0", max: "1", step: "0.001", "aria-label": "time" }),
           el("select", { "data-control": "kind", "aria-label": "kind" }),
+          el("select", { "data-control": "speed", "aria-label": "speed" }, ...["keyed", "constant"].map((v) => el("option", { value: v }, `${v} speed`))),
           el("button", { type: "button", class: "reset", hidden: "" }, "Reset")),
         el("p", { class: "error", hidden: "" })),
     );
@@ -86,29 +87,43 @@ export class InbetweenPlayer extends HTMLElement {
     for (const k of KIND_NAMES) {
       const o = document.createElement("option");
       o.value = o.textContent = k;
-      this.$("select").append(o);
+      this.$("[data-control=kind]").append(o);
     }
     this.playing = true;
     this.time = 0;
     this.options = readOptions((name) => this.getAttribute(name));
     this.$("[data-control=play]").addEventListener("click", () => (this.playing ? this.pause() : this.play()));
-    this.$("[data-control=scrub]").addEventListener("input", (e) => {
+    const scrub = this.$("[data-control=scrub]");
+    scrub.addEventListener("input", (e) => {
       this.pause();
       this.seek(Number(e.target.value) * (this.scene?.duration ?? 1));
     });
-    this.$("select").addEventListener("change", (e) => {
+    // While the thumb is held it follows the pointer, not the time (keys move it from the time).
+    scrub.addEventListener("pointerdown", () => (this.scrubbing = true));
+    for (const end of ["pointerup", "pointercancel"]) scrub.addEventListener(end, () => (this.scrubbing = false));
+    this.$("[data-control=kind]").addEventListener("change", (e) => {
       try {
-        this.edit(withKind(this.scene, e.target.value, this.core));
+        this.edit(withKind(this.own, e.target.value, this.core));
       } catch (err) {
         this.fail("scene", `kind ${e.target.value}: ${err.message}`);
       }
-      this.$("select").value = this.scene?.kind ?? "";
+      this.$("[data-control=kind]").value = this.scene?.kind ?? "";
+    });
+    this.$("[data-control=speed]").addEventListener("change", (e) => {
+      try {
+        this.edit({ ...this.own, speed: e.target.value });
+      } catch (err) {
+        this.fail("scene", `speed ${e.target.value}: ${err.message}`);
+      }
     });
     this.$(".reset").addEventListener("click", () => this.original && this.edit(this.original));
     const canvas = this.$("canvas");
     canvas.addEventListener("pointerdown", (e) => this.press(e));
     canvas.addEventListener("pointermove", (e) => this.dragTo(e));
-    for (const end of ["pointerup", "pointercancel"]) canvas.addEventListener(end, () => (this.dragging = null));
+    canvas.addEventListener("pointerup", () => this.drop());
+    canvas.addEventListener("pointercancel", () => this.drop(true));
+    // Escape, wherever the focus is, calls a drag off: the key goes back.
+    this.escape = (e) => e.key === "Escape" && this.drop(true);
     /** The messages shown inside the player, by source: an attribute, scene, start. */
     this.errors = {};
     /** Counts scene requests: only the latest may land. */
@@ -122,10 +137,17 @@ export class InbetweenPlayer extends HTMLElement {
       return this.fail("start", `inbetween could not start: ${e.message}`);
     }
     this.view = new View(this.$("canvas"));
+    // A player scrolled out of sight keeps its time but does not draw.
+    if (typeof IntersectionObserver === "function" && !this.seen) {
+      this.visible = true;
+      this.seen = new IntersectionObserver((entries) => (this.visible = entries.at(-1).isIntersecting));
+      this.seen.observe(this);
+    }
     // The overlays read `scene`, `curve`, `animation`, `time` and `core` of the player.
     this.overlays ??= new Overlays(this);
     this.applyOptions("connect");
     if (!this.scene && this.options.step === null && this.getAttribute("scene")) await this.loadUrl(this.getAttribute("scene"));
+    else if (!this.scene && this.options.step === null && !this.requests) this.fail("scene", "scene: none given (a scene attribute, a tour-step, or load(doc))");
     if (this.frameLoop) return; // moved in the document: one loop is enough
     this.frameLoop = true;
     let last = performance.now();
@@ -136,7 +158,7 @@ export class InbetweenPlayer extends HTMLElement {
       }
       if (this.playing && this.scene) this.seek(this.time + (now - last) / 1000);
       last = now;
-      this.draw();
+      if (this.visible !== false || !this.state) this.draw();
       requestAnimationFrame(frame);
     };
     requestAnimationFrame(frame);
@@ -162,8 +184,12 @@ export class InbetweenPlayer extends HTMLElement {
     this.$(".reset").hidden = !o.editable;
     // No controls for a scene that is not there.
     this.$(".bar").hidden = !this.scene || [...this.$(".bar").children].every((c) => c.hidden);
-    this.style.width = o.width === null ? "" : `${o.width}px`;
-    this.style.height = o.height === null ? "" : `${o.height}px`;
+    // Only what the attributes set, and only while they do: an author's own style stays.
+    for (const [name, value] of [["width", o.width], ["height", o.height]]) {
+      if (value !== null) this.style[name] = `${value}px`;
+      else if (this.sized?.[name]) this.style[name] = "";
+      (this.sized ??= {})[name] = value !== null;
+    }
     const step = o.step === null ? null : STEPS[o.step - 1];
     this.$(".step").hidden = !step;
     if (step) {
@@ -175,10 +201,13 @@ export class InbetweenPlayer extends HTMLElement {
       for (const name of Object.keys(this.overlays.show.on)) this.overlays.show.on[name] = on.includes(name);
       if (step?.ghost) this.overlays.show.ghost = step.ghost;
     }
-    if (changed === "connect") this.playing = o.playing; // no event: nothing has played yet
-    if (FLAGS.includes(changed)) (o.playing ? this.play() : this.pause());
+    // No autoplay for a reader who asked for reduced motion; only `paused` changes it later.
+    const reduced = typeof matchMedia === "function" && matchMedia("(prefers-reduced-motion: reduce)").matches && !this.hasAttribute("autoplay");
+    if (changed === "connect") this.playing = o.playing && !reduced; // no event: nothing has played yet
+    if (changed === "paused") (o.playing ? this.play() : this.pause());
     if (step && (changed === "connect" || changed === "tour-step")) this.setScene(structuredClone(step.scene));
-    if (changed === "loop" && this.original) this.show({ ...this.scene, loop: this.original.loop });
+    if (!step && changed === "tour-step" && this.getAttribute("scene")) this.loadUrl(this.getAttribute("scene"));
+    if (changed === "loop" && this.own) this.show(this.own);
     if (o.t !== null && (changed === "connect" || changed === "t")) this.seek(o.t);
   }
 
@@ -194,6 +223,8 @@ export class InbetweenPlayer extends HTMLElement {
   /** Play from the time shown: a `play` event when it was paused. */
   play() {
     if (this.playing) return;
+    // A single run that has ended starts again.
+    if (this.scene?.loop === "once" && this.time >= this.scene.duration) this.seek(0);
     this.playing = true;
     this.dispatchEvent(new Event("play"));
   }
@@ -208,7 +239,7 @@ export class InbetweenPlayer extends HTMLElement {
   /** Go to time `t` (seconds, ≥ 0): a `timeupdate` event when the time changes. A scene that
    *  plays once stops at its end. */
   seek(t) {
-    if (!Number.isFinite(t) || t < 0) return;
+    if (!(t >= 0 && t <= 1e9)) return; // as the t attribute: seconds in [0, 1e9]
     const end = this.scene?.loop === "once" ? this.scene.duration : Infinity;
     const time = Math.min(t, end);
     if (this.playing && time >= end) this.pause();
@@ -221,7 +252,12 @@ export class InbetweenPlayer extends HTMLElement {
   async loadUrl(url) {
     const request = ++this.requests;
     try {
-      const res = await fetch(new URL(url, document.baseURI));
+      let res;
+      try {
+        res = await fetch(new URL(url, document.baseURI));
+      } catch (e) {
+        throw new Error(`scene: ${url} could not be fetched (${e.message})`);
+      }
       if (!res.ok) throw new Error(`scene: ${url} answered ${res.status}`);
       const text = await res.text();
       if (request !== this.requests) return;
@@ -259,22 +295,34 @@ export class InbetweenPlayer extends HTMLElement {
   setScene(scene) {
     this.show(scene);
     this.original = scene;
+    this.fit();
+  }
+
+  /** Show the whole scene: the board, or, for keys beyond it, their box. */
+  fit() {
+    if (!this.view || !this.scene) return;
+    const keys = this.scene.keys;
+    if (keys.every(isOnBoard)) return this.view.reset();
+    const xs = keys.map((k) => k.x), ys = keys.map((k) => k.y);
+    this.view.fit([Math.min(...xs), Math.min(...ys), Math.max(...xs), Math.max(...ys)]);
   }
 
   /** Show `scene`, the player's own edit of the one set: a `change` event with its document. */
-  edit(scene) {
+  edit(scene, quiet = false) {
     this.show(scene);
-    this.dispatchEvent(new CustomEvent("change", { detail: { scene: toDocument(this.scene) } }));
+    if (!quiet) this.dispatchEvent(new CustomEvent("change", { detail: { scene: toDocument(this.own) } }));
   }
 
+  /** Show `scene`, the person's own (`own`), as `scene` with the `loop` attribute's mode. */
   show(scene) {
     const loop = this.options.loop;
     const shown = loop && scene.loop !== loop ? { ...scene, loop } : scene;
     const { animation, curve } = buildScene(this.core, shown);
     this.animation?.free();
     this.curve?.free();
-    Object.assign(this, { scene: shown, animation, curve });
-    this.$("select").value = shown.kind;
+    Object.assign(this, { own: scene, scene: shown, animation, curve });
+    this.$("[data-control=kind]").value = shown.kind;
+    this.$("[data-control=speed]").value = shown.speed ?? "keyed";
     this.fail("scene", null);
     this.applyOptions();
     this.checkTask();
@@ -290,7 +338,7 @@ export class InbetweenPlayer extends HTMLElement {
     if (!task) return this.fail("task", null);
     let result;
     try {
-      result = checkScene(this.core, this.scene);
+      result = checkScene(this.core, this.own);
     } catch (e) {
       section.hidden = true;
       return this.fail("task", e.message);
@@ -310,12 +358,18 @@ export class InbetweenPlayer extends HTMLElement {
     this.$(".task ul").replaceChildren(...items);
     const passed = result.results.filter((r) => r.pass).length;
     this.$(".verdict span").textContent = result.pass ? "Solved." : `${passed} of ${items.length} hold.`;
-    this.$(".attempt").href = shareUrl(this.scene, new URL("../embed.html?editable", import.meta.url));
+    // The attempt in embed.html (beside js/, or where the `embed` attribute says), with the
+    // controls it was made with; none for a scene too large for a link.
+    const link = this.$(".attempt");
+    link.hidden = sceneTooLarge(this.own);
+    const base = new URL(this.getAttribute("embed") ?? "../embed.html", this.getAttribute("embed") ? document.baseURI : import.meta.url);
+    base.search = `?editable&controls=${encodeURIComponent(this.options.controls.join(","))}`;
+    if (!link.hidden) link.href = shareUrl(this.own, base.href);
   }
 
   /** With `editable`: a press on a key grabs it (the nearest within reach). */
   press(e) {
-    if (!this.options.editable || !this.scene || !this.view) return;
+    if (!this.options.editable || !this.scene || !this.view || e.button !== 0) return;
     const reach = e.pointerType === "touch" ? REACH.touch : REACH.mouse;
     const r = this.$("canvas").getBoundingClientRect();
     const [sx, sy] = [e.clientX - r.left, e.clientY - r.top];
@@ -328,7 +382,11 @@ export class InbetweenPlayer extends HTMLElement {
     if (!best) return;
     e.preventDefault();
     this.$("canvas").setPointerCapture?.(e.pointerId);
-    this.dragging = { key: best.i };
+    // Held where it was grabbed: the key keeps its offset from the pointer.
+    const k = this.scene.keys[best.i];
+    const [wx, wy] = this.view.toWorld(sx, sy);
+    this.dragging = { key: best.i, dx: k.x - wx, dy: k.y - wy, from: this.own, moved: false };
+    window.addEventListener("keydown", this.escape);
   }
 
   /** A grabbed key follows the pointer, kept on the board. */
@@ -338,10 +396,22 @@ export class InbetweenPlayer extends HTMLElement {
     const [x, y] = this.view.toWorld(e.clientX - r.left, e.clientY - r.top);
     const clamp = (v, hi) => Math.min(Math.max(v, 0), hi);
     try {
-      this.edit(moveKey(this.scene, this.dragging.key, clamp(x, WORLD.width), clamp(y, WORLD.height)));
+      const d = this.dragging;
+      this.edit(moveKey(this.own, d.key, clamp(x + d.dx, WORLD.width), clamp(y + d.dy, WORLD.height)), true);
+      d.moved = true;
     } catch (err) {
       this.fail("scene", err.message);
     }
+  }
+
+  /** A drag's end: one `change` for it; `cancel` puts the key back. */
+  drop(cancel = false) {
+    const d = this.dragging;
+    this.dragging = null;
+    window.removeEventListener("keydown", this.escape);
+    if (!d?.moved) return;
+    if (cancel) this.edit(d.from, true);
+    else this.dispatchEvent(new CustomEvent("change", { detail: { scene: toDocument(this.own) } }));
   }
 
   draw() {
@@ -375,7 +445,7 @@ export class InbetweenPlayer extends HTMLElement {
     const { x, y } = drawObjectAt(view.ctx, this.animation, this.time, view, colors.object);
     this.state = { x, y, time: this.time };
     const scrub = this.$("[data-control=scrub]");
-    if (this.shadowRoot.activeElement !== scrub) scrub.value = String(phase(scene, this.time) / scene.duration);
+    if (!this.scrubbing) scrub.value = String(phase(scene, this.time) / scene.duration);
     this.$("[data-control=play]").textContent = this.playing ? "Pause" : "Play";
   }
 }

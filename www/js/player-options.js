@@ -4,7 +4,7 @@
 import { OVERLAYS } from "./overlays.js";
 import { STEPS } from "./tour.js";
 
-export const CONTROLS = ["play", "scrub", "kind"];
+export const CONTROLS = ["play", "scrub", "kind", "speed"];
 export const HIDE = ["keys", "handles", "knobs", "timeline"];
 export const LOOPS = ["once", "repeat", "pingpong"];
 export const THEMES = ["light", "dark", "auto"];

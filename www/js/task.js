@@ -27,14 +27,15 @@ export function measured(c, r) {
   if (c.passes) return `closest ${m} at ${s(r.time)}`;
   if (c.arrives) return `speed ${m} at the end`;
   if (c.overshoot) return r.measured > 0 ? `overshoots by ${m}` : "no overshoot";
-  if (c.continuity) return r.time === undefined ? `${r.class} everywhere` : `${r.class} at ${s(r.time)}`;
+  if (c.continuity) return r.pass || r.time === undefined ? `${r.class} or better at every key` : `${r.class} at ${s(r.time)}`;
   if (c.inside) return r.measured > 0 ? `leaves it by ${m}` : "inside";
   if (c.length) return `length ${m}`;
   if (c.speed) return `speed varies by ${num(100 * r.measured, 3)} %`;
   return m;
 }
 
-/** The core's check of `scene`'s task: `{ pass, results }` (throws naming a bad field). */
+/** The core's check of `scene`'s task: `{ pass, results }` (throws naming a bad field). Only
+ *  the conditions go to the core: the title and text are for people, and may be long. */
 export function checkScene(core, scene) {
-  return core.checkTask(scene.task, animationSpec(scene));
+  return core.checkTask({ conditions: scene.task.conditions }, animationSpec(scene));
 }

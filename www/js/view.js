@@ -26,7 +26,9 @@ export class View {
    *  size changed. */
   resize() {
     const { clientWidth: w, clientHeight: h } = this.canvas;
-    const dpr = window.devicePixelRatio || 1;
+    // Within the canvas sizes browsers draw (Chromium: 16,384 px a side): a huge player
+    // draws at fewer device pixels rather than not at all.
+    const dpr = Math.min(window.devicePixelRatio || 1, 16384 / Math.max(w, h, 1));
     const bw = Math.max(1, Math.round(w * dpr));
     const bh = Math.max(1, Math.round(h * dpr));
     const changed = this.canvas.width !== bw || this.canvas.height !== bh;
