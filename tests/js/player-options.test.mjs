@@ -359,3 +359,13 @@ test("review 25: play after a single run restarts it; flags other than paused le
   assert.deepEqual(p.errors, []);
   await p.context().close();
 });
+
+test("the attempt link goes to an http(s) page only, never a javascript: URL", async () => {
+  const p = await course();
+  const id = await add(p, { scene: "exercises/no-overshoot.json", paused: "", embed: "javascript:alert(1)//" });
+  await p.waitForFunction((id) => document.getElementById(id).taskResult, id);
+  assert.match(await player(p, id, (el) => el.shadowRoot.querySelector(".attempt").href), /^http:\/\/127\.0\.0\.1:\d+\/embed\.html\?editable/);
+  await player(p, id, (el) => { el.setAttribute("embed", "https://example.org/mine.html"); el.checkTask(); });
+  assert.match(await player(p, id, (el) => el.shadowRoot.querySelector(".attempt").href), /^https:\/\/example\.org\/mine\.html\?editable&controls=/);
+  await p.context().close();
+});

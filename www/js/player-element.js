@@ -11,7 +11,7 @@ import { moveKey } from "./edits.js";
 import { Overlays } from "./overlays.js";
 import { STEPS } from "./tour.js";
 import { phase } from "./timeline.js";
-import { ATTRIBUTES, CONTROLS, FLAGS, readOptions } from "./player-options.js";
+import { ATTRIBUTES, CONTROLS, readOptions } from "./player-options.js";
 import { checkScene, describe, measured } from "./task.js";
 import { shareUrl, sceneTooLarge } from "./storage.js";
 
@@ -362,7 +362,15 @@ export class InbetweenPlayer extends HTMLElement {
     // controls it was made with; none for a scene too large for a link.
     const link = this.$(".attempt");
     link.hidden = sceneTooLarge(this.own);
-    const base = new URL(this.getAttribute("embed") ?? "../embed.html", this.getAttribute("embed") ? document.baseURI : import.meta.url);
+    // Only an http(s) page: never a javascript: or data: link. (Not a query parameter of
+    // embed.html either, so that a link cannot send attempts elsewhere.)
+    let base = new URL("../embed.html", import.meta.url);
+    try {
+      const given = this.getAttribute("embed") && new URL(this.getAttribute("embed"), document.baseURI);
+      if (given && /^https?:$/.test(given.protocol)) base = given;
+    } catch {
+      // not a URL: the default
+    }
     base.search = `?editable&controls=${encodeURIComponent(this.options.controls.join(","))}`;
     if (!link.hidden) link.href = shareUrl(this.own, base.href);
   }

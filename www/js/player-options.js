@@ -13,8 +13,6 @@ const OVERLAY_ALIASES = { curvature: "frenet" };
 
 /** Every attribute the element reads, as `observedAttributes`. */
 export const ATTRIBUTES = ["scene", "controls", "overlays", "autoplay", "paused", "loop", "t", "editable", "hide", "tour-step", "theme", "width", "height", "fill"];
-/** The attributes that are on by being there (`paused`, `paused=""`). */
-export const FLAGS = ["autoplay", "paused", "editable", "fill"];
 
 /** `raw`, a comma-separated list of names out of `allowed`: `{ value, error }`. */
 function list(name, raw, allowed, aliases = {}) {
