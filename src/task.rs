@@ -54,12 +54,15 @@ pub enum Condition {
         /// The weakest class that passes.
         class: Continuity,
     },
-    /// The path stays inside the box `[min, max]` (2D: `z` ignored).
+    /// The path stays inside the box `[min, max]` in its first `dims` coordinates (a 2D box,
+    /// `dims` 2, says nothing of a 3D path's `z`).
     Inside {
         /// The box's least corner.
         min: DVec3,
         /// Its greatest.
         max: DVec3,
+        /// 2 or 3.
+        dims: usize,
     },
     /// The path's length is in `[min, max]`.
     Length {
@@ -158,11 +161,11 @@ impl Condition {
                     ..Outcome::of(found >= class, 0.0)
                 }
             }
-            Condition::Inside { min, max } => {
+            Condition::Inside { min, max, dims: box_dims } => {
                 let (lo, hi) = path_box(a);
                 let dims = a.path().dim();
                 // A 2D box says nothing of z: on a 3D path only x and y are checked.
-                let out = (0..dims.min(self.box_dims()))
+                let out = (0..dims.min(box_dims))
                     .map(|j| (min[j] - lo[j]).max(hi[j] - max[j]))
                     .fold(0.0f64, f64::max);
                 Outcome::of(out <= 0.0, out)
@@ -185,16 +188,6 @@ impl Condition {
                 let measured = if mean > 0.0 { (hi - lo) / mean } else { 1.0 };
                 Outcome::of(measured <= within && mean > 0.0, measured)
             }
-        }
-    }
-}
-
-impl Condition {
-    /// The dimensions a box condition checks: 2 for a 2D box (`z` of both corners 0), else 3.
-    fn box_dims(&self) -> usize {
-        match self {
-            Condition::Inside { min, max } if min.z == 0.0 && max.z == 0.0 => 2,
-            _ => 3,
         }
     }
 }
@@ -335,7 +328,7 @@ mod tests {
         let length = Condition::Length { min: 99.999, max: 100.001 }.check(&a);
         assert!(length.pass && (length.measured - 100.0).abs() < 1e-9, "{length:?}");
         assert!(!Condition::Length { min: 0.0, max: 99.9 }.check(&a).pass);
-        let inside = |x0, y0, x1, y1| Condition::Inside { min: DVec3::new(x0, y0, 0.0), max: DVec3::new(x1, y1, 0.0) }.check(&a);
+        let inside = |x0, y0, x1, y1| Condition::Inside { min: DVec3::new(x0, y0, 0.0), max: DVec3::new(x1, y1, 0.0), dims: 2 }.check(&a);
         assert!(inside(0.0, 0.0, 100.0, 0.0).pass);
         let o = inside(10.0, -5.0, 90.0, 5.0);
         assert!(!o.pass && (o.measured - 10.0).abs() < 1e-12, "{o:?}");

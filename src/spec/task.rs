@@ -178,7 +178,7 @@ fn condition(d: Data) -> Result<Condition, SpecError> {
             }
             no(&mut f, "between")?;
             no(&mut f, "within")?;
-            Condition::Inside { min: point(lo), max: point(hi) }
+            Condition::Inside { min: point(lo), max: point(hi), dims: lo.len() }
         }
         "length" => {
             let v = coordinates(&mut f, "length", &[2])?;

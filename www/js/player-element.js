@@ -101,21 +101,17 @@ export class InbetweenPlayer extends HTMLElement {
     // While the thumb is held it follows the pointer, not the time (keys move it from the time).
     scrub.addEventListener("pointerdown", () => (this.scrubbing = true));
     for (const end of ["pointerup", "pointercancel"]) scrub.addEventListener(end, () => (this.scrubbing = false));
-    this.$("[data-control=kind]").addEventListener("change", (e) => {
+    // The menus edit the person's scene; one the core refuses says why and shows what is in force.
+    const menu = (name, f) => this.$(`[data-control=${name}]`).addEventListener("change", (e) => {
       try {
-        this.edit(withKind(this.own, e.target.value, this.core));
+        this.edit(f(e.target.value));
       } catch (err) {
-        this.fail("scene", `kind ${e.target.value}: ${err.message}`);
+        this.fail("scene", `${name} ${e.target.value}: ${err.message}`);
       }
-      this.$("[data-control=kind]").value = this.scene?.kind ?? "";
+      e.target.value = this.scene?.[name] ?? (name === "speed" ? "keyed" : "");
     });
-    this.$("[data-control=speed]").addEventListener("change", (e) => {
-      try {
-        this.edit({ ...this.own, speed: e.target.value });
-      } catch (err) {
-        this.fail("scene", `speed ${e.target.value}: ${err.message}`);
-      }
-    });
+    menu("kind", (kind) => withKind(this.own, kind, this.core));
+    menu("speed", (speed) => ({ ...this.own, speed }));
     this.$(".reset").addEventListener("click", () => this.original && this.edit(this.original));
     const canvas = this.$("canvas");
     canvas.addEventListener("pointerdown", (e) => this.press(e));
@@ -182,8 +178,7 @@ export class InbetweenPlayer extends HTMLElement {
       el.hidden = !o.controls.includes(el.dataset.control) || (el.dataset.control === "scrub" && o.hide.includes("timeline"));
     }
     this.$(".reset").hidden = !o.editable;
-    // No controls for a scene that is not there.
-    this.$(".bar").hidden = !this.scene || [...this.$(".bar").children].every((c) => c.hidden);
+    this.showBar();
     // Only what the attributes set, and only while they do: an author's own style stays.
     for (const [name, value] of [["width", o.width], ["height", o.height]]) {
       if (value !== null) this.style[name] = `${value}px`;
@@ -324,8 +319,13 @@ export class InbetweenPlayer extends HTMLElement {
     this.$("[data-control=kind]").value = shown.kind;
     this.$("[data-control=speed]").value = shown.speed ?? "keyed";
     this.fail("scene", null);
-    this.applyOptions();
+    this.showBar();
     this.checkTask();
+  }
+
+  /** The bar, unless there is no scene or no control in it to show. */
+  showBar() {
+    this.$(".bar").hidden = !this.scene || [...this.$(".bar").children].every((c) => c.hidden);
   }
 
   /** The scene's task, if it has one, checked by the core: each condition with what was
